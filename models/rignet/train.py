@@ -1,0 +1,376 @@
+"""Train one of RigNet's four networks on the feature cache (models/rignet/features.py).
+
+    python -m models.rignet.train --net joint|bone|root|skin [--config key=value ...]
+
+Keys are the fields of TrainConfig and of model.ModelConfig (widths); an unknown key is an error.
+Resumes from <ckpt>/<net>/latest.pt automatically (the config stored there wins; --config may
+override it, e.g. to lengthen the run), keeps best.pt (lowest validation loss), logs to
+<ckpt>/<net>/train.log. One mesh per forward pass; `batch` meshes are accumulated per Adam step.
+
+Losses (the paper's):
+- joint: Chamfer distance between the displaced vertices q = v + d and the reference joints, plus
+  BCE of the attention logits against the ray-fan mask; stage=meanshift adds the Chamfer distance
+  of the points after a differentiable weighted mean-shift (learns the bandwidth h).
+- bone: BCE over joint pairs against the reference adjacency, averaged over the hardest 30%.
+- root: softmax cross-entropy over the joints.
+- skin: cross-entropy between the predicted distribution over each vertex's 5 nearest bones and the
+  reference weights on those bones.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import random
+import time
+from dataclasses import asdict, dataclass, fields
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.nn.functional as Fn
+
+from .model import ModelConfig, build, model_config
+
+ROOT = Path(__file__).resolve().parents[2]
+DATA = Path(os.environ.get("RIGNET_DATA", ROOT.parent / "shared" / "data" / "rignet-v1"))
+
+
+@dataclass
+class TrainConfig:
+    net: str = "joint"
+    stage: str = "pretrain"          # joint only: pretrain | meanshift
+    cache: str = os.environ.get("RIGNET_CACHE", "/work/cache/rignet-v1")
+    ckpt: str = os.environ.get("RIGNET_CKPT", "/work/cache/checkpoints")
+    train_list: str = str(DATA / "train.txt")
+    val_list: str = str(DATA / "val.txt")
+    epochs: int = 40
+    max_steps: int = 0               # 0: epochs decide; else stop after this many Adam steps
+    batch: int = 4                   # meshes accumulated per Adam step
+    lr: float = 1e-3
+    min_lr_frac: float = 0.05        # cosine schedule ends at lr x this
+    warmup_steps: int = 100
+    weight_decay: float = 1e-4
+    clip: float = 5.0                # gradient-norm clip (a rare huge mesh must not blow up Adam)
+    aug_rot_deg: float = 5.0         # random rotation about y, uniform in +-this
+    aug_scale: float = 0.05          # random scale, uniform in 1 +- this
+    joint_jitter: float = 0.005      # bone/root: Gaussian noise on the joints (predicted ones are noisy)
+    attn_weight: float = 1.0         # joint: weight of the attention BCE
+    ms_weight: float = 2.0           # joint stage=meanshift: weight of the mean-shift Chamfer
+    ms_iters: int = 15
+    ms_step: float = 0.3
+    ms_max_vertices: int = 2000      # the V x V kernel: larger meshes are subsampled for this loss
+    hard_fraction: float = 0.3       # bone: hard-example mining
+    ckpt_every: int = 200            # Adam steps between latest.pt saves
+    log_every: int = 25
+    val_limit: int = 0               # 0: the whole validation list
+    threads: int = 1
+    seed: int = 0
+    init: str = ""                   # a checkpoint to start from (e.g. joint pretrain -> meanshift)
+    run: str = ""                    # checkpoint folder name under ckpt (default: the net's name)
+
+
+def parse_overrides(pairs):
+    """['lr=1e-4', 'conv=(16,32,64)'] -> (train overrides, model overrides); unknown keys fail."""
+    tkeys = {f.name for f in fields(TrainConfig)} - {"net"}
+    mkeys = {f.name for f in fields(ModelConfig)} - {"net"}
+    train, model = {}, {}
+    for pair in pairs:
+        if "=" not in pair:
+            raise ValueError(f"--config expects key=value, got {pair!r}")
+        k, v = pair.split("=", 1)
+        if k in tkeys:
+            kind = type(getattr(TrainConfig(), k))
+            train[k] = v if kind is str else (json.loads(v.lower()) if kind is bool else kind(v))
+        elif k in mkeys:
+            val = json.loads(v.replace("(", "[").replace(")", "]"))
+            model[k] = tuple(val) if isinstance(val, list) else val
+        else:
+            raise ValueError(f"unknown config key {k!r}; train keys: {sorted(tkeys)}; "
+                             f"model keys: {sorted(mkeys)}")
+    return train, model
+
+
+# ---- data -------------------------------------------------------------------------------------
+
+def read_ids(path):
+    return Path(path).read_text().split()
+
+
+def load_sample(path: Path, net: str) -> dict:
+    """One cached <id>.npz -> the tensors `net` needs."""
+    z = np.load(path)
+    t = lambda a, dt=torch.float32: torch.from_numpy(np.ascontiguousarray(z[a])).to(dt)  # noqa: E731
+    s = dict(one_ring=t("one_ring", torch.int32), geo=t("geo", torch.int32))
+    if net == "skin":
+        s.update(X=t("skin_x"), W=t("skin_w"))
+        return s
+    s.update(V=t("V"), J=t("J"))
+    parents = z["parents"].astype(np.int64)
+    if net == "joint":
+        s["mask"] = t("attn_mask")
+    elif net == "bone":
+        A = torch.zeros(len(parents), len(parents))
+        child = np.nonzero(parents >= 0)[0]
+        A[child, parents[child]] = A[parents[child], child] = 1.0
+        s.update(outside=t("outside"), A=A)
+    elif net == "root":
+        s["root"] = int(np.nonzero(parents < 0)[0][0])
+    return s
+
+
+class Split:
+    """The cached samples of one id list; refresh() picks up files the cache build added since."""
+
+    def __init__(self, cache, ids, net, limit=0):
+        self.cache, self.ids, self.net, self.limit, self.samples = Path(cache), ids, net, limit, {}
+        self.refresh()
+
+    def refresh(self):
+        for i in self.ids:
+            if self.limit and len(self.samples) >= self.limit:
+                break
+            p = self.cache / f"{i}.npz"
+            if i not in self.samples and p.exists():
+                try:
+                    self.samples[i] = load_sample(p, self.net)
+                except (OSError, ValueError, KeyError):  # a file being written: next epoch
+                    pass
+        return self
+
+
+def rotation_y(deg):
+    a = math.radians(deg)
+    c, s = math.cos(a), math.sin(a)
+    return torch.tensor([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def augment(s: dict, cfg: TrainConfig, rng: random.Random) -> dict:
+    """A small random rotation about y and a scale jitter, applied to every coordinate alike."""
+    R = rotation_y(rng.uniform(-cfg.aug_rot_deg, cfg.aug_rot_deg)).t()
+    k = rng.uniform(1 - cfg.aug_scale, 1 + cfg.aug_scale)
+    s = dict(s)
+    if "X" in s:  # skin features: xyz, then per bone start xyz, end xyz, 1/D, is-leaf
+        X = s["X"].clone()
+        nb = (X.shape[1] - 3) // 8
+        cols = [slice(0, 3)] + [slice(3 + 8 * b + o, 6 + 8 * b + o) for b in range(nb) for o in (0, 3)]
+        for c in cols:
+            X[:, c] = (X[:, c] @ R) * k
+        X[:, 3 + 6::8] = X[:, 3 + 6::8] / k
+        s["X"] = X
+        return s
+    s["V"] = (s["V"] @ R) * k
+    s["J"] = (s["J"] @ R) * k
+    if cfg.net in ("bone", "root") and cfg.joint_jitter > 0:
+        s["J"] = s["J"] + cfg.joint_jitter * torch.randn_like(s["J"])
+    return s
+
+
+# ---- losses -----------------------------------------------------------------------------------
+
+def chamfer(P, Q):
+    """Symmetric Chamfer distance (mean nearest distance both ways, summed)."""
+    d = torch.cdist(P, Q)
+    return d.min(1).values.mean() + d.min(0).values.mean()
+
+
+def soft_mean_shift(q, w, h, iters, step):
+    """Differentiable weighted mean-shift with RigNet's kernel max(1 - |x - q|^2 / h^2, 0):
+    q #P x 3 points, w #P weights -> #P shifted points. A seed with no weighted point within h stays."""
+    x = q
+    for _ in range(iters):
+        K = Fn.relu(1 - torch.cdist(x, q).square() / (h * h)) * w.unsqueeze(0)   # P x P
+        s = K.sum(1, keepdim=True)
+        m = torch.where(s > 1e-8, (K @ q) / s.clamp_min(1e-8), x)
+        x = x + step * (m - x)
+    return x
+
+
+def loss_fn(model, s: dict, cfg: TrainConfig):
+    """-> (loss, {name: float}) for one mesh."""
+    if cfg.net == "joint":
+        q, logits, h = model(s["V"], s["one_ring"], s["geo"])
+        l_disp = chamfer(q, s["J"])
+        l_attn = Fn.binary_cross_entropy_with_logits(logits, s["mask"].float())
+        loss = l_disp + cfg.attn_weight * l_attn
+        out = {"disp": l_disp.item(), "attn": l_attn.item()}
+        if cfg.stage == "meanshift":
+            keep = torch.arange(len(q))
+            if len(q) > cfg.ms_max_vertices:
+                keep = torch.randperm(len(q))[: cfg.ms_max_vertices]
+            x = soft_mean_shift(q[keep], torch.sigmoid(logits[keep]), h, cfg.ms_iters, cfg.ms_step)
+            l_ms = chamfer(x, s["J"])
+            loss = loss + cfg.ms_weight * l_ms
+            out.update(ms=l_ms.item(), h=h.item())
+        return loss, out
+    if cfg.net == "bone":
+        logits = model(s["V"], s["one_ring"], s["geo"], s["J"], s["outside"])
+        iu = torch.triu_indices(len(logits), len(logits), 1)
+        l = Fn.binary_cross_entropy_with_logits(logits[iu[0], iu[1]], s["A"][iu[0], iu[1]],
+                                                reduction="none")
+        k = max(1, int(math.ceil(cfg.hard_fraction * len(l))))
+        loss = l.topk(k).values.mean()
+        return loss, {"bce": l.mean().item()}
+    if cfg.net == "root":
+        logits = model(s["V"], s["one_ring"], s["geo"], s["J"])
+        target = torch.tensor([s["root"]])
+        loss = Fn.cross_entropy(logits.unsqueeze(0), target)
+        return loss, {"acc": float(logits.argmax().item() == s["root"])}
+    logits = model(s["X"], s["one_ring"], s["geo"])
+    loss = -(s["W"] * Fn.log_softmax(logits, dim=1)).sum(1).mean()
+    return loss, {"top1": (logits.argmax(1) == s["W"].argmax(1)).float().mean().item()}
+
+
+@torch.no_grad()
+def evaluate(model, split: Split, cfg: TrainConfig):
+    model.eval()
+    tot, parts, n = 0.0, {}, 0
+    for s in split.samples.values():
+        loss, out = loss_fn(model, s, cfg)
+        tot += loss.item()
+        for k, v in out.items():
+            parts[k] = parts.get(k, 0.0) + v
+        n += 1
+    model.train()
+    return tot / max(n, 1), {k: v / max(n, 1) for k, v in parts.items()}
+
+
+# ---- checkpoints ------------------------------------------------------------------------------
+
+def save(path: Path, **state):
+    tmp = path.with_suffix(".tmp")
+    torch.save(state, tmp)
+    os.replace(tmp, path)
+
+
+def config_dict(cfg: TrainConfig, mcfg: ModelConfig):
+    d = asdict(cfg)
+    d["model"] = asdict(mcfg)
+    return d
+
+
+def lr_at(step, total, cfg: TrainConfig):
+    if step < cfg.warmup_steps:
+        return cfg.lr * (step + 1) / cfg.warmup_steps
+    p = min(1.0, (step - cfg.warmup_steps) / max(1, total - cfg.warmup_steps))
+    return cfg.lr * (cfg.min_lr_frac + (1 - cfg.min_lr_frac) * 0.5 * (1 + math.cos(math.pi * p)))
+
+
+# ---- the loop ---------------------------------------------------------------------------------
+
+def train(net: str, overrides=(), log=print):
+    t_over, m_over = parse_overrides(overrides)
+    cfg = TrainConfig(net=net, **t_over)
+    out_dir = Path(cfg.ckpt) / (cfg.run or net)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    latest = out_dir / "latest.pt"
+    state = torch.load(latest, weights_only=False) if latest.exists() else None
+    if state is not None:  # resume: the stored config, with this call's overrides on top
+        stored = dict(state["config"])
+        mstored = stored.pop("model")
+        mstored.pop("net", None)
+        cfg = TrainConfig(**{**stored, **t_over})
+        mcfg = model_config(net, **{**mstored, **m_over})
+    else:
+        mcfg = model_config(net, **m_over)
+    torch.set_num_threads(cfg.threads)
+    torch.manual_seed(cfg.seed)
+    logf = open(out_dir / "train.log", "a")
+
+    def say(msg):
+        line = f"{time.strftime('%Y-%m-%d %H:%M:%S')} {msg}"
+        logf.write(line + "\n")
+        logf.flush()
+        log(line)
+
+    model = build(mcfg)
+    opt = torch.optim.Adam(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    step, epoch, pos, order, best = 0, 0, 0, None, float("inf")
+    if state is not None:
+        model.load_state_dict(state["model"])
+        opt.load_state_dict(state["opt"])
+        step, epoch, pos, order, best = (state["step"], state["epoch"], state["pos"], state["order"],
+                                         state["best"])
+        say(f"resumed {latest} at step {step}, epoch {epoch}, position {pos}")
+    elif cfg.init:
+        init = torch.load(cfg.init, weights_only=False)
+        missing = model.load_state_dict(init["model"], strict=False)
+        say(f"initialised from {cfg.init} ({missing})")
+    say(f"config {json.dumps(config_dict(cfg, mcfg))}")
+    say(f"parameters {sum(p.numel() for p in model.parameters())}")
+
+    train_split = Split(cfg.cache, read_ids(cfg.train_list), net)
+    val_split = Split(cfg.cache, read_ids(cfg.val_list), net, cfg.val_limit)
+    if not train_split.samples:
+        raise SystemExit(f"train: no cached samples of {cfg.train_list} in {cfg.cache}")
+    rng = random.Random(cfg.seed * 1000003 + step)
+    full_size = len(train_split.ids)
+    total = cfg.max_steps or cfg.epochs * math.ceil(full_size / cfg.batch)
+    model.train()
+
+    def checkpoint(path, val=None):
+        save(path, model=model.state_dict(), opt=opt.state_dict(), step=step, epoch=epoch, pos=pos,
+             order=order, best=best, config=config_dict(cfg, mcfg), val_loss=val)
+
+    t_log, acc, n_acc, done = time.perf_counter(), {}, 0, False
+    while epoch < cfg.epochs and not done:
+        if order is None:
+            train_split.refresh()
+            val_split.refresh()
+            order = sorted(train_split.samples)
+            random.Random(cfg.seed * 7919 + epoch).shuffle(order)
+            pos = 0
+            say(f"epoch {epoch}: {len(order)} train / {len(val_split.samples)} val samples")
+        while pos < len(order):
+            batch = order[pos: pos + cfg.batch]
+            for g in opt.param_groups:
+                g["lr"] = lr_at(step, total, cfg)
+            opt.zero_grad(set_to_none=True)
+            for mid in batch:
+                loss, parts = loss_fn(model, augment(train_split.samples[mid], cfg, rng), cfg)
+                (loss / len(batch)).backward()
+                for k, v in {"loss": loss.item(), **parts}.items():
+                    acc[k] = acc.get(k, 0.0) + v
+                n_acc += 1
+            torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.clip)
+            opt.step()
+            step += 1
+            pos += len(batch)
+            if step % cfg.log_every == 0:
+                dt = (time.perf_counter() - t_log) / n_acc * 1000
+                say(f"step {step} epoch {epoch} lr {opt.param_groups[0]['lr']:.2e} "
+                    + " ".join(f"{k} {v / n_acc:.4f}" for k, v in acc.items())
+                    + f" | {dt:.0f} ms/mesh")
+                t_log, acc, n_acc = time.perf_counter(), {}, 0
+            if step % cfg.ckpt_every == 0:
+                checkpoint(latest)
+            if cfg.max_steps and step >= cfg.max_steps:
+                done = True
+                break
+        if done and pos < len(order):
+            break
+        val, parts = evaluate(model, val_split, cfg)
+        say(f"val epoch {epoch} step {step} loss {val:.4f} "
+            + " ".join(f"{k} {v:.4f}" for k, v in parts.items()))
+        epoch, order = epoch + 1, None
+        if val < best:
+            best = val
+            checkpoint(out_dir / "best.pt", val)
+        checkpoint(latest, val)
+    checkpoint(latest)
+    say(f"finished at step {step}, epoch {epoch}, best val {best:.4f}")
+    logf.close()
+    return model, cfg, mcfg
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--net", required=True, choices=["joint", "bone", "root", "skin"])
+    ap.add_argument("--config", nargs="*", default=[], metavar="KEY=VALUE")
+    a = ap.parse_args(argv)
+    train(a.net, a.config)
+
+
+if __name__ == "__main__":
+    main()
