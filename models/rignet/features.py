@@ -34,13 +34,18 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "wasm" / "python"))
-import rignet_core as core  # noqa: E402
-
-from .glb import read_rig  # noqa: E402
+from .glb import read_rig
 
 DATA = Path(os.environ.get("RIGNET_DATA", ROOT.parent / "shared" / "data" / "rignet-v1"))
 CACHE = Path(os.environ.get("RIGNET_CACHE", "/work/cache/rignet-v1"))
+
+
+def load_core():
+    """The ctypes binding of the geometry core (imported on first use: export needs no core)."""
+    sys.path.insert(0, str(ROOT / "wasm" / "python"))
+    import rignet_core
+
+    return rignet_core
 
 
 @dataclass
@@ -82,6 +87,7 @@ def skin_target(W, bones):
 
 def compute(path, cfg: FeatureConfig = FeatureConfig()) -> dict:
     """One rigged GLB -> the arrays listed in the module doc."""
+    core = load_core()
     rig = read_rig(path)
     V, F, vmap, _ = core.repair_mesh(rig.V, rig.F, cfg.weld)
     W = carry_weights(rig.W, vmap, len(V))
@@ -123,7 +129,7 @@ def _build_one(args):
         return model_id, time.perf_counter() - t0, int(arrays["n_source_vertices"]), len(arrays["V"]), None
     except Exception as e:  # noqa: BLE001  (a refused model is listed, the build goes on)
         detail = f"{type(e).__name__}: {e}"
-        if not isinstance(e, core.RignetCoreError):
+        if not isinstance(e, load_core().RignetCoreError):
             detail += " | " + traceback.format_exc().replace("\n", " ")[-400:]
         return model_id, time.perf_counter() - t0, 0, 0, detail
 

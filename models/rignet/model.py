@@ -28,7 +28,7 @@ import torch.nn.functional as Fn
 @dataclass
 class ModelConfig:
     net: str = "joint"              # joint | bone | root | skin
-    conv: tuple = (32, 64, 128)     # GMEdgeConv widths of the trunk / shape encoder
+    conv: tuple = (32, 64, 128)     # GMEdgeConv widths: trunk / shape encoder; SkinNet: (conv1, conv2)
     glob: int = 256                 # global feature width (max-pooled)
     head: tuple = (256, 64)         # per-vertex (or per-pair / per-joint) head MLP
     code: int = 64                  # BoneNet / RootNet: width of the skeleton code g_s and shape code g_t
@@ -215,7 +215,7 @@ class SkinNet(nn.Module):
         super().__init__()
         cin = 3 + 8 * cfg.skin_k
         self.inp = mlp((cin,) + cfg.skin_in)
-        c_a, c_b = cfg.conv[-1], cfg.conv[-2] if len(cfg.conv) > 1 else cfg.conv[-1]
+        c_a, c_b = cfg.conv[0], cfg.conv[-1]               # paper: 512, 256
         self.conv1 = GMEdgeConv(cfg.skin_in[-1], c_a)
         self.glob = mlp([c_a, c_a, cfg.glob])
         self.conv2 = GMEdgeConv(c_a, c_b)
@@ -234,9 +234,9 @@ NETS = {"joint": JointNet, "bone": BoneNet, "root": RootNet, "skin": SkinNet}
 # Default widths per network (docs/TRAINING.md: measured ms per step at 1,329 vertices).
 DEFAULTS = {
     "joint": dict(conv=(32, 64, 128), glob=256, head=(256, 64)),
-    "bone": dict(conv=(32, 64, 128), code=64, pair=(32, 64, 128), head=(128, 64)),
-    "root": dict(conv=(32, 64, 128), code=64, pair=(32, 64, 128), head=(128, 64)),
-    "skin": dict(conv=(64, 128), glob=256, skin_in=(64, 64), head=(256, 128)),
+    "bone": dict(conv=(16, 32, 64), code=64, pair=(32, 64, 128), head=(128, 64)),
+    "root": dict(conv=(16, 32, 64), code=64, pair=(32, 64, 128), head=(128, 64)),
+    "skin": dict(conv=(128, 64), glob=256, skin_in=(64, 64), head=(256, 128)),
 }
 
 

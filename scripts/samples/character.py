@@ -4,7 +4,7 @@ Frame: world units before normalisation, Y up, facing +z, the character's left s
 A bone is the segment parent -> child; following RigNet, its skin weight belongs to the parent joint
 (the joint the bone starts at), so leaf joints carry no weight.
 """
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -42,7 +42,6 @@ class Character:
     blend: float                    # smooth-union radius k (world units)
     cell: float                     # marching-cubes grid spacing; sets the vertex count
     colour: tuple[float, float, float, float]  # glTF baseColorFactor, linear RGBA
-    extras: dict = field(default_factory=dict)
 
     def joint_names(self) -> list[str]:
         return [j.name for j in self.joints]

@@ -5,7 +5,7 @@ inverse-distance falloff, kept only for the candidate bones: those whose body pr
 to (primitive distance within `margin` of the nearest one, so ownership changes gradually across a
 blend) and the bones touching them. This stops an arm vertex from taking weight from a thigh that
 happens to be close in space. A bone's weight goes to its parent joint (RigNet's convention), each
-vertex keeps its 4 largest joints, tiny weights are dropped, and the rest are normalised to sum 1.
+vertex keeps its 4 largest joints (a tie across that cut drops both), tiny weights are dropped, and the rest are normalised to sum 1.
 """
 import numpy as np
 
@@ -27,8 +27,7 @@ def segment_distances(V: np.ndarray, A: np.ndarray, B: np.ndarray) -> np.ndarray
 
 def bone_adjacency(bones: np.ndarray) -> np.ndarray:
     """#B x #B booleans: bones sharing a joint (each bone is adjacent to itself)."""
-    shared = (bones[:, None, :, None] == bones[None, :, None, :]).any(axis=(2, 3))
-    return shared
+    return (bones[:, None, :, None] == bones[None, :, None, :]).any(axis=(2, 3))
 
 
 def skin_weights(V: np.ndarray, ch: Character, margin: float | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -59,9 +58,14 @@ def skin_weights(V: np.ndarray, ch: Character, margin: float | None = None) -> t
     np.add.at(W.T, bones[:, 0], w_bone.T)
     W /= W.sum(axis=1, keepdims=True)
 
-    order = np.argsort(-W, axis=1, kind="stable")[:, :MAX_INFLUENCES]
+    ranked = np.argsort(-W, axis=1, kind="stable")
+    order = ranked[:, :MAX_INFLUENCES]
     top = np.take_along_axis(W, order, axis=1)
-    top = np.where(top >= _MIN_WEIGHT, top, 0.0)
+    first_cut = np.take_along_axis(W, ranked[:, MAX_INFLUENCES:MAX_INFLUENCES + 1], axis=1)
+    # A joint tied with the first one cut (on x = 0, a left joint and its right twin) is cut too, so
+    # the result does not depend on joint order and stays mirror-symmetric.
+    tied = np.abs(top - first_cut) <= 1e-9 * first_cut
+    top = np.where((top >= _MIN_WEIGHT) & ~tied, top, 0.0)
     top /= top.sum(axis=1, keepdims=True)
     order = np.where(top > 0, order, 0)
     return order.astype(np.int64), top

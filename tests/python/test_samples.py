@@ -120,10 +120,15 @@ def test_frame_and_symmetry(loaded, name):
     assert abs(lo[1]) < 1e-6 and abs(hi[1] - 1.0) < 1e-5      # feet at 0, height 1
     assert abs(lo[0] + hi[0]) < 1e-3 and abs(lo[2] + hi[2]) < 1e-5  # centred on x and z
     assert max(hi - lo) < 1.1                                   # height is (about) the longest side
-    mean_edge = trimesh.Trimesh(s.V, s.F, process=False).edges_unique_length.mean()
-    mirrored = s.V * np.array([-1.0, 1.0, 1.0])
-    d, _ = cKDTree(s.V).query(mirrored)
-    assert d.max() < 0.25 * mean_edge
+    # The mesh is its own mirror image: every mirrored vertex is a vertex, with mirrored weights.
+    d, twin = cKDTree(s.V).query(s.V * np.array([-1.0, 1.0, 1.0]))
+    assert d.max() < 1e-6
+    assert np.allclose(s.N[twin] * [-1, 1, 1], s.N, atol=1e-5)
+    flip = np.array([s.names.index(n[:-2] + {"_L": "_R", "_R": "_L"}[n[-2:]] if n[-2:] in ("_L", "_R") else n)
+                     for n in s.names])
+    W = np.zeros((len(s.V), len(s.names)))
+    np.add.at(W, (np.repeat(np.arange(len(s.V)), 4), s.J.ravel()), s.W.ravel())
+    assert np.abs(W[twin][:, flip] - W).max() < 1e-5
     # The skeleton is symmetric too: every _L joint has its _R twin at the mirrored place.
     pos = dict(zip(s.names, s.joints))
     for n, p in pos.items():

@@ -118,18 +118,32 @@ void shift_seeds(std::vector<Seed>& seeds, const std::vector<double>& C,
                  int max_iters) {
   const double h2 = h * h;
   const rn::CellGrid grid(C.data(), static_cast<int>(CW.size()), origin, h);
+  // The bins of the 27 cells around each cell a seed has visited, gathered once: one hash lookup
+  // per seed and iteration instead of 27.
+  rn::CellIndex visited(CW.size());
+  std::vector<int> list_start = {0}, list;
+  auto bins_around = [&](const double* p) {
+    const int id = visited.insert(rn::cell_of(p, origin, h));
+    if (id + 1 == static_cast<int>(list_start.size())) {
+      grid.around(p, [&](int b) { list.push_back(b); });
+      list_start.push_back(static_cast<int>(list.size()));
+    }
+    return id;
+  };
   merge_coincident(seeds, origin, h * kMergeFraction);
   for (int it = 0; it < max_iters; ++it) {
     double total_shift = 0.0;
     for (Seed& s : seeds) {
       double num[3] = {0, 0, 0}, den = 0.0;
-      grid.around(s.p, [&](int b) {
+      const int cell = bins_around(s.p);
+      for (int t = list_start[cell]; t < list_start[cell + 1]; ++t) {
+        const int b = list[t];
         const double d2 = squared_distance(s.p, &C[3 * b]);
-        if (d2 >= h2) return;
+        if (d2 >= h2) continue;
         const double k = CW[b] * (1.0 - d2 / h2);
         den += k;
         for (int c = 0; c < 3; ++c) num[c] += k * C[3 * b + c];
-      });
+      }
       if (!(den > 0.0)) continue;  // no data left within h: the seed stays
       double len2 = 0.0;
       for (int c = 0; c < 3; ++c) {

@@ -2,6 +2,8 @@
 // first of RigNet's two GMEdgeConv neighbourhoods. Rows are fixed-width (k) so the network sees
 // a dense #V x k index tensor; missing entries repeat the vertex itself, which max-pooling over
 // (x_u - x_v) features treats as a zero edge.
+#include <cstddef>
+
 #include "face_check.h"
 #include "guard.h"
 #include "mesh_graph.h"

@@ -90,11 +90,10 @@ double best_position(const Quadric& q, const double* p, const double* r, double*
   const double e0 = q.error(p), e1 = q.error(r);
   const double mid[3] = {(p[0] + r[0]) / 2, (p[1] + r[1]) / 2, (p[2] + r[2]) / 2};
   const double em = q.error(mid);
-  const double curv = 2 * (e0 + e1 - 2 * em);  // second derivative in t
+  // Through (0, e0), (1/2, em), (1, e1): e(t) = e0 + k1 t + k2 t^2, least at t = -k1 / 2 k2.
+  const double k2 = 2 * (e0 + e1 - 2 * em), k1 = 4 * em - 3 * e0 - e1;
   double t = e0 <= e1 ? 0.0 : 1.0;
-  if (curv > 0) t = std::min(1.0, std::max(0.0, (3 * e0 + e1 - 4 * em) / (2 * curv) * 2 / 2));
-  // (3 e0 + e1 - 4 em) / curv is the vertex of the parabola through (0,e0), (.5,em), (1,e1).
-  if (curv > 0) t = std::min(1.0, std::max(0.0, (3 * e0 + e1 - 4 * em) / curv));
+  if (k2 > 0) t = std::min(1.0, std::max(0.0, -k1 / (2 * k2)));
   for (int i = 0; i < 3; ++i) out[i] = p[i] + t * (r[i] - p[i]);
   return std::max(q.error(out), 0.0);
 }
@@ -297,15 +296,16 @@ bool Simplifier::can_collapse(const Candidate& c) {
   // A tetrahedron: faces (u, a, b) and (v, a, b) would become the same face.
   if (n_opp == 2) {
     const int a = opposite[0], b = opposite[1];
-    int with_both = 0;
+    bool abu = false, abv = false;
     for (int f : faces_of(a)) {
       const int* t = &tri_[3 * f];
       const bool has_b = t[0] == b || t[1] == b || t[2] == b;
       const bool has_u = t[0] == u || t[1] == u || t[2] == u;
       const bool has_v = t[0] == v || t[1] == v || t[2] == v;
-      if (has_b && (has_u != has_v)) ++with_both;
+      abu = abu || (has_b && has_u && !has_v);
+      abv = abv || (has_b && has_v && !has_u);
     }
-    if (with_both > 0) return false;
+    if (abu && abv) return false;
   }
   // No face may flip or degenerate.
   for (int end : {u, v})

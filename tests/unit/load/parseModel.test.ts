@@ -44,7 +44,6 @@ describe('parseModel: glTF', () => {
     json.images = [{ uri: 'textures/skin.png' }];
     json.textures = [{ source: 0 }];
     json.materials[0].pbrMetallicRoughness.baseColorTexture = { index: 0 };
-    json.meshes[0].primitives[0].attributes.TEXCOORD_0 ??= undefined;
     const model = await parseModel([
       file('box.gltf', JSON.stringify(json)),
       file('box.bin', bin),
@@ -56,7 +55,7 @@ describe('parseModel: glTF', () => {
     const material = meshes(model.object)[0]!.material as MeshStandardMaterial;
     expect(material.map).toBeTruthy();
     // In Node the image is a placeholder that records which file it came from.
-    expect((material.map as Texture).image.src).toMatch(/^blob:/);
+    expect(((material.map as Texture).image as { src: string }).src).toMatch(/^blob:/);
   });
 
   it('warns about a texture that was not dropped, and still loads', async () => {

@@ -10,7 +10,7 @@ const wasmUrl = new URL('../../../wasm/dist/rignet_core.wasm', import.meta.url);
 let instance: Promise<RignetCore> | undefined;
 
 function isNode(): boolean {
-  return typeof process !== 'undefined' && !!process.versions?.node && typeof window === 'undefined';
+  return typeof process !== 'undefined' && !!process.versions?.node;
 }
 
 export function loadCore(): Promise<RignetCore> {

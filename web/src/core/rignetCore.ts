@@ -47,7 +47,7 @@ class HeapFrame {
   }
   /** Copy `count` elements at ptr out into a fresh array (views are re-made: memory may have grown). */
   read<T extends Typed>(Ctor: TypedCtor, ptr: number, count: number): T {
-    const bytes = this.m.HEAPU8.buffer.slice(ptr, ptr + count * Ctor.BYTES_PER_ELEMENT);
+    const bytes = this.m.HEAPU8.buffer.slice(ptr, ptr + count * Ctor.BYTES_PER_ELEMENT) as ArrayBuffer;
     return new Ctor(bytes) as T;
   }
   free(): void {

@@ -1,0 +1,127 @@
+"""The training pipeline on the two built-in sample characters: GLB reading, the feature cache (from
+the geometry core), and each network's loss going down over a few steps of a tiny configuration."""
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+SAMPLES = ROOT / "web" / "public" / "samples"
+NAMES = ("humanoid", "quadruped")
+CORE = Path(os.environ.get("RIGNET_CORE_LIB", ROOT / "wasm/build/native/librignet_core.so"))
+
+torch = pytest.importorskip("torch")
+from models.rignet import features, train  # noqa: E402
+from models.rignet.glb import read_rig  # noqa: E402
+
+needs_samples = pytest.mark.skipif(
+    not all((SAMPLES / f"{n}.glb").exists() for n in NAMES),
+    reason=f"sample characters absent from {SAMPLES} (made by scripts/samples)")
+needs_core = pytest.mark.skipif(
+    not CORE.exists(), reason=f"geometry core not built ({CORE}); run scripts/build-native")
+
+TINY = dict(conv="(8,16,16)", glob="16", head="(16,8)", code="8", pair="(8,16)", skin_in="(8,8)",
+            dropout="0")
+
+
+def sample_cache(tmp_path_factory):
+    """<tmp>/<name>.npz for both samples plus an id list naming them."""
+    out = tmp_path_factory.mktemp("cache")
+    for n in NAMES:
+        np.savez_compressed(out / f"{n}.npz", **features.compute(SAMPLES / f"{n}.glb"))
+    (out / "ids.txt").write_text("\n".join(NAMES) + "\n")
+    return out
+
+
+@pytest.fixture(scope="module")
+def cache(tmp_path_factory):
+    if not all((SAMPLES / f"{n}.glb").exists() for n in NAMES):
+        pytest.skip(f"sample characters absent from {SAMPLES}")
+    if not CORE.exists():
+        pytest.skip(f"geometry core not built ({CORE})")
+    return sample_cache(tmp_path_factory)
+
+
+@needs_samples
+def test_glb_reader_matches_the_sample_rig_file():
+    rig = read_rig(SAMPLES / "humanoid.glb")
+    lines = [l.split() for l in (SAMPLES / "humanoid_rig.txt").read_text().splitlines()]
+    joints = {l[1]: np.array(l[2:5], float) for l in lines if l[0] == "joints"}
+    root = next(l[1] for l in lines if l[0] == "root")
+    hier = {l[2]: l[1] for l in lines if l[0] == "hier"}  # child -> parent
+    assert sorted(rig.names) == sorted(joints)
+    for k, name in enumerate(rig.names):
+        assert np.allclose(rig.J[k], joints[name], atol=1e-4)
+        p = rig.parents[k]
+        assert (p < 0) == (name == root)
+        if p >= 0:
+            assert hier[name] == rig.names[p]
+    assert rig.F.max() < len(rig.V) and rig.W.shape == (len(rig.V), len(rig.names))
+    assert np.allclose(rig.W.sum(1), 1, atol=1e-5)
+
+
+@needs_samples
+@needs_core
+def test_features_are_consistent():
+    a = features.compute(SAMPLES / "quadruped.glb")
+    nV, nJ = len(a["V"]), len(a["J"])
+    assert nV <= features.FeatureConfig().vertex_budget
+    for key in ("one_ring", "geo", "skin_bones"):
+        assert a[key].min() >= 0 and a[key].max() < (nJ if key == "skin_bones" else nV)
+    assert (a["geo"][:, 0] == np.arange(nV)).all()  # self first
+    assert a["skin_x"].shape == (nV, 43)
+    assert np.allclose(a["skin_w"].sum(1), 1, atol=1e-5)
+    assert np.allclose(a["outside"], a["outside"].T) and 0 <= a["outside"].min() <= a["outside"].max() <= 1
+    assert 0 < a["attn_mask"].mean() < 1
+    assert (a["parents"] < 0).sum() == 1
+
+
+def test_overrides_reject_unknown_keys():
+    assert train.parse_overrides(["lr=1e-4", "conv=(4,8)"]) == ({"lr": 1e-4}, {"conv": (4, 8)})
+    with pytest.raises(ValueError, match="unknown config key"):
+        train.parse_overrides(["learning_rate=1"])
+
+
+def tiny(cache, ckpt, net, steps, **extra):
+    over = dict(TINY, cache=cache, ckpt=ckpt, train_list=cache / "ids.txt",
+                val_list=cache / "ids.txt", batch="1", lr="3e-3", warmup_steps="1",
+                max_steps=str(steps), epochs="1000", aug_rot_deg="0", aug_scale="0",
+                joint_jitter="0", log_every="1000", ckpt_every="1000", **extra)
+    return [f"{k}={v}" for k, v in over.items()]
+
+
+@pytest.mark.parametrize("net", ["joint", "bone", "root", "skin"])
+def test_a_few_steps_lower_the_loss(net, cache, tmp_path):
+    # The validation list is the training list: before vs after on the same two meshes.
+    model, cfg, _ = train.train(net, tiny(cache, tmp_path, net, 1), log=lambda s: None)
+    split = train.Split(cache, train.read_ids(cache / "ids.txt"), net)
+    before = train.evaluate(model, split, cfg)[0]
+    model, cfg, _ = train.train(net, tiny(cache, tmp_path, net, 40), log=lambda s: None)
+    after = train.evaluate(model, split, cfg)[0]
+    assert after < 0.9 * before, (before, after)
+
+
+def test_training_resumes_from_latest(cache, tmp_path):
+    train.train("root", tiny(cache, tmp_path, "root", 3), log=lambda s: None)
+    state = torch.load(tmp_path / "root" / "latest.pt", weights_only=False)
+    assert state["step"] == 3 and tuple(state["config"]["model"]["conv"]) == (8, 16, 16)
+    lines = []
+    train.train("root", tiny(cache, tmp_path, "root", 5), log=lines.append)
+    assert any("resumed" in l and "step 3" in l for l in lines)
+    assert torch.load(tmp_path / "root" / "latest.pt", weights_only=False)["step"] == 5
+
+
+def test_differentiable_mean_shift_collapses_clusters():
+    g = torch.Generator().manual_seed(0)
+    centres = torch.tensor([[0.0, 0.5, 0.0], [0.3, 0.5, 0.0]])
+    q = (centres.repeat_interleave(50, 0) + 0.01 * torch.randn(100, 3, generator=g)).requires_grad_()
+    x = train.soft_mean_shift(q, torch.ones(100), torch.tensor(0.04), 15, 0.3)
+    spread = lambda p: (p.view(2, 50, 3) - p.view(2, 50, 3).mean(1, keepdim=True)).norm(dim=2).mean()
+    assert spread(x) < 0.2 * spread(q.detach())
+    x.sum().backward()
+    assert torch.isfinite(q.grad).all()

@@ -1,0 +1,225 @@
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <vector>
+#include "icosphere.h"
+#include "rignet_core.h"
+
+namespace {
+
+TestMesh simplify(const TestMesh& m, int target, int* status = nullptr) {
+  TestMesh out;
+  out.V.resize(m.V.size());
+  out.F.resize(m.F.size());
+  int nv = -1, nf = -1;
+  int s = rn_simplify(m.V.data(), m.nV(), m.F.data(), m.nF(), target, out.V.data(), out.F.data(),
+                      &nv, &nf);
+  if (status) *status = s;
+  EXPECT_EQ(s, RN_OK);
+  out.V.resize(3 * std::max(nv, 0));
+  out.F.resize(3 * std::max(nf, 0));
+  return out;
+}
+
+// Directed edge (a, b) -> how many faces use it in that direction.
+std::map<std::pair<int, int>, int> directed_edges(const TestMesh& m) {
+  std::map<std::pair<int, int>, int> e;
+  for (int f = 0; f < m.nF(); ++f)
+    for (int k = 0; k < 3; ++k) ++e[{m.F[3 * f + k], m.F[3 * f + (k + 1) % 3]}];
+  return e;
+}
+
+// Closed, oriented 2-manifold: every directed edge once, its reverse once.
+bool is_closed_oriented(const TestMesh& m) {
+  const auto e = directed_edges(m);
+  for (const auto& [key, count] : e) {
+    if (count != 1) return false;
+    auto rev = e.find({key.second, key.first});
+    if (rev == e.end() || rev->second != 1) return false;
+  }
+  return true;
+}
+
+int euler_characteristic(const TestMesh& m) {
+  std::set<std::pair<int, int>> edges;
+  for (int f = 0; f < m.nF(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      int a = m.F[3 * f + k], b = m.F[3 * f + (k + 1) % 3];
+      edges.insert({std::min(a, b), std::max(a, b)});
+    }
+  return m.nV() - static_cast<int>(edges.size()) + m.nF();
+}
+
+struct P3 {
+  double x, y, z;
+};
+P3 at(const TestMesh& m, int v) { return {m.V[3 * v], m.V[3 * v + 1], m.V[3 * v + 2]}; }
+P3 operator-(P3 a, P3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+P3 operator+(P3 a, P3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+P3 operator*(double s, P3 a) { return {s * a.x, s * a.y, s * a.z}; }
+double dot(P3 a, P3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+P3 cross(P3 a, P3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+
+// Distance from p to triangle abc (Ericson, Real-Time Collision Detection 5.1.5).
+double point_triangle_distance(P3 p, P3 a, P3 b, P3 c) {
+  P3 ab = b - a, ac = c - a, ap = p - a;
+  double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  P3 q;
+  if (d1 <= 0 && d2 <= 0) q = a;
+  else {
+    P3 bp = p - b;
+    double d3 = dot(ab, bp), d4 = dot(ac, bp);
+    P3 cp = p - c;
+    double d5 = dot(ab, cp), d6 = dot(ac, cp);
+    double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
+    if (d3 >= 0 && d4 <= d3) q = b;
+    else if (vc <= 0 && d1 >= 0 && d3 <= 0) q = a + (d1 / (d1 - d3)) * ab;
+    else if (d6 >= 0 && d5 <= d6) q = c;
+    else if (vb <= 0 && d2 >= 0 && d6 <= 0) q = a + (d2 / (d2 - d6)) * ac;
+    else if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+      q = b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+    else {
+      double den = 1.0 / (va + vb + vc);
+      q = a + (vb * den) * ab + (vc * den) * ac;
+    }
+  }
+  P3 d = p - q;
+  return std::sqrt(dot(d, d));
+}
+
+// One-sided Hausdorff distance: the farthest vertex of `from` from the surface `to`.
+double vertex_to_surface(const TestMesh& from, const TestMesh& to) {
+  double worst = 0;
+  for (int v = 0; v < from.nV(); ++v) {
+    double best = INFINITY;
+    for (int f = 0; f < to.nF(); ++f)
+      best = std::min(best, point_triangle_distance(at(from, v), at(to, to.F[3 * f]),
+                                                    at(to, to.F[3 * f + 1]),
+                                                    at(to, to.F[3 * f + 2])));
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+// A flat n x n grid of squares on [-1, 1]^2 at z = 0, two triangles each, normals +z.
+TestMesh flat_grid(int n) {
+  TestMesh m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.V.insert(m.V.end(), {-1.0f + 2.0f * i / n, -1.0f + 2.0f * j / n, 0});
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      m.F.insert(m.F.end(), {a, b, d, a, d, c});
+    }
+  return m;
+}
+
+}  // namespace
+
+TEST(Simplify, FineSphereToTargetStaysClosedAndClose) {
+  const TestMesh fine = icosphere(4);  // 2,562 vertices
+  ASSERT_EQ(fine.nV(), 2562);
+  ASSERT_TRUE(is_closed_oriented(fine));
+  const TestMesh coarse = simplify(fine, 300);
+  EXPECT_EQ(coarse.nV(), 300);  // never below the target, and it is reachable here
+  EXPECT_EQ(coarse.nF(), 2 * 300 - 4);
+  EXPECT_TRUE(is_closed_oriented(coarse));
+  EXPECT_EQ(euler_characteristic(coarse), 2);
+  // Every face still faces outwards (no flips) and has area.
+  for (int f = 0; f < coarse.nF(); ++f) {
+    P3 a = at(coarse, coarse.F[3 * f]), b = at(coarse, coarse.F[3 * f + 1]),
+       c = at(coarse, coarse.F[3 * f + 2]);
+    P3 n = cross(b - a, c - a);
+    EXPECT_GT(dot(n, (1.0 / 3) * (a + b + c)), 0) << "face " << f;
+  }
+  // Hausdorff distance both ways; 300 vertices on a unit sphere have spacing about 0.2.
+  const double h = std::max(vertex_to_surface(fine, coarse), vertex_to_surface(coarse, fine));
+  EXPECT_LT(h, 0.03);
+}
+
+TEST(Simplify, SmallMeshIsCopied) {
+  const TestMesh ico = icosphere(0);
+  const TestMesh out = simplify(ico, 12);
+  EXPECT_EQ(out.V, ico.V);
+  EXPECT_EQ(out.F, ico.F);
+}
+
+TEST(Simplify, OpenBoundaryKeepsItsShape) {
+  const TestMesh grid = flat_grid(20);  // 441 vertices, border of 80 edges
+  const TestMesh out = simplify(grid, 60);
+  EXPECT_LE(out.nV(), 60);
+  double area = 0;
+  for (int f = 0; f < out.nF(); ++f) {
+    P3 a = at(out, out.F[3 * f]), b = at(out, out.F[3 * f + 1]), c = at(out, out.F[3 * f + 2]);
+    P3 n = cross(b - a, c - a);
+    EXPECT_GT(n.z, 0) << "face " << f;  // no flips
+    area += 0.5 * n.z;
+  }
+  EXPECT_NEAR(area, 4.0, 1e-4);  // still the whole square: the border did not move
+  for (int v = 0; v < out.nV(); ++v) EXPECT_NEAR(out.V[3 * v + 2], 0.0f, 1e-6);
+  // Border edges (used once) lie on the square's sides.
+  const auto e = directed_edges(out);
+  for (const auto& [key, count] : e) {
+    if (e.count({key.second, key.first})) continue;
+    P3 a = at(out, key.first), b = at(out, key.second);
+    const bool same_side = (std::fabs(a.x) > 0.9999 && std::fabs(b.x - a.x) < 1e-5) ||
+                           (std::fabs(a.y) > 0.9999 && std::fabs(b.y - a.y) < 1e-5);
+    EXPECT_TRUE(same_side) << a.x << "," << a.y << " - " << b.x << "," << b.y;
+  }
+}
+
+TEST(Simplify, SeparateComponentsAreKept) {
+  TestMesh two = icosphere(2);  // 162 vertices each
+  const int n = two.nV();
+  TestMesh other = icosphere(2);
+  for (size_t i = 0; i < other.V.size(); i += 3) other.V[i] += 3.0f;
+  two.V.insert(two.V.end(), other.V.begin(), other.V.end());
+  for (int x : other.F) two.F.push_back(x + n);
+  const TestMesh out = simplify(two, 60);
+  EXPECT_EQ(out.nV(), 60);
+  EXPECT_TRUE(is_closed_oriented(out));
+  EXPECT_EQ(euler_characteristic(out), 4);  // two spheres
+  int left = 0, right = 0;
+  for (int v = 0; v < out.nV(); ++v) (out.V[3 * v] > 1.5f ? right : left)++;
+  EXPECT_GE(left, 4);
+  EXPECT_GE(right, 4);
+}
+
+TEST(Simplify, TinyTargetsStopAtAValidClosedMesh) {
+  // An octahedron cannot lose two vertices without breaking: it stops at a closed mesh.
+  const TestMesh octa = {{1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1},
+                         {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5}};
+  ASSERT_TRUE(is_closed_oriented(octa));
+  const TestMesh out = simplify(octa, 4);
+  EXPECT_GE(out.nV(), 4);
+  EXPECT_LE(out.nV(), 6);
+  EXPECT_TRUE(is_closed_oriented(out));
+  EXPECT_EQ(euler_characteristic(out), 2);
+}
+
+TEST(Simplify, IsDeterministic) {
+  const TestMesh fine = icosphere(3);
+  const TestMesh a = simplify(fine, 100), b = simplify(fine, 100);
+  EXPECT_EQ(a.V, b.V);
+  EXPECT_EQ(a.F, b.F);
+}
+
+TEST(Simplify, RefusesBadInput) {
+  TestMesh m = icosphere(1);
+  std::vector<float> V(m.V.size());
+  std::vector<int> F(m.F.size());
+  int nv, nf;
+  EXPECT_EQ(rn_simplify(m.V.data(), m.nV(), m.F.data(), m.nF(), 3, V.data(), F.data(), &nv, &nf),
+            RN_ERR_INVALID_ARGUMENT);
+  m.F[5] = m.nV();
+  EXPECT_EQ(rn_simplify(m.V.data(), m.nV(), m.F.data(), m.nF(), 10, V.data(), F.data(), &nv, &nf),
+            RN_ERR_INDEX_OUT_OF_RANGE);
+  m.F[5] = 0;
+  m.V[7] = NAN;
+  EXPECT_EQ(rn_simplify(m.V.data(), m.nV(), m.F.data(), m.nF(), 10, V.data(), F.data(), &nv, &nf),
+            RN_ERR_NON_FINITE);
+  EXPECT_EQ(rn_simplify(m.V.data(), m.nV(), m.F.data(), 0, 10, V.data(), F.data(), &nv, &nf),
+            RN_ERR_EMPTY_MESH);
+}

@@ -1,0 +1,58 @@
+/**
+ * The `rignet` subcommands: what each takes and does. Each `run` gets its parsed arguments and
+ * returns the exit code (0 ok, 1 failure, 2 bad usage via UsageError).
+ */
+import type { OptionSpec, ParsedCommand } from './cliArgs.ts';
+
+export interface Command {
+  name: string;
+  summary: string;
+  /** Synopsis after "rignet <name>". */
+  usage: string;
+  /** Option lines for --help, "  --out FILE   where to write". */
+  details: string[];
+  options: OptionSpec;
+  run(args: ParsedCommand): Promise<number>;
+}
+
+const notImplemented = (name: string) => async () => {
+  process.stderr.write(`error: ${name}: not implemented yet\n`);
+  return 1;
+};
+
+const common: OptionSpec = { help: { type: 'boolean', short: 'h' } };
+
+export const COMMANDS: Command[] = [
+  {
+    name: 'rig',
+    summary: 'predict joints, bones and skinning weights for a model; write a rigged GLB',
+    usage: 'MODEL [MODEL_RESOURCES...] --out OUT.glb',
+    details: ['  -o, --out FILE   the rigged GLB to write'],
+    options: { ...common, out: { type: 'string', short: 'o' } },
+    run: notImplemented('rig'),
+  },
+  {
+    name: 'skin',
+    summary: 'predict skinning weights for a model that already has a skeleton',
+    usage: 'MODEL --out OUT.glb',
+    details: ['  -o, --out FILE   the skinned GLB to write'],
+    options: { ...common, out: { type: 'string', short: 'o' } },
+    run: notImplemented('skin'),
+  },
+  {
+    name: 'eval',
+    summary: "score predicted rigs against reference rigs (the paper's Tables 1 and 2)",
+    usage: 'DATASET_DIR',
+    details: [],
+    options: { ...common },
+    run: notImplemented('eval'),
+  },
+  {
+    name: 'bench',
+    summary: 'time each pipeline stage on a model',
+    usage: 'MODEL',
+    details: [],
+    options: { ...common },
+    run: notImplemented('bench'),
+  },
+];

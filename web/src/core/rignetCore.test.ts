@@ -1,0 +1,89 @@
+// The wasm build of the core, loaded in Node: the same cases as the native tests, through the
+// TypeScript wrapper the pipeline uses.
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { loadCore } from './loadCore';
+import { RigError } from './rigError';
+
+// A unit cube as 6 separate quads (24 vertices, coincident at the corners): welding gives 8.
+function splitCube(): { positions: Float32Array; faces: Int32Array } {
+  const corners = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 0, 1], [1, 0, 1], [1, 1, 1], [0, 1, 1]];
+  const quads = [[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [2, 3, 7, 6], [1, 2, 6, 5], [0, 4, 7, 3]];
+  const positions: number[] = [], faces: number[] = [];
+  quads.forEach((q, i) => {
+    q.forEach((c) => positions.push(...corners[c]));
+    faces.push(4 * i, 4 * i + 1, 4 * i + 2, 4 * i, 4 * i + 2, 4 * i + 3);
+  });
+  return { positions: Float32Array.from(positions), faces: Int32Array.from(faces) };
+}
+
+describe('rignet core (wasm in Node)', () => {
+  it('exports every function of the C header', async () => {
+    const header = readFileSync(new URL('../../../wasm/include/rignet_core.h', import.meta.url), 'utf8');
+    const names = [...header.matchAll(/^(?:int|const char\*) (rn_[a-z_0-9]+)\(/gm)].map((m) => m[1]);
+    expect(names.length).toBeGreaterThan(20);
+    const mod = await import('../../../wasm/dist/rignet_core.mjs');
+    const m = await mod.default({ wasmBinary: readFileSync(new URL('../../../wasm/dist/rignet_core.wasm', import.meta.url)) });
+    const missing = names.filter((n) => typeof (m as unknown as Record<string, unknown>)[`_${n}`] !== 'function');
+    expect(missing).toEqual([]);
+  });
+
+  it('welds a split cube into 8 vertices, 12 faces, one closed component', async () => {
+    const core = await loadCore();
+    const { positions, faces } = splitCube();
+    const r = core.repairMesh(positions, faces, 1e-6);
+    expect(r.report.vertices).toBe(8);
+    expect(r.report.faces).toBe(12);
+    expect(r.report.welded).toBe(16);
+    expect(r.report.components).toBe(1);
+    expect(r.report.boundaryEdges).toBe(0);
+    expect(r.positions.length).toBe(24);
+    // every input corner maps onto an output vertex at the same place
+    for (let v = 0; v < 24; v++) {
+      const o = r.vertexMap[v];
+      for (let c = 0; c < 3; c++) expect(r.positions[3 * o + c]).toBe(positions[3 * v + c]);
+    }
+  });
+
+  it('refuses NaN with a RigError naming the vertex', async () => {
+    const core = await loadCore();
+    const { positions, faces } = splitCube();
+    positions[3 * 5 + 1] = Number.NaN;
+    let err: unknown;
+    try { core.repairMesh(positions, faces); } catch (e) { err = e; }
+    expect(err).toBeInstanceOf(RigError);
+    expect((err as RigError).code).toBe('RN_ERR_NON_FINITE');
+    expect((err as RigError).message).toContain('vertex 5');
+  });
+
+  it('refuses a face index out of range and an empty mesh', async () => {
+    const core = await loadCore();
+    const { positions, faces } = splitCube();
+    faces[7] = 99;
+    expect(() => core.repairMesh(positions, faces)).toThrow(/face 2/);
+    expect(() => core.repairMesh(new Float32Array(0), new Int32Array(0))).toThrow(RigError);
+  });
+
+  it('normalises as RigNet and inverts exactly', async () => {
+    const core = await loadCore();
+    const pts = Float32Array.of(2, 1, 3, 6, 3, 5, 4, 2, 4);  // box x [2,6] y [1,3] z [3,5]
+    const t = core.normalization(pts);
+    expect(Array.from(t)).toEqual([0.25, 4, 1, 4]);
+    const n = core.applyNormalization(pts, t);
+    expect(Array.from(n)).toEqual([-0.5, 0, -0.25, 0.5, 0.5, 0.25, 0, 0.25, 0]);
+    expect(Array.from(core.applyDenormalization(n, t))).toEqual(Array.from(pts));
+  });
+
+  it('casts rays and tests inside on a closed cube', async () => {
+    const core = await loadCore();
+    const { positions, faces } = splitCube();
+    const r = core.repairMesh(positions, faces);
+    const hit = core.rayCast(r.positions, r.faces, Float32Array.of(0.5, 0.5, -1, 0.5, 0.5, -1), Float32Array.of(0, 0, 2, 0, 0, -1));
+    expect(hit.t[0]).toBeCloseTo(1, 5);
+    expect(hit.face[0]).toBeGreaterThanOrEqual(0);
+    expect(hit.t[1]).toBe(Number.POSITIVE_INFINITY);
+    expect(hit.face[1]).toBe(-1);
+    const inside = core.inside(r.positions, r.faces, Float32Array.of(0.5, 0.5, 0.5, 1.5, 0.5, 0.5, 0.1, 0.9, 0.2));
+    expect(Array.from(inside)).toEqual([1, 0, 1]);
+  });
+});

@@ -1,0 +1,40 @@
+/**
+ * Load the committed networks (models/onnx/*.onnx) once per thread. In the browser the bytes are
+ * fetched from the URLs vite gives the artefacts and kept in the Cache API, so a second visit
+ * compiles from the cache without the network; in Node they are read from disk. The onnxruntime
+ * module is passed in: the worker imports 'onnxruntime-web/wasm', the CLI 'onnxruntime-web'.
+ */
+import { createNets, type NetName, type Nets, type OrtModule } from './netSession';
+
+const MODEL_URLS: Record<NetName, URL> = {
+  joint: new URL('../../../models/onnx/joint.onnx', import.meta.url),
+  bone: new URL('../../../models/onnx/bone.onnx', import.meta.url),
+  root: new URL('../../../models/onnx/root.onnx', import.meta.url),
+  skin: new URL('../../../models/onnx/skin.onnx', import.meta.url),
+};
+const CACHE_NAME = 'rignet-models-v1';
+
+let instance: Promise<Nets> | undefined;
+
+async function fetchCached(url: URL): Promise<Uint8Array> {
+  const cache = typeof caches !== 'undefined' ? await caches.open(CACHE_NAME).catch(() => undefined) : undefined;
+  let response = await cache?.match(url.href);
+  if (!response) {
+    response = await fetch(url.href);
+    if (!response.ok) throw new Error(`${url.pathname}: HTTP ${response.status}`);
+    await cache?.put(url.href, response.clone()).catch(() => undefined);
+  }
+  return new Uint8Array(await response.arrayBuffer());
+}
+
+async function readFromDisk(url: URL): Promise<Uint8Array> {
+  const { readFile } = await import(/* @vite-ignore */ 'node:fs/promises');
+  const { fileURLToPath } = await import(/* @vite-ignore */ 'node:url');
+  return new Uint8Array(await readFile(fileURLToPath(url)));
+}
+
+export function loadNets(ort: OrtModule): Promise<Nets> {
+  const node = typeof process !== 'undefined' && !!process.versions?.node;
+  instance ??= createNets(ort, (net) => (node ? readFromDisk(MODEL_URLS[net]) : fetchCached(MODEL_URLS[net])));
+  return instance;
+}

@@ -1,0 +1,101 @@
+/**
+ * The four RigNet networks as onnxruntime sessions. The caller supplies the onnxruntime module
+ * (browser: 'onnxruntime-web/wasm'; Node: 'onnxruntime-web', which resolves to its Node build) and a
+ * way to get each model's bytes, so this file runs unchanged in a worker, a page or the CLI.
+ * The geometric feature settings (neighbour counts, radius, skin k) travel inside each model's
+ * metadata (feature_config), so the app always computes what the network was trained on.
+ */
+import type * as Ort from 'onnxruntime-web';
+import { RigError } from '../core/rigError';
+
+export type OrtModule = typeof Ort;
+export const NET_NAMES = ['joint', 'bone', 'root', 'skin'] as const;
+export type NetName = (typeof NET_NAMES)[number];
+
+/** The training-time settings of the features (models/rignet/features.py FeatureConfig). */
+export interface FeatureConfig {
+  vertex_budget: number;
+  ring_k: number;
+  geo_radius: number;
+  geo_k: number;
+  seed: number;
+  attn_rays: number;
+  attn_radius: number;
+  skin_k: number;
+  outside_samples: number;
+}
+
+export const DEFAULT_FEATURES: FeatureConfig = {
+  vertex_budget: 3000, ring_k: 10, geo_radius: 0.06, geo_k: 11, seed: 0,
+  attn_rays: 14, attn_radius: 0.02, skin_k: 5, outside_samples: 10,
+};
+
+export interface Nets {
+  ort: OrtModule;
+  sessions: Record<NetName, Ort.InferenceSession>;
+  features: FeatureConfig;
+}
+
+export async function createNets(
+  ort: OrtModule,
+  modelBytes: (net: NetName) => Promise<Uint8Array>,
+  sessionOptions: Ort.InferenceSession.SessionOptions = {},
+): Promise<Nets> {
+  const sessions = {} as Record<NetName, Ort.InferenceSession>;
+  let features: FeatureConfig | undefined;
+  for (const net of NET_NAMES) {
+    let bytes: Uint8Array;
+    try {
+      bytes = await modelBytes(net);
+    } catch (e) {
+      throw new RigError('load', 'MODEL_MISSING', `cannot load the ${net} network: ${(e as Error).message}`);
+    }
+    sessions[net] = await ort.InferenceSession.create(bytes, { executionProviders: ['wasm'], ...sessionOptions });
+    features ??= featureConfigOf(bytes);
+  }
+  return { ort, sessions, features: features ?? DEFAULT_FEATURES };
+}
+
+/** Read metadata_props["feature_config"] from the ONNX protobuf without a protobuf library:
+ * the JSON value is stored verbatim, so find it after its key. */
+function featureConfigOf(bytes: Uint8Array): FeatureConfig | undefined {
+  const text = new TextDecoder('latin1').decode(bytes.subarray(Math.max(0, bytes.length - 65536)));
+  const at = text.lastIndexOf('feature_config');
+  if (at < 0) return undefined;
+  const start = text.indexOf('{', at);
+  if (start < 0) return undefined;
+  let depth = 0;
+  for (let i = start; i < text.length; i++) {
+    if (text[i] === '{') depth++;
+    else if (text[i] === '}' && --depth === 0) {
+      try {
+        return { ...DEFAULT_FEATURES, ...JSON.parse(text.slice(start, i + 1)) };
+      } catch {
+        return undefined;
+      }
+    }
+  }
+  return undefined;
+}
+
+/** Run one network; inputs are plain typed arrays with their shapes. */
+export async function runNet(
+  nets: Nets,
+  net: NetName,
+  inputs: Record<string, { data: Float32Array | Int32Array; dims: number[] }>,
+): Promise<Record<string, Float32Array>> {
+  const feeds: Record<string, Ort.Tensor> = {};
+  for (const [name, { data, dims }] of Object.entries(inputs)) {
+    feeds[name] = new nets.ort.Tensor(data instanceof Int32Array ? 'int32' : 'float32', data, dims);
+  }
+  const out = await nets.sessions[net].run(feeds);
+  const result: Record<string, Float32Array> = {};
+  for (const [name, tensor] of Object.entries(out)) {
+    const data = tensor.data as Float32Array;
+    for (let i = 0; i < data.length; i++) {
+      if (!Number.isFinite(data[i])) throw new RigError('validate', 'NET_NON_FINITE', `${net} network produced a non-finite ${name}`);
+    }
+    result[name] = data;
+  }
+  return result;
+}

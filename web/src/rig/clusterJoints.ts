@@ -1,0 +1,49 @@
+/**
+ * Stage 2b: joints from the joint network's field by attention-weighted mean-shift (RigNet):
+ * keep displaced points with attention > 1e-3 that lie inside the mesh, cluster with bandwidth h,
+ * keep modes above the density threshold; symmetric mode mirrors across x = 0. Re-running this with
+ * another h or threshold needs no network: the viewer's level-of-detail control calls it directly.
+ */
+import type { RignetCore } from '../core/rignetCore';
+import { RigError } from '../core/rigError';
+import type { JointField } from '../nets/jointNet';
+import type { NetMesh } from './preprocess';
+
+export interface ClusterOptions {
+  /** Mean-shift bandwidth h in the normalised frame; default: the network's learnt h. */
+  bandwidth?: number;
+  /** Minimum share of the total density for a mode to become a joint (RigNet: 1e-5). */
+  threshold?: number;
+  symmetry?: boolean;
+}
+
+/** Beyond this many joints connectivity stalls and no rig is usable: refuse with advice. */
+export const MAX_JOINTS = 200;
+
+/** -> joints #J x 3, normalised frame, densest first. */
+export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField, o: ClusterOptions = {}): Float32Array {
+  const c = core.forStage('joints');
+  const nV = field.attention.length;
+  const inside = c.inside(net.positions, net.faces, field.displaced);
+  let keep: number[] = [];
+  for (let i = 0; i < nV; i++) if (field.attention[i] > 1e-3 && inside[i]) keep.push(i);
+  // An open or inverted mesh can make every point "outside": fall back to attention alone.
+  if (keep.length === 0) for (let i = 0; i < nV; i++) if (field.attention[i] > 1e-3) keep.push(i);
+  if (keep.length === 0) keep = Array.from({ length: nV }, (_, i) => i);
+  const points = new Float32Array(keep.length * 3), weights = new Float32Array(keep.length);
+  keep.forEach((v, i) => {
+    points.set(field.displaced.subarray(3 * v, 3 * v + 3), 3 * i);
+    weights[i] = Math.max(field.attention[v], 1e-6);
+  });
+  const { joints } = c.meanShift(points, weights, {
+    bandwidth: o.bandwidth ?? field.bandwidth,
+    densityThreshold: o.threshold ?? 1e-5,
+    symmetric: o.symmetry ?? true,
+  });
+  const nJ = joints.length / 3;
+  if (nJ === 0) throw new RigError('joints', 'NO_JOINTS', 'no joint found: lower the density threshold');
+  if (nJ > MAX_JOINTS) {
+    throw new RigError('joints', 'TOO_MANY_JOINTS', `${nJ} joints found (at most ${MAX_JOINTS}): raise the bandwidth or the density threshold`);
+  }
+  return joints;
+}

@@ -1,0 +1,35 @@
+/**
+ * Stage 4, skinning (RigNet): volumetric geodesic distances from the network-resolution vertices
+ * to every bone pick each vertex's k nearest bones; the skin network spreads the vertex's weight
+ * over them; the weights are smoothed over the one-ring, carried to every full-resolution vertex by
+ * barycentric interpolation on the simplified surface (smooth, not blocky), thresholded at 0.35 x
+ * the vertex's largest weight, renormalised and cut to the 8 largest influences.
+ */
+import type { RignetCore } from '../core/rignetCore';
+import type { Nets } from '../nets/netSession';
+import { runSkinNet } from '../nets/skinNet';
+import type { Prepared } from './preprocess';
+import type { SkinInfluences } from './types';
+
+export const INFLUENCES_PER_VERTEX = 8;
+
+/** joints: #J x 3 normalised, parents #J. -> influences on prepared.mesh (full resolution). */
+export async function predictSkin(core: RignetCore, nets: Nets, p: Prepared, joints: Float32Array, parents: Int32Array,
+  o: { relativeThreshold?: number } = {}): Promise<SkinInfluences> {
+  const c = core.forStage('skinning');
+  const k = nets.features.skin_k, nJ = parents.length;
+  const net = p.net, nNet = net.positions.length / 3;
+  const distances = c.volumetricGeodesic(net.positions, net.faces, joints, parents);
+  const { bones, features } = c.skinFeatures(net.positions, joints, parents, distances, k);
+  const probs = await runSkinNet(nets, features, net.oneRing, net.geoNeighbors, k);
+  // The k slots -> a dense #V x #J row (a bone repeated when #J < k adds up).
+  const dense = new Float32Array(nNet * nJ);
+  for (let v = 0; v < nNet; v++) for (let s = 0; s < k; s++) dense[v * nJ + bones[v * k + s]] += probs[v * k + s];
+  const smooth = c.skinPostprocess(net.faces, nNet, dense, nJ, 0, 1);
+  const nV = p.normalized.length / 3;
+  const full = p.transfer ? c.interpolateAttributes(net.faces, smooth, nJ, p.transfer.face, p.transfer.bary) : smooth;
+  const final = c.skinPostprocess(p.mesh.faces, nV, full, nJ, o.relativeThreshold ?? 0.35, 0);
+  const kOut = Math.min(INFLUENCES_PER_VERTEX, nJ);
+  const top = c.topInfluences(final, nV, nJ, kOut);
+  return { k: kOut, joints: Uint16Array.from(top.joints), weights: top.weights };
+}

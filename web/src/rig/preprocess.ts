@@ -1,0 +1,89 @@
+/**
+ * Stage 1, preprocess: repair the mesh, normalise it as RigNet does, bring it to the networks'
+ * resolution (quadric simplification when above the training vertex budget, with every original
+ * vertex mapped to a point of the simplified surface for the smooth transfer back) and compute the
+ * neighbourhoods the networks read. All geometry runs in the wasm core.
+ */
+import type { RignetCore, Normalization, RepairReport } from '../core/rignetCore';
+import { RigError } from '../core/rigError';
+import type { FeatureConfig } from '../nets/netSession';
+import type { TriangleMesh } from './types';
+
+/** The network-resolution mesh, normalised, with its neighbour lists. */
+export interface NetMesh {
+  positions: Float32Array;
+  faces: Int32Array;
+  oneRing: Int32Array;
+  geoNeighbors: Int32Array;
+}
+
+export interface Prepared {
+  /** Repaired full-resolution mesh, input units. */
+  mesh: TriangleMesh;
+  /** Input vertex -> repaired vertex (-1: dropped). */
+  vertexMap: Int32Array;
+  report: RepairReport;
+  transform: Normalization;
+  /** Repaired mesh positions in the normalised frame. */
+  normalized: Float32Array;
+  net: NetMesh;
+  /** Full-resolution vertex -> point of net mesh (face + barycentric); null when net mesh = mesh. */
+  transfer: { face: Int32Array; bary: Float32Array } | null;
+  warnings: string[];
+}
+
+/** Above this the input is refused before any work: simplification alone would take too long. */
+export const MAX_INPUT_VERTICES = 2_000_000;
+
+export function preprocess(core: RignetCore, input: TriangleMesh, features: FeatureConfig): Prepared {
+  const c = core.forStage('preprocess');
+  const nIn = input.positions.length / 3;
+  if (nIn > MAX_INPUT_VERTICES) {
+    throw new RigError('preprocess', 'TOO_LARGE', `the mesh has ${nIn.toLocaleString('en')} vertices; at most ${MAX_INPUT_VERTICES.toLocaleString('en')} are accepted (decimate it first)`);
+  }
+  const repaired = c.repairMesh(input.positions, input.faces, 1e-6);
+  const warnings = repairWarnings(repaired.report);
+  const mesh = { positions: repaired.positions, faces: repaired.faces };
+  const transform = c.normalization(mesh.positions);
+  const normalized = c.applyNormalization(mesh.positions, transform);
+  warnings.push(...orientationWarnings(c.mirrorSymmetryErrors(normalized, mesh.faces)));
+
+  let netPositions = normalized, netFaces = mesh.faces, transfer: Prepared['transfer'] = null;
+  const nV = normalized.length / 3;
+  if (nV > features.vertex_budget) {
+    const s = c.simplify(normalized, mesh.faces, features.vertex_budget);
+    netPositions = s.positions;
+    netFaces = s.faces;
+    const cp = c.closestPoints(netPositions, netFaces, normalized);
+    transfer = { face: cp.face, bary: cp.bary };
+  }
+  const nNet = netPositions.length / 3;
+  const net: NetMesh = {
+    positions: netPositions,
+    faces: netFaces,
+    oneRing: c.oneRing(netFaces, nNet, features.ring_k),
+    geoNeighbors: c.geodesicNeighbors(netPositions, netFaces, features.geo_radius, features.geo_k, features.seed),
+  };
+  return { mesh, vertexMap: repaired.vertexMap, report: repaired.report, transform, normalized, net, transfer, warnings };
+}
+
+function repairWarnings(r: RepairReport): string[] {
+  const w: string[] = [];
+  if (r.welded) w.push(`welded ${r.welded} coincident vertices`);
+  if (r.degenerateFaces) w.push(`dropped ${r.degenerateFaces} degenerate faces`);
+  if (r.duplicateFaces) w.push(`dropped ${r.duplicateFaces} duplicate faces`);
+  if (r.unreferenced) w.push(`dropped ${r.unreferenced} vertices used by no face`);
+  if (r.nonManifoldEdges) w.push(`${r.nonManifoldEdges} non-manifold edges`);
+  if (r.components > 50) w.push(`the mesh has ${r.components} separate pieces; joints follow the largest parts`);
+  return w;
+}
+
+/** RigNet assumes left/right symmetry about x with y up: say so when the mesh is clearly more
+ * symmetric about another plane (lying on its side, or facing sideways). */
+function orientationWarnings(errors: Float32Array): string[] {
+  const [ex, ey, ez] = errors;
+  const best = Math.min(ex, ey, ez);
+  if (ex <= best * 1.5 + 1e-3) return [];
+  const axis = ey === best ? 'y' : 'z';
+  return [`the mesh looks mirror-symmetric about ${axis}, not x: it may be lying on its side or facing sideways (RigNet expects Y up, facing +Z)`];
+}

@@ -1,0 +1,126 @@
+/**
+ * The pipeline: preprocess -> joints (network field + mean-shift) -> connectivity -> skinning.
+ * A RigSession keeps the expensive intermediate results (the prepared mesh, the joint network's
+ * field) so the viewer can re-cluster with another bandwidth or threshold, or re-connect and
+ * re-skin an edited skeleton, without re-running what did not change.
+ * Works the same in a Web Worker, a page or Node: the caller passes the core and the networks.
+ */
+import type { RignetCore } from '../core/rignetCore';
+import { RigError } from '../core/rigError';
+import { runJointNet, type JointField } from '../nets/jointNet';
+import type { Nets } from '../nets/netSession';
+import { clusterJoints, type ClusterOptions } from './clusterJoints';
+import { connectJoints } from './connectJoints';
+import { predictSkin } from './predictSkin';
+import { preprocess, type Prepared } from './preprocess';
+import type { RigResult, Skeleton, SkinInfluences, StageName, TriangleMesh } from './types';
+import { validateInfluences, validateSkeleton } from './validateRig';
+
+export interface RigEnvironment {
+  core: RignetCore;
+  nets: Nets;
+}
+
+export interface RigOptions extends ClusterOptions {
+  /** Joint index to use as root instead of RootNet's choice (corrections). */
+  root?: number;
+}
+
+/** stage, and the fraction of the whole run done when it starts (0..1). */
+export type ProgressCallback = (stage: StageName, fraction: number) => void;
+
+/** Rough share of run time per stage on a 5K-vertex mesh, for an honest progress bar. */
+const STAGE_SHARE: Record<StageName, [number, number]> = {
+  preprocess: [0, 0.2], joints: [0.2, 0.45], connectivity: [0.45, 0.6], skinning: [0.6, 1],
+};
+
+function now(): number {
+  return (globalThis.performance ?? Date).now() / 1000;
+}
+
+export class RigSession {
+  readonly seconds: Record<StageName, number> = { preprocess: 0, joints: 0, connectivity: 0, skinning: 0 };
+  private field?: JointField;
+
+  private constructor(private readonly env: RigEnvironment, readonly prepared: Prepared,
+    public onProgress: ProgressCallback) {}
+
+  static create(env: RigEnvironment, mesh: TriangleMesh, onProgress: ProgressCallback = () => {}): RigSession {
+    onProgress('preprocess', STAGE_SHARE.preprocess[0]);
+    const t = now();
+    const prepared = preprocess(env.core, mesh, env.nets.features);
+    const s = new RigSession(env, prepared, onProgress);
+    s.seconds.preprocess = now() - t;
+    return s;
+  }
+
+  /** The learnt bandwidth, once the joint network has run. */
+  get learntBandwidth(): number | undefined {
+    return this.field?.bandwidth;
+  }
+
+  /** Joints in input units (#J x 3). Runs the joint network once per session. */
+  async joints(o: ClusterOptions = {}): Promise<Float32Array> {
+    this.onProgress('joints', STAGE_SHARE.joints[0]);
+    const t = now();
+    const net = this.prepared.net;
+    this.field ??= await runJointNet(this.env.nets, net.positions, net.oneRing, net.geoNeighbors);
+    const normalized = clusterJoints(this.env.core, net, this.field, o);
+    this.seconds.joints = now() - t;
+    return this.env.core.applyDenormalization(normalized, this.prepared.transform);
+  }
+
+  /** Connect joints (input units) into a skeleton. */
+  async connect(joints: Float32Array, o: { symmetry?: boolean; root?: number } = {}): Promise<Skeleton> {
+    this.onProgress('connectivity', STAGE_SHARE.connectivity[0]);
+    const t = now();
+    const normalized = this.env.core.applyNormalization(joints, this.prepared.transform);
+    const c = await connectJoints(this.env.core, this.env.nets, this.prepared.net, normalized, o);
+    this.seconds.connectivity = now() - t;
+    const nJ = c.parents.length;
+    const skeleton = { joints, parents: c.parents, root: c.root, names: Array.from({ length: nJ }, (_, j) => `joint_${j}`) };
+    validateSkeleton(skeleton);
+    return skeleton;
+  }
+
+  /** Skinning weights for a skeleton (input units) on the repaired full-resolution mesh. */
+  async skin(skeleton: Skeleton): Promise<SkinInfluences> {
+    validateSkeleton(skeleton);
+    this.onProgress('skinning', STAGE_SHARE.skinning[0]);
+    const t = now();
+    const normalized = this.env.core.applyNormalization(skeleton.joints, this.prepared.transform);
+    const influences = await predictSkin(this.env.core, this.env.nets, this.prepared, normalized, skeleton.parents);
+    this.seconds.skinning = now() - t;
+    validateInfluences(influences, this.prepared.mesh.positions.length / 3, skeleton.parents.length);
+    this.onProgress('skinning', 1);
+    return influences;
+  }
+
+  result(skeleton: Skeleton, influences: SkinInfluences): RigResult {
+    return {
+      mesh: this.prepared.mesh,
+      vertexMap: this.prepared.vertexMap,
+      skeleton,
+      influences,
+      seconds: { ...this.seconds },
+      warnings: [...this.prepared.warnings],
+    };
+  }
+}
+
+/** Rig a mesh end to end: joints, hierarchy, root and weights for the full-resolution mesh. */
+export async function rig(env: RigEnvironment, mesh: TriangleMesh, options: RigOptions = {},
+  onProgress?: ProgressCallback): Promise<RigResult> {
+  const session = RigSession.create(env, mesh, onProgress);
+  const joints = await session.joints(options);
+  const skeleton = await session.connect(joints, { symmetry: options.symmetry, root: options.root });
+  return session.result(skeleton, await session.skin(skeleton));
+}
+
+/** Predict weights for a given skeleton (input units), e.g. the one already in a rigged file. */
+export async function skin(env: RigEnvironment, mesh: TriangleMesh, skeleton: Skeleton,
+  onProgress?: ProgressCallback): Promise<RigResult> {
+  if (skeleton.parents.length === 0) throw new RigError('skinning', 'NO_JOINTS', 'the skeleton has no joints');
+  const session = RigSession.create(env, mesh, onProgress);
+  return session.result(skeleton, await session.skin(skeleton));
+}

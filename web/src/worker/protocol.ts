@@ -1,0 +1,49 @@
+/**
+ * The one message union between the page and the rigging worker. Every reply echoes the request's
+ * type and id, with either a result or an error; progress messages may come before it.
+ * Large arrays travel as transferred buffers, never copied.
+ */
+import type { RigStage } from '../core/rigError';
+import type { RigOptions } from '../rig/rig';
+import type { RigResult, Skeleton, StageName, TriangleMesh } from '../rig/types';
+
+export type RigRequest =
+  /** Full rig of a new mesh; the worker keeps the session for the requests below. */
+  | { type: 'rig'; id: number; mesh: TriangleMesh; options: RigOptions }
+  /** Re-cluster the current session's joint field (new bandwidth / threshold / symmetry), then connect and skin. */
+  | { type: 'recluster'; id: number; options: RigOptions }
+  /** Connect edited joints (input units) and skin them. */
+  | { type: 'reconnect'; id: number; joints: Float32Array; options: RigOptions }
+  /** Skin an edited skeleton as it is. */
+  | { type: 'reskin'; id: number; skeleton: Skeleton }
+  /** Predict weights for a given skeleton on a new mesh. */
+  | { type: 'skin'; id: number; mesh: TriangleMesh; skeleton: Skeleton };
+
+export interface WireError {
+  stage: RigStage;
+  code: string;
+  message: string;
+}
+
+export interface RigReply {
+  type: RigRequest['type'];
+  id: number;
+  result?: RigResult & { learntBandwidth?: number };
+  error?: WireError;
+}
+
+export interface ProgressMessage {
+  type: 'progress';
+  id: number;
+  stage: StageName;
+  fraction: number;
+}
+
+export type WorkerMessage = RigReply | ProgressMessage;
+
+/** The buffers of a result to transfer instead of copying: the freshly made skeleton and weights.
+ * The mesh is copied: the worker's session keeps using it for the next request. */
+export function resultBuffers(r: RigResult): ArrayBuffer[] {
+  const arrays = [r.skeleton.joints, r.skeleton.parents, r.influences.joints, r.influences.weights];
+  return [...new Set(arrays.map((a) => a.buffer as ArrayBuffer))];
+}

@@ -1,0 +1,63 @@
+/**
+ * The rigging worker: owns the wasm core and the onnxruntime sessions, keeps the current
+ * RigSession, and answers the messages of protocol.ts. The UI thread never runs geometry or
+ * networks, so it never freezes.
+ */
+import * as ort from 'onnxruntime-web/wasm';
+import { loadCore } from '../core/loadCore';
+import { RigError } from '../core/rigError';
+import { loadNets } from '../nets/loadNets';
+import { RigSession, type RigEnvironment } from '../rig/rig';
+import type { Skeleton, StageName } from '../rig/types';
+import { resultBuffers, type RigReply, type RigRequest, type WorkerMessage } from './protocol';
+
+// Threads only when the page is cross-origin isolated (COOP/COEP); the ort wasm files are served
+// from the site itself (vite copies them to ort/), never from a CDN.
+ort.env.wasm.numThreads = self.crossOriginIsolated ? Math.min(4, navigator.hardwareConcurrency || 1) : 1;
+ort.env.wasm.wasmPaths = new URL('./ort/', self.location.origin + import.meta.env.BASE_URL.replace(/^\.\//, '/')).href;
+
+let env: Promise<RigEnvironment> | undefined;
+let session: RigSession | undefined;
+
+function environment(): Promise<RigEnvironment> {
+  env ??= Promise.all([loadCore(), loadNets(ort as never)]).then(([core, nets]) => ({ core, nets }));
+  return env;
+}
+
+function post(msg: WorkerMessage, transfer: ArrayBuffer[] = []) {
+  (self as unknown as Worker).postMessage(msg, transfer);
+}
+
+async function handle(req: RigRequest): Promise<RigReply> {
+  const e = await environment();
+  const progress = (stage: StageName, fraction: number) => post({ type: 'progress', id: req.id, stage, fraction });
+  switch (req.type) {
+    case 'rig':
+    case 'skin':
+      session = RigSession.create(e, req.mesh, progress);
+      break;
+    default:
+      if (!session) throw new RigError('load', 'NO_SESSION', 'no mesh has been rigged yet');
+  }
+  const s = session!;
+  s.onProgress = progress;  // a kept session reports under the current request's id
+  let skeleton: Skeleton;
+  if (req.type === 'skin' || req.type === 'reskin') skeleton = req.skeleton;
+  else {
+    const joints = req.type === 'reconnect' ? req.joints : await s.joints(req.options);
+    skeleton = await s.connect(joints, { symmetry: req.options.symmetry, root: req.options.root });
+  }
+  const result = { ...s.result(skeleton, await s.skin(skeleton)), learntBandwidth: s.learntBandwidth };
+  return { type: req.type, id: req.id, result };
+}
+
+self.onmessage = async (event: MessageEvent<RigRequest>) => {
+  const req = event.data;
+  try {
+    const reply = await handle(req);
+    post(reply, reply.result ? resultBuffers(reply.result) : []);
+  } catch (err) {
+    const e = err instanceof RigError ? err : new RigError('core', 'INTERNAL', (err as Error)?.message ?? String(err));
+    post({ type: req.type, id: req.id, error: { stage: e.stage, code: e.code, message: e.message } });
+  }
+};
