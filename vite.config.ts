@@ -1,7 +1,31 @@
+import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { defineConfig } from 'vite';
+import { defineConfig, type Plugin } from 'vite';
 
 const repoRoot = fileURLToPath(new URL('.', import.meta.url));
+
+// onnxruntime-web loads its wasm runtime (and, with threads, its worker module) by URL from
+// ort.env.wasm.wasmPaths: serve the two files at <base>ort/ in dev and emit them there in builds,
+// from node_modules, so the site needs no CDN and the 12 MB binary is not committed.
+const ORT_FILES = ['ort-wasm-simd-threaded.mjs', 'ort-wasm-simd-threaded.wasm'];
+const ortDist = fileURLToPath(new URL('node_modules/onnxruntime-web/dist/', import.meta.url));
+function serveOrtRuntime(): Plugin {
+  return {
+    name: 'rignet-ort-runtime',
+    configureServer(server) {
+      server.middlewares.use((req, res, next) => {
+        const file = ORT_FILES.find((f) => req.url?.split('?')[0].endsWith(`/ort/${f}`));
+        if (!file) return next();
+        res.setHeader('Content-Type', file.endsWith('.wasm') ? 'application/wasm' : 'text/javascript');
+        res.setHeader('Cross-Origin-Resource-Policy', 'same-origin');
+        res.end(readFileSync(ortDist + file));
+      });
+    },
+    generateBundle() {
+      for (const f of ORT_FILES) this.emitFile({ type: 'asset', fileName: `ort/${f}`, source: readFileSync(ortDist + f) });
+    },
+  };
+}
 
 // Cross-origin isolation: SharedArrayBuffer, threaded wasm (core and onnxruntime) need it.
 export const isolationHeaders = {
@@ -29,6 +53,7 @@ export default defineConfig({
     // onnxruntime-web locates its own .wasm next to its module; pre-bundling breaks that.
     exclude: ['onnxruntime-web'],
   },
+  plugins: [serveOrtRuntime()],
   worker: {
     format: 'es',
   },

@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 import subprocess
+import warnings
 from dataclasses import asdict
 from pathlib import Path
 
@@ -114,10 +115,12 @@ def export(net: str, ckpt: Path, out_dir: Path = OUT) -> Path:
     path = out_dir / f"{net}.onnx"
     # No constant folding: it would fold each weight's transpose into a renamed copy, and the
     # initializers must keep the PyTorch parameter names (tests/python/test_export.py checks them).
-    torch.onnx.export(wrapped, example_inputs(net, mcfg), str(path), dynamo=False,
-                      opset_version=OPSET, input_names=[n for n, _, _ in inputs],
-                      output_names=[n for n, _, _ in outputs], dynamic_axes=dims,
-                      do_constant_folding=False)
+    with warnings.catch_warnings():  # the TorchScript exporter's deprecation notice
+        warnings.simplefilter("ignore", DeprecationWarning)
+        torch.onnx.export(wrapped, example_inputs(net, mcfg), str(path), dynamo=False,
+                          opset_version=OPSET, input_names=[n for n, _, _ in inputs],
+                          output_names=[n for n, _, _ in outputs], dynamic_axes=dims,
+                          do_constant_folding=False)
     m = onnx.load(str(path))
     meta = {
         "config": json.dumps(state["config"]),

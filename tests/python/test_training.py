@@ -101,7 +101,7 @@ def test_a_few_steps_lower_the_loss(net, cache, tmp_path):
     model, cfg, _ = train.train(net, tiny(cache, tmp_path, net, 1), log=lambda s: None)
     split = train.Split(cache, train.read_ids(cache / "ids.txt"), net)
     before = train.evaluate(model, split, cfg)[0]
-    model, cfg, _ = train.train(net, tiny(cache, tmp_path, net, 40), log=lambda s: None)
+    model, cfg, _ = train.train(net, tiny(cache, tmp_path, net, 25), log=lambda s: None)
     after = train.evaluate(model, split, cfg)[0]
     assert after < 0.9 * before, (before, after)
 

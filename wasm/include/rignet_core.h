@@ -109,9 +109,15 @@ int rn_mirror_symmetry_errors(const float* V, int nV, const int* F, int nF, floa
 /* 3. Simplification and transfer back                                                         */
 /* ------------------------------------------------------------------------------------------ */
 
-/* Quadric-error edge collapse to at most target_vertices vertices (never below it by more than
- * needed; meshes already small enough are copied). Boundaries and separate components are kept.
- * V_out: #V x 3, F_out: #F x 3 (capacities); counts in nV_out, nF_out. */
+/* Quadric-error edge collapse (Garland-Heckbert) down to target_vertices vertices, never below;
+ * a mesh with nV <= target_vertices is copied as it is. Boundaries and separate components are
+ * kept; no collapse flips a face or makes the surface non-manifold, so a closed component keeps
+ * at least 4 vertices and vertices on non-manifold edges or bow-ties are never moved: where no
+ * valid collapse is left the result stays above the target. Faces with a repeated vertex and
+ * vertices used by no face are dropped. Deterministic. target_vertices >= 4.
+ * V_out: #V x 3, F_out: #F x 3 (capacities); counts in nV_out, nF_out (0 on error).
+ * Errors: EMPTY_MESH, NON_FINITE, INDEX_OUT_OF_RANGE, TOO_LARGE, INVALID_ARGUMENT,
+ * DEGENERATE_MESH (every face repeats a vertex). */
 int rn_simplify(const float* V, int nV, const int* F, int nF, int target_vertices,
                 float* V_out, int* F_out, int* nV_out, int* nF_out);
 
@@ -197,15 +203,26 @@ int rn_local_shape_diameter(const float* V, int nV, const int* F, int nF, const 
 /* 7. Joints by attention-weighted mean-shift                                                  */
 /* ------------------------------------------------------------------------------------------ */
 
-/* Cluster points P (#P x 3, displaced vertices, normalised space) weighted by w (#P, attention)
- * with kernel K = max(1 - |q - p|^2 / h^2, 0): seeds start at the points and move by
- * step x (weighted mean - seed), up to max_iters or until the total shift < 1e-3; modes closer
- * than h are merged (non-maximum suppression, densest first); modes whose share of the total
- * density is below density_threshold are dropped. symmetric != 0: the points are mirrored across
+/* Cluster points P (#P x 3, displaced vertices, normalised space) weighted by w (#P, attention;
+ * points with w <= 0 take no part) with kernel K = max(1 - |q - p|^2 / h^2, 0), h = bandwidth:
+ * seeds start at the points and move by step x (weighted kernel mean - seed), up to max_iters or
+ * until the sum of all seeds' shifts < 1e-3. Density share (RigNet's normalisation, for which its
+ * default density_threshold 1e-5 is meant): over the converged seeds s_1..s_N,
+ * density(s) = sum_t w_t K(s, s_t) and share(s) = density(s) / sum_t density(s_t), so the shares
+ * of all N seeds sum to 1 and a seed of a cluster of m seeds has about m / sum_c m_c^2: 1e-5
+ * drops clusters of one or two stray seeds. Seeds with share < density_threshold are dropped, the
+ * rest thinned by non-maximum suppression (densest first; a kept mode removes the seeds closer
+ * than h); each mode reports its seed's share. symmetric != 0: the points are mirrored across
  * x = 0 before clustering, joints with |x| <= 0.02 are snapped onto x = 0 and the left side
- * (x > 0) is mirrored onto the right. Grid-accelerated: fast when points collapse into clusters.
+ * (x > 0) is mirrored onto the right (each left joint followed by its mirror). Modes come densest
+ * first. Grid-accelerated: fast when points collapse into clusters. Approximations: the data are
+ * binned at h/8 (the kernel sees each bin's weighted centroid), the points of a bin start as one
+ * seed, and seeds that meet within h/100 merge. h = 0 (or below 1e-9 x the points' extent) makes
+ * every point a joint with share w / sum w (symmetric: a point off the plane gives a mirrored
+ * pair).
+ * 0 < step <= 1, 0 <= max_iters <= 100000, 0 <= density_threshold <= 1.
  * modes_out: capacity 2 x #P x 3 (joint positions), density_out: capacity 2 x #P (share of the
- * density, sums to <= 1), nModes_out: count written. h = 0 makes every point a joint. */
+ * density, sums to <= 1), nModes_out: count written (0 on error). */
 int rn_mean_shift(const float* P, const float* w, int nP, float bandwidth, float step,
                   int max_iters, float density_threshold, int symmetric, float* modes_out,
                   float* density_out, int* nModes_out);
@@ -215,29 +232,41 @@ int rn_mean_shift(const float* P, const float* w, int nP, float bandwidth, float
 /* ------------------------------------------------------------------------------------------ */
 
 /* Prim's minimum spanning tree from `root` over the complete graph with edge costs cost
- * (#J x #J, symmetric, +inf forbids an edge): parents_out: #J (-1 at the root).
- * symmetric != 0 with joint positions J: when a bone (i -> j) is added and both have mirror twins
- * (within 0.02 across x = 0, not on the plane), the mirrored bone is added too (RigNet). */
+ * (#J x #J, symmetric, +inf forbids an edge; cost[i * #J + j] is read for bone i -> j, i in the
+ * tree): parents_out: #J (-1 at the root). Ties: the outside joint of least cost, lowest index
+ * first, hangs from the tree joint that reached that cost first.
+ * symmetric != 0 with joint positions J (#J x 3; J may be NULL otherwise): a joint's mirror twin
+ * is the nearest other joint within 0.02 of its mirror image across x = 0, neither on the plane
+ * |x| <= 0.02. When bone i -> j is added, i and j have twins i', j', i' is in the tree and j' is
+ * not, bone i' -> j' is added at once too (unless its cost is +inf) (RigNet).
+ * Errors: INVALID_ARGUMENT (root out of range, or +inf costs cut a joint off), NON_FINITE (NaN or
+ * -inf cost), TOO_LARGE. */
 int rn_minimum_spanning_tree(const float* cost, int nJ, int root, const float* J, int symmetric,
                              int* parents_out);
 
 /* Skinning input features (RigNet): for every vertex, its k nearest bones by the distances D
  * (#V x #J, e.g. from rn_volumetric_geodesic): bones_out: #V x k joint indices (nearest first;
- * when #J < k the farthest is repeated), features_out: #V x (3 + 8k): the vertex xyz, then per
- * bone: start xyz (the joint), end xyz (its first child; a leaf: the joint), 1 / max(D, 1e-6),
- * is-leaf (1 or 0). */
+ * when #J < k the farthest is repeated; equal distances: lower index first), features_out:
+ * #V x (3 + 8k): the vertex xyz, then per bone: start xyz (the joint), end xyz (its first child,
+ * the lowest-index one; a leaf: the joint), 1 / max(D, 1e-6), is-leaf (1 or 0). 1 <= k <= 64.
+ * Errors: INVALID_SKELETON, NON_FINITE (V, J or D), INVALID_ARGUMENT. */
 int rn_skin_features(const float* V, int nV, const float* J, const int* parents, int nJ,
                      const float* D, int k, int* bones_out, float* features_out);
 
-/* Skin post-processing (RigNet): W (#V x #J, rows summing to 1) averaged over the one-ring
- * `smooth_iterations` times, weights below relative_threshold x the row's largest dropped
- * (RigNet: 0.35), rows renormalised. W_out: #V x #J (may alias W). A vertex that ends with no
- * weight keeps its single largest one. */
+/* Skin post-processing (RigNet): W (#V x #J, rows summing to 1; negative entries read as 0)
+ * replaced `smooth_iterations` times by the mean of the one-ring neighbours' rows (the vertex
+ * itself left out, as the reference does; a vertex without neighbours keeps its row), weights
+ * below relative_threshold x the row's largest dropped (RigNet: 0.35), rows renormalised.
+ * W_out: #V x #J (may alias W). A vertex left with no weight gets 1 at its largest entry (joint 0
+ * for an all-zero row). nF may be 0. 0 <= relative_threshold <= 1,
+ * 0 <= smooth_iterations <= 1000. */
 int rn_skin_postprocess(const int* F, int nF, int nV, const float* W, int nJ,
                         float relative_threshold, int smooth_iterations, float* W_out);
 
 /* The k largest influences per vertex (glTF: 4 or 8), renormalised to sum to 1:
- * joints_out: #V x k (padded with 0 and weight 0), weights_out: #V x k. */
+ * joints_out: #V x k, largest first (equal weights: lower joint first), weights_out: #V x k.
+ * Slots without positive weight are joint 0, weight 0; an all-zero row becomes joint 0 with
+ * weight 1. Negative weights read as 0. 1 <= k <= 64. */
 int rn_top_influences(const float* W, int nV, int nJ, int k, int* joints_out,
                       float* weights_out);
 

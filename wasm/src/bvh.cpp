@@ -7,7 +7,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstring>
 #include <numeric>
+
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#elif defined(__wasm_simd128__)
+#include <wasm_simd128.h>
+#endif
 
 #include "vec3.h"
 
@@ -15,9 +22,44 @@ namespace rn {
 namespace {
 
 constexpr int kBins = 16;
-constexpr int kMaxSahDepth = 64;  // past it: median splits, so depth <= 64 + log2(#F) < kStack
-constexpr int kStack = 128;
-constexpr int kMaxLeaf = 8;       // SAH may keep up to this many triangles in a leaf
+constexpr int kMaxSahDepth = 64;  // past it: median splits, so depth <= 64 + log2(#F) = 89
+constexpr int kStack = 3 * 90 + 8;  // a 4-wide node visit adds at most 3 entries per level
+constexpr int kMaxLeaf = 8;         // SAH may keep up to this many triangles in a leaf
+constexpr float kRobust = 1.0000004f;  // Ize 2013: 1 + 2 gamma(3) keeps slab rounding conservative
+
+// Four floats in one SIMD register (GCC/clang vector extensions: SSE natively, simd128 in wasm
+// with -msimd128, scalar code otherwise). min4(a, b) = a < b ? a : b and max4(a, b) = a > b ? a : b
+// lane by lane, which is exactly what SSE minps/maxps and wasm pmin/pmax (arguments swapped)
+// compute, so every platform gives the same bits.
+typedef float f4 __attribute__((vector_size(16)));
+typedef int32_t i4 __attribute__((vector_size(16)));
+inline f4 load4(const float* p) {
+  f4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline f4 broadcast(float x) { return f4{x, x, x, x}; }
+#if defined(__SSE__)
+inline f4 min4(f4 a, f4 b) { return _mm_min_ps(a, b); }
+inline f4 max4(f4 a, f4 b) { return _mm_max_ps(a, b); }
+inline int mask4(i4 m) { return _mm_movemask_ps((__m128)m); }
+#elif defined(__wasm_simd128__)
+inline f4 min4(f4 a, f4 b) { return (f4)wasm_f32x4_pmin((v128_t)b, (v128_t)a); }
+inline f4 max4(f4 a, f4 b) { return (f4)wasm_f32x4_pmax((v128_t)b, (v128_t)a); }
+inline int mask4(i4 m) { return int(wasm_i32x4_bitmask((v128_t)m)); }
+#else
+inline f4 select4(i4 m, f4 a, f4 b) { return (f4)((m & (i4)a) | (~m & (i4)b)); }
+inline f4 min4(f4 a, f4 b) { return select4(a < b, a, b); }
+inline f4 max4(f4 a, f4 b) { return select4(a > b, a, b); }
+inline int mask4(i4 m) { return (m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8); }
+#endif
+
+// A node of the binary tree the 4-wide one is collapsed from.
+struct BinaryNode {
+  float lo[3], hi[3];
+  int first;  // inner: the left child (the right one follows); leaf: the first triangle
+  int count;  // 0: inner
+};
 
 struct Box {
   float lo[3] = {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),
@@ -104,38 +146,6 @@ inline bool intersect(const ShearedRay& r, const float* tri, float t_limit, floa
   return *t > 0;
 }
 
-// Entry distance of the ray into the node's box if it enters before t_limit.
-template <class Node>
-inline bool hit_box(const Node& n, const ShearedRay& r, float t_limit, float* t_enter) {
-  float t0 = (n.lo[0] - r.o[0]) * r.inv[0], t1 = (n.hi[0] - r.o[0]) * r.inv[0];
-  float tmin = std::min(t0, t1), tmax = std::max(t0, t1);
-  t0 = (n.lo[1] - r.o[1]) * r.inv[1];
-  t1 = (n.hi[1] - r.o[1]) * r.inv[1];
-  tmin = std::max(tmin, std::min(t0, t1));
-  tmax = std::min(tmax, std::max(t0, t1));
-  t0 = (n.lo[2] - r.o[2]) * r.inv[2];
-  t1 = (n.hi[2] - r.o[2]) * r.inv[2];
-  tmin = std::max(tmin, std::min(t0, t1));
-  tmax = std::min(tmax, std::max(t0, t1));
-  tmax *= 1.0000004f;  // Ize 2013: 1 + 2 gamma(3) keeps slab rounding conservative
-  tmin = std::max(tmin, 0.0f);
-  tmax = std::min(tmax, t_limit);
-  *t_enter = tmin;
-  return tmin <= tmax;
-}
-
-template <class Node>
-inline double box_distance2(const Node& n, const float p[3]) {
-  double d2 = 0;
-  for (int i = 0; i < 3; ++i) {
-    double d = 0;
-    if (p[i] < n.lo[i]) d = double(n.lo[i]) - p[i];
-    else if (p[i] > n.hi[i]) d = double(p[i]) - n.hi[i];
-    d2 += d * d;
-  }
-  return d2;
-}
-
 // Closest point of segment [a, b] to p as the weight of b.
 inline double segment_parameter(const Vec3& p, const Vec3& a, const Vec3& b) {
   Vec3 ab = b - a;
@@ -198,9 +208,10 @@ void closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
 
 }  // namespace
 
-Bvh::Bvh(const float* V, int nV, const int* F, int nF) { build(V, F, nF); }
+Bvh::Bvh(const float* V, int /*nV*/, const int* F, int nF) { build(V, F, nF); }
 
 void Bvh::build(const float* V, const int* F, int nF) {
+  // 1. Binary binned-SAH tree over the triangles' boxes and centroids.
   std::vector<float> lo(3 * size_t(nF)), hi(3 * size_t(nF)), cen(3 * size_t(nF));
   for (int f = 0; f < nF; ++f)
     for (int i = 0; i < 3; ++i) {
@@ -211,9 +222,9 @@ void Bvh::build(const float* V, const int* F, int nF) {
     }
   std::vector<int> order(nF);
   std::iota(order.begin(), order.end(), 0);
-  nodes_.clear();
-  nodes_.reserve(2 * size_t(nF));
-  nodes_.push_back(Node{});
+  std::vector<BinaryNode> bin;
+  bin.reserve(2 * size_t(nF));
+  bin.push_back(BinaryNode{});
 
   // Pad boxes so that rounding in the slab test never culls a triangle that the exact
   // triangle test would hit.
@@ -225,7 +236,6 @@ void Bvh::build(const float* V, const int* F, int nF) {
 
   struct Task { int node, begin, end, depth; };
   std::vector<Task> tasks{{0, 0, nF, 0}};
-  std::vector<int> bin_of(nF);
   while (!tasks.empty()) {
     Task task = tasks.back();
     tasks.pop_back();
@@ -236,7 +246,7 @@ void Bvh::build(const float* V, const int* F, int nF) {
       box.grow(&lo[3 * f], &hi[3 * f]);
       cbox.grow(&cen[3 * f], &cen[3 * f]);
     }
-    Node& node = nodes_[task.node];
+    BinaryNode& node = bin[task.node];
     for (int i = 0; i < 3; ++i) {
       node.lo[i] = box.lo[i] - pad;
       node.hi[i] = box.hi[i] + pad;
@@ -250,36 +260,42 @@ void Bvh::build(const float* V, const int* F, int nF) {
 
     int mid = -1;
     if (task.depth < kMaxSahDepth) {
+      // Bin all three axes in one pass.
+      Box bins[3][kBins];
+      int counts[3][kBins] = {{0}};
+      float scale[3];
+      for (int a = 0; a < 3; ++a) {
+        const float e = cbox.hi[a] - cbox.lo[a];
+        scale[a] = e > 0 ? kBins / e : 0;
+      }
+      for (int k = task.begin; k < task.end; ++k) {
+        const int f = order[k];
+        for (int a = 0; a < 3; ++a) {
+          int bi = std::min(kBins - 1, int((cen[3 * f + a] - cbox.lo[a]) * scale[a]));
+          bi = std::max(bi, 0);
+          ++counts[a][bi];
+          bins[a][bi].grow(&lo[3 * f], &hi[3 * f]);
+        }
+      }
       float best_cost = std::numeric_limits<float>::infinity();
       int best_axis = -1, best_split = -1;
       for (int a = 0; a < 3; ++a) {
-        const float extent_a = cbox.hi[a] - cbox.lo[a];
-        if (!(extent_a > 0)) continue;
-        const float scale = kBins / extent_a;
-        Box bins[kBins];
-        int counts[kBins] = {0};
-        for (int k = task.begin; k < task.end; ++k) {
-          int f = order[k];
-          int bi = std::min(kBins - 1, int((cen[3 * f + a] - cbox.lo[a]) * scale));
-          bi = std::max(bi, 0);
-          ++counts[bi];
-          bins[bi].grow(&lo[3 * f], &hi[3 * f]);
-        }
+        if (!(scale[a] > 0)) continue;
         float right_area[kBins];
         int right_count[kBins];
         Box acc;
         int cnt = 0;
         for (int i = kBins - 1; i > 0; --i) {
-          acc.grow(bins[i].lo, bins[i].hi);
-          cnt += counts[i];
+          acc.grow(bins[a][i].lo, bins[a][i].hi);
+          cnt += counts[a][i];
           right_area[i] = acc.half_area();
           right_count[i] = cnt;
         }
         acc = Box();
         cnt = 0;
         for (int i = 0; i < kBins - 1; ++i) {
-          acc.grow(bins[i].lo, bins[i].hi);
-          cnt += counts[i];
+          acc.grow(bins[a][i].lo, bins[a][i].hi);
+          cnt += counts[a][i];
           if (cnt == 0 || right_count[i + 1] == 0) continue;
           float cost = acc.half_area() * cnt + right_area[i + 1] * right_count[i + 1];
           if (cost < best_cost) {
@@ -293,10 +309,10 @@ void Bvh::build(const float* V, const int* F, int nF) {
         const float node_area = box.half_area();
         const float split_cost = node_area > 0 ? 1.0f + best_cost / node_area : float(n);
         if (split_cost >= float(n) && n <= kMaxLeaf) continue;  // SAH prefers a leaf
-        const float scale = kBins / (cbox.hi[best_axis] - cbox.lo[best_axis]);
+        const float s = scale[best_axis], base = cbox.lo[best_axis];
         auto it = std::stable_partition(
             order.begin() + task.begin, order.begin() + task.end, [&](int f) {
-              int bi = std::min(kBins - 1, int((cen[3 * f + best_axis] - cbox.lo[best_axis]) * scale));
+              int bi = std::min(kBins - 1, int((cen[3 * f + best_axis] - base) * s));
               return std::max(bi, 0) <= best_split;
             });
         mid = int(it - order.begin());
@@ -310,15 +326,73 @@ void Bvh::build(const float* V, const int* F, int nF) {
       });
       mid = task.begin + n / 2;
     }
-    const int left = int(nodes_.size());
-    nodes_.push_back(Node{});
-    nodes_.push_back(Node{});
-    nodes_[task.node].first = left;
-    nodes_[task.node].count = 0;
+    const int left = int(bin.size());
+    bin.push_back(BinaryNode{});
+    bin.push_back(BinaryNode{});
+    bin[task.node].first = left;
+    bin[task.node].count = 0;
     tasks.push_back({left + 1, mid, task.end, task.depth + 1});
     tasks.push_back({left, task.begin, mid, task.depth + 1});
   }
 
+  // 2. Collapse into 4-wide nodes: open the largest inner child until four slots are used.
+  auto half_area = [](const BinaryNode& b) {
+    float dx = b.hi[0] - b.lo[0], dy = b.hi[1] - b.lo[1], dz = b.hi[2] - b.lo[2];
+    return dx * dy + dy * dz + dz * dx;
+  };
+  nodes_.clear();
+  nodes_.reserve(bin.size() / 2 + 1);
+  nodes_.push_back(Node{});
+  std::vector<std::pair<int, int>> work{{0, 0}};  // (binary node, 4-wide node)
+  while (!work.empty()) {
+    const auto [b, index] = work.back();
+    work.pop_back();
+    int cand[4], nc = 0;
+    if (bin[b].count > 0) {
+      cand[nc++] = b;  // a root that is a leaf
+    } else {
+      cand[nc++] = bin[b].first;
+      cand[nc++] = bin[b].first + 1;
+      while (nc < 4) {
+        int widest = -1;
+        for (int k = 0; k < nc; ++k)
+          if (bin[cand[k]].count == 0 && (widest < 0 || half_area(bin[cand[k]]) > half_area(bin[cand[widest]])))
+            widest = k;
+        if (widest < 0) break;
+        const int opened = cand[widest];
+        cand[widest] = bin[opened].first;
+        cand[nc++] = bin[opened].first + 1;
+      }
+    }
+    Node node;
+    for (int k = 0; k < 4; ++k) {
+      for (int i = 0; i < 3; ++i) {
+        node.box[0][i][k] = std::numeric_limits<float>::infinity();
+        node.box[1][i][k] = -std::numeric_limits<float>::infinity();
+      }
+      node.child[k] = 0;
+      node.count[k] = -1;
+    }
+    for (int k = 0; k < nc; ++k) {
+      const BinaryNode& c = bin[cand[k]];
+      for (int i = 0; i < 3; ++i) {
+        node.box[0][i][k] = c.lo[i];
+        node.box[1][i][k] = c.hi[i];
+      }
+      if (c.count > 0) {
+        node.child[k] = c.first;
+        node.count[k] = c.count;
+      } else {
+        node.child[k] = int(nodes_.size());
+        node.count[k] = 0;
+        nodes_.push_back(Node{});
+        work.push_back({cand[k], node.child[k]});
+      }
+    }
+    nodes_[index] = node;
+  }
+
+  // 3. Triangles in leaf order.
   tri_.resize(9 * size_t(nF));
   face_.resize(nF);
   tri_vertex_.resize(3 * size_t(nF));
@@ -333,92 +407,104 @@ void Bvh::build(const float* V, const int* F, int nF) {
   }
 }
 
-RayHit Bvh::closest_hit(const float origin[3], const float dir[3], float t_max) const {
+// Walks the children whose boxes the ray enters before t_limit; leaf(ray, first, count,
+// &t_limit) tests triangles, may shorten t_limit, and returns true to stop.
+template <bool kNearestFirst, class Leaf>
+void Bvh::traverse(const float origin[3], const float dir[3], float t_limit, Leaf&& leaf) const {
   const ShearedRay r = make_ray(origin, dir);
-  RayHit hit;
-  float best = t_max;
-  int stack[kStack];
+  const int sx = r.inv[0] < 0, sy = r.inv[1] < 0, sz = r.inv[2] < 0;
+  const f4 ox = broadcast(r.o[0]), oy = broadcast(r.o[1]), oz = broadcast(r.o[2]);
+  const f4 ix = broadcast(r.inv[0]), iy = broadcast(r.inv[1]), iz = broadcast(r.inv[2]);
+  const f4 zero = broadcast(0.0f);
+  struct Entry { int child, count; float t; };
+  Entry stack[kStack];
   int top = 0;
-  float t_enter;
-  if (!hit_box(nodes_[0], r, best, &t_enter)) return hit;
-  stack[top++] = 0;
+  stack[top++] = {0, 0, 0.0f};
   while (top > 0) {
-    const Node& n = nodes_[stack[--top]];
-    if (n.count > 0) {
-      for (int k = n.first; k < n.first + n.count; ++k) {
-        float t;
-        if (intersect(r, &tri_[9 * size_t(k)], best, &t)) {
-          best = t;
-          hit.t = t;
-          hit.face = face_[k];
-        }
-      }
+    const Entry e = stack[--top];
+    if (e.t > t_limit) continue;
+    if (e.count > 0) {
+      if (leaf(r, e.child, e.count, &t_limit)) return;
       continue;
     }
-    float tl, tr;
-    bool hl = hit_box(nodes_[n.first], r, best, &tl);
-    bool hr = hit_box(nodes_[n.first + 1], r, best, &tr);
-    if (hl && hr) {
-      if (tl <= tr) {
-        stack[top++] = n.first + 1;
-        stack[top++] = n.first;
-      } else {
-        stack[top++] = n.first;
-        stack[top++] = n.first + 1;
-      }
-    } else if (hl) {
-      stack[top++] = n.first;
-    } else if (hr) {
-      stack[top++] = n.first + 1;
+    const Node& n = nodes_[e.child];
+    // Four slab tests at once.
+    const f4 x0 = (load4(n.box[sx][0]) - ox) * ix, x1 = (load4(n.box[1 - sx][0]) - ox) * ix;
+    const f4 y0 = (load4(n.box[sy][1]) - oy) * iy, y1 = (load4(n.box[1 - sy][1]) - oy) * iy;
+    const f4 z0 = (load4(n.box[sz][2]) - oz) * iz, z1 = (load4(n.box[1 - sz][2]) - oz) * iz;
+    const f4 lo = max4(max4(x0, y0), max4(z0, zero));
+    const f4 hi = min4(min4(min4(x1, y1), z1) * kRobust, broadcast(t_limit));
+    const i4 hit = lo <= hi;  // empty slots have inverted boxes and never hit
+    const int mask = mask4(hit);
+    if (mask == 0) continue;
+    float t_near[4];
+    std::memcpy(t_near, &lo, sizeof t_near);
+    if (!kNearestFirst) {
+      for (int i = 0; i < 4; ++i)
+        if (mask >> i & 1) stack[top++] = {n.child[i], n.count[i], t_near[i]};
+      continue;
     }
+    Entry found[4];
+    int m = 0;
+    for (int i = 0; i < 4; ++i)
+      if (mask >> i & 1) found[m++] = {n.child[i], n.count[i], t_near[i]};
+    for (int i = 1; i < m; ++i)  // farthest pushed first, so the nearest is popped next
+      for (int j = i; j > 0 && found[j].t > found[j - 1].t; --j) std::swap(found[j], found[j - 1]);
+    for (int i = 0; i < m; ++i) stack[top++] = found[i];
   }
+}
+
+RayHit Bvh::closest_hit(const float origin[3], const float dir[3], float t_max) const {
+  RayHit hit;
+  traverse<true>(origin, dir, t_max, [&](const ShearedRay& r, int first, int count, float* t_limit) {
+    for (int k = first; k < first + count; ++k) {
+      float t;
+      if (intersect(r, &tri_[9 * size_t(k)], *t_limit, &t)) {
+        *t_limit = t;
+        hit.t = t;
+        hit.face = face_[k];
+      }
+    }
+    return false;
+  });
   return hit;
 }
 
-bool Bvh::occluded(const float origin[3], const float dir[3], float t_max,
-                   int ignore_vertex) const {
-  const ShearedRay r = make_ray(origin, dir);
-  int stack[kStack];
-  int top = 0;
-  float t_enter;
-  if (!hit_box(nodes_[0], r, t_max, &t_enter)) return false;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& n = nodes_[stack[--top]];
-    if (n.count > 0) {
-      for (int k = n.first; k < n.first + n.count; ++k) {
-        const int* tv = &tri_vertex_[3 * size_t(k)];
-        if (tv[0] == ignore_vertex || tv[1] == ignore_vertex || tv[2] == ignore_vertex) continue;
-        float t;
-        if (intersect(r, &tri_[9 * size_t(k)], t_max, &t)) return true;
-      }
-      continue;
-    }
-    if (hit_box(nodes_[n.first], r, t_max, &t_enter)) stack[top++] = n.first;
-    if (hit_box(nodes_[n.first + 1], r, t_max, &t_enter)) stack[top++] = n.first + 1;
+bool Bvh::occluded(const float origin[3], const float dir[3], float t_max, int ignore_vertex,
+                   int* blocker) const {
+  auto incident = [&](int k) {
+    const int* tv = &tri_vertex_[3 * size_t(k)];
+    return tv[0] == ignore_vertex || tv[1] == ignore_vertex || tv[2] == ignore_vertex;
+  };
+  if (blocker && *blocker >= 0 && *blocker < int(face_.size()) && !incident(*blocker)) {
+    const ShearedRay r = make_ray(origin, dir);
+    float t;
+    if (intersect(r, &tri_[9 * size_t(*blocker)], t_max, &t)) return true;
   }
-  return false;
+  bool blocked = false;
+  traverse<true>(origin, dir, t_max, [&](const ShearedRay& r, int first, int count, float* t_limit) {
+    for (int k = first; k < first + count; ++k) {
+      if (incident(k)) continue;
+      float t;
+      if (intersect(r, &tri_[9 * size_t(k)], *t_limit, &t)) {
+        if (blocker) *blocker = k;
+        return blocked = true;
+      }
+    }
+    return false;
+  });
+  return blocked;
 }
 
 int Bvh::count_crossings(const float origin[3], const float dir[3]) const {
-  const ShearedRay r = make_ray(origin, dir);
-  const float inf = std::numeric_limits<float>::infinity();
-  int stack[kStack];
-  int top = 0, crossings = 0;
-  float t_enter;
-  if (!hit_box(nodes_[0], r, inf, &t_enter)) return 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& n = nodes_[stack[--top]];
-    if (n.count > 0) {
-      float t;
-      for (int k = n.first; k < n.first + n.count; ++k)
-        crossings += intersect(r, &tri_[9 * size_t(k)], inf, &t);
-      continue;
-    }
-    if (hit_box(nodes_[n.first], r, inf, &t_enter)) stack[top++] = n.first;
-    if (hit_box(nodes_[n.first + 1], r, inf, &t_enter)) stack[top++] = n.first + 1;
-  }
+  int crossings = 0;
+  traverse<false>(origin, dir, std::numeric_limits<float>::infinity(),
+                  [&](const ShearedRay& r, int first, int count, float* t_limit) {
+                    float t;
+                    for (int k = first; k < first + count; ++k)
+                      crossings += intersect(r, &tri_[9 * size_t(k)], *t_limit, &t);
+                    return false;
+                  });
   return crossings;
 }
 
@@ -426,19 +512,18 @@ SurfacePoint Bvh::closest_point(const float p[3]) const {
   SurfacePoint best;
   best.dist2 = std::numeric_limits<double>::infinity();
   const Vec3 q = load_vec3(p);
-  struct Entry { int node; double d2; };
+  struct Entry { int child, count; double d2; };
   Entry stack[kStack];
   int top = 0;
-  stack[top++] = {0, box_distance2(nodes_[0], p)};
+  stack[top++] = {0, 0, 0.0};
   while (top > 0) {
     const Entry e = stack[--top];
     if (e.d2 > best.dist2) continue;
-    const Node& n = nodes_[e.node];
-    if (n.count > 0) {
-      for (int k = n.first; k < n.first + n.count; ++k) {
+    if (e.count > 0) {
+      for (int k = e.child; k < e.child + e.count; ++k) {
         const float* t = &tri_[9 * size_t(k)];
         const Vec3 a = load_vec3(t), b = load_vec3(t + 3), c = load_vec3(t + 6);
-        double w[3];
+        double w[3] = {1, 0, 0};
         closest_on_triangle(q, a, b, c, w);
         const double d2 = squared_norm(q - (a * w[0] + b * w[1] + c * w[2]));
         if (d2 < best.dist2) {
@@ -449,15 +534,23 @@ SurfacePoint Bvh::closest_point(const float p[3]) const {
       }
       continue;
     }
-    const double dl = box_distance2(nodes_[n.first], p);
-    const double dr = box_distance2(nodes_[n.first + 1], p);
-    if (dl <= dr) {  // nearer child on top
-      if (dr <= best.dist2) stack[top++] = {n.first + 1, dr};
-      if (dl <= best.dist2) stack[top++] = {n.first, dl};
-    } else {
-      if (dl <= best.dist2) stack[top++] = {n.first, dl};
-      if (dr <= best.dist2) stack[top++] = {n.first + 1, dr};
+    const Node& n = nodes_[e.child];
+    Entry found[4];
+    int m = 0;
+    for (int i = 0; i < 4; ++i) {
+      if (n.count[i] < 0) continue;
+      double d2 = 0;
+      for (int a = 0; a < 3; ++a) {
+        double d = 0;
+        if (p[a] < n.box[0][a][i]) d = double(n.box[0][a][i]) - p[a];
+        else if (p[a] > n.box[1][a][i]) d = double(p[a]) - n.box[1][a][i];
+        d2 += d * d;
+      }
+      if (d2 <= best.dist2) found[m++] = {n.child[i], n.count[i], d2};
     }
+    for (int i = 1; i < m; ++i)  // farthest pushed first
+      for (int j = i; j > 0 && found[j].d2 > found[j - 1].d2; --j) std::swap(found[j], found[j - 1]);
+    for (int i = 0; i < m; ++i) stack[top++] = found[i];
   }
   return best;
 }

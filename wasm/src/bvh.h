@@ -2,9 +2,12 @@
 // queried many times within it (ray casts, visibility, parity counts, closest points).
 //
 // Build: binned surface-area heuristic (Wald 2007, "On fast construction of SAH-based bounding
-// volume hierarchies"), 16 bins on each axis, at most 4 triangles a leaf where SAH allows; past
-// depth 64 it falls back to median splits so the depth (and the traversal stack) stays bounded
-// whatever the input. Traversal: an explicit stack, nearer child first.
+// volume hierarchies"), 16 bins on each axis, leaves of up to 8 triangles where SAH prefers
+// them; past depth 64 it falls back to median splits so the depth (and the traversal stack)
+// stays bounded whatever the input. The binary tree is then collapsed into a 4-wide one
+// (each node holds its four children's boxes side by side, so one node visit tests four boxes
+// in a loop the compiler vectorises, SSE natively and simd128 in wasm). Traversal: an explicit
+// stack; nearer children first for closest-hit and closest-point queries.
 //
 // Ray/triangle: the watertight test of Woop, Benthin and Wald (JCGT 2013): the ray is sheared to
 // +z, edge functions are evaluated in float, recomputed in double when zero, and a ray exactly
@@ -36,8 +39,12 @@ class Bvh {
   // Nearest hit with t in (0, t_max]; dir need not be unit (t is in units of |dir|).
   RayHit closest_hit(const float origin[3], const float dir[3], float t_max) const;
   // True when a face not incident to vertex ignore_vertex (-1: none ignored) is hit with t in
-  // (0, t_max). Stops at the first such hit.
-  bool occluded(const float origin[3], const float dir[3], float t_max, int ignore_vertex) const;
+  // (0, t_max). Stops at the first such hit. blocker (may be null): in, a triangle to try first
+  // (-1: none); out, the triangle that blocked this ray (unchanged when none did). Coherent rays
+  // (one joint to neighbouring vertices) are mostly blocked by the same face, so passing the
+  // last blocker back skips most traversals; the answer does not depend on it.
+  bool occluded(const float origin[3], const float dir[3], float t_max, int ignore_vertex,
+                int* blocker = nullptr) const;
   // Number of faces the ray crosses at t > 0, each crossing counted once.
   int count_crossings(const float origin[3], const float dir[3]) const;
   // Closest point of the surface to p.
@@ -45,14 +52,15 @@ class Bvh {
 
  private:
   struct Node {
-    float lo[3];
-    int first;  // inner: index of the left child (the right one follows); leaf: first triangle
-    float hi[3];
-    int count;  // 0 for an inner node
+    float box[2][3][4];  // [lo, hi][axis][child slot]
+    int child[4];        // inner child: its node index; leaf child: its first triangle
+    int count[4];        // 0: inner child; > 0: leaf of that many triangles; -1: empty slot
   };
   void build(const float* V, const int* F, int nF);
+  template <bool kNearestFirst, class Leaf>
+  void traverse(const float origin[3], const float dir[3], float t_limit, Leaf&& leaf) const;
 
-  std::vector<Node> nodes_;
+  std::vector<Node> nodes_;  // nodes_[0] is the root
   std::vector<float> tri_;       // 9 floats per triangle (its three vertices), in leaf order
   std::vector<int> face_;        // input face index per triangle, in leaf order
   std::vector<int> tri_vertex_;  // 3 vertex indices per triangle, in leaf order

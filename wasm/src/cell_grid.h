@@ -82,7 +82,8 @@ inline CellKey cell_of(const double* p, const double* origin, double cell) {
   return {index(0), index(1), index(2)};
 }
 
-// Points P (#n x 3, double) bucketed into cells of size `cell`; query radius must be <= cell.
+// Points P (#n x 3, double) bucketed into cells of size `cell`; around() finds the points within
+// reach x cell of a query.
 struct CellGrid {
   double origin[3] = {0, 0, 0};
   double cell = 1;
@@ -102,13 +103,14 @@ struct CellGrid {
     for (int i = 0; i < n; ++i) items[fill[id[i]]++] = i;
   }
 
-  // Calls visit(i) for every point in the 27 cells around q: a superset of those within `cell`.
+  // Calls visit(i) for every point in the (2 reach + 1)^3 cells around q's: a superset of the
+  // points within reach x cell of q.
   template <class Visit>
-  void around(const double* q, Visit&& visit) const {
+  void around(const double* q, int reach, Visit&& visit) const {
     const CellKey k = cell_of(q, origin, cell);
-    for (int64_t dz = -1; dz <= 1; ++dz)
-      for (int64_t dy = -1; dy <= 1; ++dy)
-        for (int64_t dx = -1; dx <= 1; ++dx) {
+    for (int64_t dz = -reach; dz <= reach; ++dz)
+      for (int64_t dy = -reach; dy <= reach; ++dy)
+        for (int64_t dx = -reach; dx <= reach; ++dx) {
           const int c = index.find({k.x + dx, k.y + dy, k.z + dz});
           if (c < 0) continue;
           for (int t = start[c]; t < start[c + 1]; ++t) visit(items[t]);

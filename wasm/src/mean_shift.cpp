@@ -3,7 +3,7 @@
 //
 // Data points p_i (weights w_i > 0; points with w_i <= 0 take no part) and, for symmetric
 // clustering, their mirror images (x -> -x) with the same weights. Seeds start at the data points
-// and move: s <- s + step (m(s) - s), m(s) = sum_i w_i K(s, p_i) p_i / sum_i w_i K(s, p_i),
+// (see Speed) and move: s <- s + step (m(s) - s), m(s) = sum_i w_i K(s, p_i) p_i / sum_i w_i K(s, p_i),
 // K(q, p) = max(1 - |q - p|^2 / h^2, 0), until max_iters or until the sum of the shifts of all
 // seeds falls below 1e-3.
 //
@@ -18,12 +18,14 @@
 //
 // Speed: RigNet's dense version costs #P^2 per iteration (19-27 s for 2,780 points, TOOLCHAIN.md).
 // Here the data are binned into cells of h/8 (summed weight and weighted position; the kernel is
-// evaluated at each bin's centroid, an error below h/8 x sqrt 3 in distance), kernel
-// neighbourhoods come from a hashed grid of cell h, and seeds that have met (within h/1000) are
-// merged and carry their multiplicity, so collapsing clusters cost one seed each.
+// evaluated at each bin's centroid, an error below h/8 x sqrt 3 in distance) and the points of a
+// bin start as one seed at its centroid; kernel neighbourhoods come from a hashed grid of cell
+// h/2; seeds that have met (same cell of h/100) are merged and carry their multiplicity, so a
+// collapsing cluster soon costs one seed. A merged seed near a basin boundary may pick the other
+// mode than some of its points would have: this moves shares between neighbouring modes, never
+// the modes themselves (fixed points of the data's mean-shift).
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <vector>
 #include "cell_grid.h"
 #include "check.h"
@@ -35,7 +37,8 @@ namespace {
 constexpr double kPlaneTolerance = 0.02;     // RigNet's flip(): |x| <= 0.02 is on the plane
 constexpr double kConvergedShift = 1e-3;     // RigNet: stop when the total shift is below this
 constexpr double kBinFraction = 1.0 / 8.0;   // data bin size, in bandwidths
-constexpr double kMergeFraction = 1e-3;      // seeds closer than this x h are one seed
+constexpr double kMergeFraction = 1e-2;      // seeds closer than this x h are one seed
+constexpr int kKernelReach = 2;              // kernel grid: cells of h / 2, 5^3 around a seed
 constexpr double kTinyBandwidth = 1e-9;      // h below this x extent acts as h = 0
 
 // A seed standing for `count` original seeds with summed weight `weight`.
@@ -92,9 +95,11 @@ void merge_coincident(std::vector<Seed>& seeds, const double* origin, double cel
   seeds.swap(merged);
 }
 
-// The data binned into cells of size `cell`: centroids (#B x 3) and summed weights (#B).
+// The data binned into cells of size `cell`: centroids (#B x 3), summed weights (#B) and point
+// counts (#B).
 void bin_data(const std::vector<double>& X, const std::vector<double>& W, const double* origin,
-              double cell, std::vector<double>& C, std::vector<double>& CW) {
+              double cell, std::vector<double>& C, std::vector<double>& CW,
+              std::vector<double>& count) {
   const int n = static_cast<int>(W.size());
   rn::CellIndex index(n);
   std::vector<double> sum;
@@ -102,9 +107,11 @@ void bin_data(const std::vector<double>& X, const std::vector<double>& W, const 
     const int id = index.insert(rn::cell_of(&X[3 * i], origin, cell));
     if (id == static_cast<int>(CW.size())) {
       CW.push_back(0.0);
+      count.push_back(0.0);
       sum.insert(sum.end(), {0.0, 0.0, 0.0});
     }
     CW[id] += W[i];
+    count[id] += 1.0;
     for (int c = 0; c < 3; ++c) sum[3 * id + c] += W[i] * X[3 * i + c];
   }
   C.resize(sum.size());
@@ -117,16 +124,33 @@ void shift_seeds(std::vector<Seed>& seeds, const std::vector<double>& C,
                  const std::vector<double>& CW, const double* origin, double h, double step,
                  int max_iters) {
   const double h2 = h * h;
-  const rn::CellGrid grid(C.data(), static_cast<int>(CW.size()), origin, h);
-  // The bins of the 27 cells around each cell a seed has visited, gathered once: one hash lookup
-  // per seed and iteration instead of 27.
+  // Cells of h/2 searched 2 deep: 2.5 h wide instead of 3 h with cells of h, 42% fewer bins.
+  const double cell = h / kKernelReach;
+  const rn::CellGrid grid(C.data(), static_cast<int>(CW.size()), origin, cell);
+  // The bins stored cell by cell (x, y, z, weight), so a cell's bins are one contiguous run.
+  std::vector<double> B(4 * CW.size());
+  for (size_t t = 0; t < grid.items.size(); ++t) {
+    const int b = grid.items[t];
+    for (int c = 0; c < 3; ++c) B[4 * t + c] = C[3 * b + c];
+    B[4 * t + 3] = CW[b];
+  }
+  // For each cell a seed has visited, the runs of bins in the 5^3 cells around it, gathered
+  // once: one hash lookup per seed and iteration instead of 125.
   rn::CellIndex visited(CW.size());
-  std::vector<int> list_start = {0}, list;
-  auto bins_around = [&](const double* p) {
-    const int id = visited.insert(rn::cell_of(p, origin, h));
-    if (id + 1 == static_cast<int>(list_start.size())) {
-      grid.around(p, [&](int b) { list.push_back(b); });
-      list_start.push_back(static_cast<int>(list.size()));
+  std::vector<int> runs_start = {0}, runs;  // runs: (first, end) pairs into B's rows
+  auto runs_around = [&](const double* p) {
+    const int id = visited.insert(rn::cell_of(p, origin, cell));
+    if (id + 1 == static_cast<int>(runs_start.size())) {
+      const rn::CellKey k = rn::cell_of(p, origin, cell);
+      for (int64_t dz = -kKernelReach; dz <= kKernelReach; ++dz)
+        for (int64_t dy = -kKernelReach; dy <= kKernelReach; ++dy)
+          for (int64_t dx = -kKernelReach; dx <= kKernelReach; ++dx) {
+            const int c = grid.index.find({k.x + dx, k.y + dy, k.z + dz});
+            if (c < 0) continue;
+            runs.push_back(grid.start[c]);
+            runs.push_back(grid.start[c + 1]);
+          }
+      runs_start.push_back(static_cast<int>(runs.size()));
     }
     return id;
   };
@@ -135,15 +159,16 @@ void shift_seeds(std::vector<Seed>& seeds, const std::vector<double>& C,
     double total_shift = 0.0;
     for (Seed& s : seeds) {
       double num[3] = {0, 0, 0}, den = 0.0;
-      const int cell = bins_around(s.p);
-      for (int t = list_start[cell]; t < list_start[cell + 1]; ++t) {
-        const int b = list[t];
-        const double d2 = squared_distance(s.p, &C[3 * b]);
-        if (d2 >= h2) continue;
-        const double k = CW[b] * (1.0 - d2 / h2);
-        den += k;
-        for (int c = 0; c < 3; ++c) num[c] += k * C[3 * b + c];
-      }
+      const int near = runs_around(s.p);
+      for (int r = runs_start[near]; r < runs_start[near + 1]; r += 2)
+        for (int t = runs[r]; t < runs[r + 1]; ++t) {
+          const double* b = &B[4 * t];
+          const double d2 = squared_distance(s.p, b);
+          if (d2 >= h2) continue;
+          const double k = b[3] * (1.0 - d2 / h2);
+          den += k;
+          for (int c = 0; c < 3; ++c) num[c] += k * b[c];
+        }
       if (!(den > 0.0)) continue;  // no data left within h: the seed stays
       double len2 = 0.0;
       for (int c = 0; c < 3; ++c) {
@@ -170,7 +195,7 @@ std::vector<double> seed_shares(const std::vector<Seed>& seeds, const double* or
     const rn::CellGrid grid(S.data(), n, origin, h);
     const double h2 = h * h;
     for (int i = 0; i < n; ++i)
-      grid.around(&S[3 * i], [&](int t) {
+      grid.around(&S[3 * i], 1, [&](int t) {
         const double d2 = squared_distance(&S[3 * i], &S[3 * t]);
         if (d2 < h2) density[i] += seeds[t].weight * (1.0 - d2 / h2);
       });
@@ -206,7 +231,7 @@ std::vector<Mode> suppress_non_maxima(const std::vector<Seed>& seeds,
   for (int i = 0; i < n; ++i) {
     if (suppressed[i]) continue;
     modes.push_back({{S[3 * i], S[3 * i + 1], S[3 * i + 2]}, share[cand[i]]});
-    grid.around(&S[3 * i], [&](int t) {
+    grid.around(&S[3 * i], 1, [&](int t) {
       if (squared_distance(&S[3 * i], &S[3 * t]) < h2) suppressed[t] = 1;
     });
   }
@@ -275,14 +300,17 @@ extern "C" int rn_mean_shift(const float* P, const float* w, int nP, float bandw
 
     std::vector<double> X, W;
     gather_data(P, w, nP, symmetric != 0, h == 0.0, X, W);
-    std::vector<Seed> seeds(W.size());
-    for (size_t i = 0; i < W.size(); ++i)
-      seeds[i] = {{X[3 * i], X[3 * i + 1], X[3 * i + 2]}, 1.0, W[i]};
-
+    std::vector<Seed> seeds;
     if (h > 0.0) {
-      std::vector<double> C, CW;
-      bin_data(X, W, origin, h * kBinFraction, C, CW);
+      // The points of one bin start as one seed at its centroid (they would move as one).
+      std::vector<double> C, CW, count;
+      bin_data(X, W, origin, h * kBinFraction, C, CW, count);
+      for (size_t b = 0; b < CW.size(); ++b)
+        seeds.push_back({{C[3 * b], C[3 * b + 1], C[3 * b + 2]}, count[b], CW[b]});
       shift_seeds(seeds, C, CW, origin, h, step, max_iters);
+    } else {
+      for (size_t i = 0; i < W.size(); ++i)
+        seeds.push_back({{X[3 * i], X[3 * i + 1], X[3 * i + 2]}, 1.0, W[i]});
     }
     const std::vector<double> share = seed_shares(seeds, origin, h);
     std::vector<Mode> modes = suppress_non_maxima(seeds, share, density_threshold, origin, h);

@@ -77,7 +77,8 @@ double best_position(const Quadric& q, const double* p, const double* r, double*
         {c01, A[0][0] * A[2][2] - A[0][2] * A[2][0], A[0][2] * A[1][0] - A[0][0] * A[1][2]},
         {c02, A[0][1] * A[2][0] - A[0][0] * A[2][1], A[0][0] * A[1][1] - A[0][1] * A[1][0]}};
     double x[3];
-    for (int i = 0; i < 3; ++i) x[i] = (inv[i][0] * b[0] + inv[i][1] * b[1] + inv[i][2] * b[2]) / det;
+    for (int i = 0; i < 3; ++i)
+      x[i] = (inv[i][0] * b[0] + inv[i][1] * b[1] + inv[i][2] * b[2]) / det;
     // Keep the optimum local: far from the edge it is an artefact of a nearly flat quadric.
     const double mid[3] = {(p[0] + r[0]) / 2, (p[1] + r[1]) / 2, (p[2] + r[2]) / 2};
     const Vec3 dm = sub(x, mid);
@@ -98,11 +99,14 @@ double best_position(const Quadric& q, const double* p, const double* r, double*
   return std::max(q.error(out), 0.0);
 }
 
+// A queued collapse, 16 bytes: the queue sees about ten per vertex over a run and its memory
+// traffic is most of the time. Stamps only grow, so their sum changes whenever either does and
+// one number tells a stale entry. The position is recomputed when the entry is used (same
+// stamps, same quadrics: the same point).
 struct Candidate {
-  double cost;
+  float cost;
   int u, v;  // u < v; u survives
-  uint32_t su, sv;
-  double p[3];
+  uint32_t stamps;
   bool operator>(const Candidate& o) const {
     if (cost != o.cost) return cost > o.cost;
     if (u != o.u) return u > o.u;
@@ -121,9 +125,10 @@ class Simplifier {
   const std::vector<int>& faces_of(int v);  // live faces only (drops dead ones in place)
   void neighbors_of(int v, std::vector<int>& out);
   int faces_on_edge(int a, int b);
+  Candidate candidate(int a, int b, double* p) const;
   void push_edge(int a, int b);
-  bool can_collapse(const Candidate& c);
-  void collapse(const Candidate& c);
+  bool can_collapse(const Candidate& c, const double* p);
+  void collapse(const Candidate& c, const double* p);
   bool face_keeps_orientation(int f, int moved, const double* p) const;
 
   int nV_;
@@ -205,11 +210,12 @@ Simplifier::Simplifier(const float* V, int nV, const int* F, int nF)
         }
       }
       if (count > 2) locked_[v] = 1;  // a non-manifold edge (its other end sees it too)
-      for (size_t k = i + 1; k < j; ++k) root[find(local(around[k].second))] = find(local(around[i].second));
+      for (size_t k = i + 1; k < j; ++k)
+        root[find(local(around[k].second))] = find(local(around[i].second));
       i = j;
     }
     int fans = 0;
-    for (size_t i = 0; i < root.size(); ++i) fans += find(static_cast<int>(i)) == static_cast<int>(i);
+    for (int i = 0; i < static_cast<int>(root.size()); ++i) fans += find(i) == i;
     if (fans > 1) locked_[v] = 1;  // a bow-tie vertex: two surfaces touching at a point
   }
 }
@@ -237,16 +243,20 @@ int Simplifier::faces_on_edge(int a, int b) {
   return n;
 }
 
-void Simplifier::push_edge(int a, int b) {
+Candidate Simplifier::candidate(int a, int b, double* p) const {
   Candidate c;
   c.u = std::min(a, b);
   c.v = std::max(a, b);
-  c.su = stamp_[c.u];
-  c.sv = stamp_[c.v];
+  c.stamps = stamp_[c.u] + stamp_[c.v];
   Quadric q = quadric_[c.u];
   q.add(quadric_[c.v]);
-  c.cost = best_position(q, &pos_[3 * c.u], &pos_[3 * c.v], c.p);
-  queue_.push(c);
+  c.cost = static_cast<float>(best_position(q, &pos_[3 * c.u], &pos_[3 * c.v], p));
+  return c;
+}
+
+void Simplifier::push_edge(int a, int b) {
+  double p[3];
+  queue_.push(candidate(a, b, p));
 }
 
 // Face f (not on the collapsing edge) with vertex `moved` placed at p: does its normal keep
@@ -265,10 +275,9 @@ bool Simplifier::face_keeps_orientation(int f, int moved, const double* p) const
   return dot(n0, n1) > 0;
 }
 
-bool Simplifier::can_collapse(const Candidate& c) {
+// c is current (stamps checked); p its position.
+bool Simplifier::can_collapse(const Candidate& c, const double* p) {
   const int u = c.u, v = c.v;
-  if (!vertex_alive_[u] || !vertex_alive_[v] || stamp_[u] != c.su || stamp_[v] != c.sv)
-    return false;
   if (locked_[u] || locked_[v]) return false;
   // Opposite vertices: the third vertex of each face on the edge.
   int opposite[2], n_opp = 0;
@@ -313,12 +322,12 @@ bool Simplifier::can_collapse(const Candidate& c) {
       const int* t = &tri_[3 * f];
       const int other = end == u ? v : u;
       if (t[0] == other || t[1] == other || t[2] == other) continue;  // removed by the collapse
-      if (!face_keeps_orientation(f, end, c.p)) return false;
+      if (!face_keeps_orientation(f, end, p)) return false;
     }
   return true;
 }
 
-void Simplifier::collapse(const Candidate& c) {
+void Simplifier::collapse(const Candidate& c, const double* p) {
   const int u = c.u, v = c.v;
   for (int f : faces_of(v)) {
     int* t = &tri_[3 * f];
@@ -333,7 +342,7 @@ void Simplifier::collapse(const Candidate& c) {
   vf_[v].clear();
   vertex_alive_[v] = 0;
   --live_;
-  for (int k = 0; k < 3; ++k) pos_[3 * u + k] = c.p[k];
+  for (int k = 0; k < 3; ++k) pos_[3 * u + k] = p[k];
   quadric_[u].add(quadric_[v]);
   boundary_[u] = boundary_[u] || boundary_[v];
   ++stamp_[u];
@@ -347,18 +356,25 @@ void Simplifier::collapse(const Candidate& c) {
 void Simplifier::run(int target) {
   std::vector<int> nbr;
   while (live_ > target) {
+    std::vector<Candidate> all;  // every edge once, heapified in one go
+    double p[3];
     for (int a = 0; a < nV_; ++a) {
       if (!vertex_alive_[a]) continue;
       neighbors_of(a, nbr);
       for (int b : nbr)
-        if (b > a) push_edge(a, b);
+        if (b > a) all.push_back(candidate(a, b, p));
     }
+    all.reserve(all.size() * 3);
+    queue_ = decltype(queue_)(std::greater<Candidate>(), std::move(all));
     int collapsed = 0;
     while (live_ > target && !queue_.empty()) {
       const Candidate c = queue_.top();
       queue_.pop();
-      if (!can_collapse(c)) continue;
-      collapse(c);
+      if (!vertex_alive_[c.u] || !vertex_alive_[c.v] || stamp_[c.u] + stamp_[c.v] != c.stamps)
+        continue;  // stale: an end has moved or gone since this entry was queued
+      candidate(c.u, c.v, p);
+      if (!can_collapse(c, p)) continue;
+      collapse(c, p);
       ++collapsed;
     }
     queue_ = decltype(queue_)();

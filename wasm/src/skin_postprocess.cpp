@@ -83,7 +83,8 @@ extern "C" int rn_skin_postprocess(const int* F, int nF, int nV, const float* W,
         cur.swap(next);
       }
     }
-    for (long v = 0; v < nV; ++v) threshold_and_normalise(cur.data() + v * nJ, nJ, relative_threshold);
+    for (long v = 0; v < nV; ++v)
+      threshold_and_normalise(cur.data() + v * nJ, nJ, relative_threshold);
     std::copy(cur.begin(), cur.end(), W_out);  // W_out may alias W: written only now
     return RN_OK;
   });

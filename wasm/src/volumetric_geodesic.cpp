@@ -86,6 +86,7 @@ int rn_volumetric_geodesic(const float* V, int nV, const int* F, int nF, const f
       const Vec3 joint = rn::load_vec3(J + 3 * j);
       // 1. Closest bone point and visibility of every vertex.
       visible_dist.clear();
+      int blocker = -1;  // the last face that hid a vertex: tried first for the next one
       for (int v = 0; v < nV; ++v) {
         const Vec3 q = rn::load_vec3(V + 3 * size_t(v));
         Vec3 p = joint;
@@ -105,7 +106,7 @@ int rn_volumetric_geodesic(const float* V, int nV, const int* F, int nF, const f
           float origin[3], dir[3];
           rn::store_vec3(p, origin);
           rn::store_vec3(q - p, dir);
-          seen = !bvh.occluded(origin, dir, float(1.0 - kStopShort), v);
+          seen = !bvh.occluded(origin, dir, float(1.0 - kStopShort), v, &blocker);
         }
         visible[v] = seen;
         if (seen) visible_dist.push_back(d);

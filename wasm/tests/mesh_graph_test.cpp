@@ -19,8 +19,8 @@ TEST(MeshGraph, TetrahedronIsComplete) {
     }
   }
   // Lengths: 0-1 is 1, 1-2 is sqrt2.
-  EXPECT_DOUBLE_EQ(g.length[g.offset[0]], 1.0);
-  EXPECT_DOUBLE_EQ(g.length[g.offset[1] + 1], std::sqrt(2.0));
+  EXPECT_FLOAT_EQ(g.length[g.offset[0]], 1.0f);
+  EXPECT_FLOAT_EQ(g.length[g.offset[1] + 1], float(std::sqrt(2.0)));
 }
 
 TEST(Dijkstra, BoundedMultiSourceRunsResetCleanly) {
@@ -30,17 +30,17 @@ TEST(Dijkstra, BoundedMultiSourceRunsResetCleanly) {
   d.run_from(0, 2.5);  // settles (0,0),(1,0),(2,0),(0,1),(1,1) and (2,1) at 1 + sqrt2
   EXPECT_EQ(d.settled().size(), 6u);
   EXPECT_EQ(d.settled()[0], 0);
-  EXPECT_DOUBLE_EQ(d.distance(2), 2.0);
-  EXPECT_DOUBLE_EQ(d.distance(9), 1.0 + std::sqrt(2.0));
+  EXPECT_FLOAT_EQ(d.distance(2), 2.0f);
+  EXPECT_FLOAT_EQ(d.distance(9), float(1.0 + std::sqrt(2.0)));
   EXPECT_EQ(d.distance(3), rn::Dijkstra::kInfinity);
   // Two seeds at the ends; the second starts 0.5 behind.
   const int seeds[2] = {0, 6};
-  const double start[2] = {0.0, 0.5};
+  const float start[2] = {0.0f, 0.5f};
   d.run(seeds, start, 2, rn::Dijkstra::kInfinity);
   EXPECT_EQ(d.settled().size(), 14u);
-  EXPECT_DOUBLE_EQ(d.distance(3), 3.0);
+  EXPECT_FLOAT_EQ(d.distance(3), 3.0f);
   EXPECT_EQ(d.source(3), 0);
-  EXPECT_DOUBLE_EQ(d.distance(4), 2.5);
+  EXPECT_FLOAT_EQ(d.distance(4), 2.5f);
   EXPECT_EQ(d.source(4), 1);
-  EXPECT_DOUBLE_EQ(d.distance(2), 2.0);  // not left over from the first run
+  EXPECT_FLOAT_EQ(d.distance(2), 2.0f);  // not left over from the first run
 }

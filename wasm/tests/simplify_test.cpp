@@ -60,7 +60,9 @@ P3 operator-(P3 a, P3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 P3 operator+(P3 a, P3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 P3 operator*(double s, P3 a) { return {s * a.x, s * a.y, s * a.z}; }
 double dot(P3 a, P3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-P3 cross(P3 a, P3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+P3 cross(P3 a, P3 b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
 
 // Distance from p to triangle abc (Ericson, Real-Time Collision Detection 5.1.5).
 double point_triangle_distance(P3 p, P3 a, P3 b, P3 c) {
@@ -107,7 +109,8 @@ double vertex_to_surface(const TestMesh& from, const TestMesh& to) {
 TestMesh flat_grid(int n) {
   TestMesh m;
   for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) m.V.insert(m.V.end(), {-1.0f + 2.0f * i / n, -1.0f + 2.0f * j / n, 0});
+    for (int i = 0; i <= n; ++i)
+      m.V.insert(m.V.end(), {-1.0f + 2.0f * i / n, -1.0f + 2.0f * j / n, 0});
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
@@ -136,7 +139,7 @@ TEST(Simplify, FineSphereToTargetStaysClosedAndClose) {
   }
   // Hausdorff distance both ways; 300 vertices on a unit sphere have spacing about 0.2.
   const double h = std::max(vertex_to_surface(fine, coarse), vertex_to_surface(coarse, fine));
-  EXPECT_LT(h, 0.03);
+  EXPECT_LT(h, 0.015);  // measured: 0.0093
 }
 
 TEST(Simplify, SmallMeshIsCopied) {
@@ -222,4 +225,40 @@ TEST(Simplify, RefusesBadInput) {
             RN_ERR_NON_FINITE);
   EXPECT_EQ(rn_simplify(m.V.data(), m.nV(), m.F.data(), 0, 10, V.data(), F.data(), &nv, &nf),
             RN_ERR_EMPTY_MESH);
+}
+
+TEST(Simplify, RandomTriangleSoupsGiveValidMeshes) {
+  // Non-manifold edges, bow-ties, duplicates, open strips: the output indexes its own vertices,
+  // uses every one of them, has no face with a repeated vertex and never grows.
+  uint64_t state = 42;
+  auto next = [&](int n) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<int>((state >> 33) % n);
+  };
+  for (int trial = 0; trial < 200; ++trial) {
+    TestMesh m;
+    const int nV = 5 + next(40), nF = 1 + next(80);
+    for (int i = 0; i < 3 * nV; ++i) m.V.push_back(next(1000) / 1000.0f);
+    for (int i = 0; i < 3 * nF; ++i) m.F.push_back(next(nV));
+    const int target = 4 + next(nV);
+    TestMesh out;
+    out.V.resize(m.V.size());
+    out.F.resize(m.F.size());
+    int nv = -1, nf = -1;
+    const int s = rn_simplify(m.V.data(), nV, m.F.data(), nF, target, out.V.data(), out.F.data(),
+                              &nv, &nf);
+    if (s == RN_ERR_DEGENERATE_MESH) continue;  // every face repeated a vertex
+    ASSERT_EQ(s, RN_OK) << "trial " << trial;
+    ASSERT_LE(nv, nV);
+    ASSERT_LE(nf, nF);
+    if (nV <= target) continue;  // copied as it is
+    std::vector<char> used(nv, 0);
+    for (int f = 0; f < nf; ++f) {
+      const int a = out.F[3 * f], b = out.F[3 * f + 1], c = out.F[3 * f + 2];
+      ASSERT_TRUE(a >= 0 && a < nv && b >= 0 && b < nv && c >= 0 && c < nv) << "trial " << trial;
+      ASSERT_TRUE(a != b && b != c && a != c) << "trial " << trial;
+      used[a] = used[b] = used[c] = 1;
+    }
+    for (int v = 0; v < nv; ++v) ASSERT_TRUE(used[v]) << "trial " << trial << " vertex " << v;
+  }
 }

@@ -32,7 +32,8 @@ double median_ms(const std::function<void()>& run) {
   for (int i = 0; i < 3; ++i) {
     auto t0 = std::chrono::steady_clock::now();
     run();
-    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    auto dt = std::chrono::steady_clock::now() - t0;
+    t.push_back(std::chrono::duration<double, std::milli>(dt).count());
   }
   std::sort(t.begin(), t.end());
   return t[1];
@@ -74,9 +75,9 @@ void uv_sphere(int stacks, int slices, std::vector<float>& V, std::vector<int>& 
     F.insert(F.end(), {south, ring(stacks - 1, j), ring(stacks - 1, j + 1)});
 }
 
-// n displaced-vertex-like points: 30 clusters (15 mirrored pairs) with spread 0.01, 10% of the
+// n displaced-vertex-like points: 30 clusters (15 mirrored pairs) with spread sigma, 10% of the
 // points scattered uniformly; attention weights in (0, 1].
-void clustered_points(int n, std::vector<float>& P, std::vector<float>& w) {
+void clustered_points(int n, double sigma, std::vector<float>& P, std::vector<float>& w) {
   Lcg r{12345};
   std::vector<double> centres;
   for (int c = 0; c < 15; ++c) {
@@ -88,7 +89,7 @@ void clustered_points(int n, std::vector<float>& P, std::vector<float>& w) {
       P.insert(P.end(), {float(r.next() - 0.5), float(r.next()), float(0.3 * (r.next() - 0.5))});
     } else {
       const int c = static_cast<int>(r.next() * 30) % 30;
-      for (int k = 0; k < 3; ++k) P.push_back(float(centres[3 * c + k] + 0.01 * r.normal()));
+      for (int k = 0; k < 3; ++k) P.push_back(float(centres[3 * c + k] + sigma * r.normal()));
     }
     w.push_back(float(0.01 + 0.99 * r.next()));
   }
@@ -114,10 +115,12 @@ int main() {
     std::snprintf(extra, sizeof extra, ",\"out\":%d", nv);
     report("simplify", nV, ms, extra);
   }
-  // Step 7: mean-shift, RigNet's settings (h 0.04, step 0.3, 40 iterations, symmetric).
+  // Step 7: mean-shift, RigNet's settings (h 0.04, step 0.3, 40 iterations, symmetric), on
+  // clusters of spread h/4 (as raw displaced vertices) and h/20 (collapsed, as trained ones).
+  for (double sigma : {0.01, 0.002})
   for (int n : {5000, 50000}) {
     std::vector<float> P, w;
-    clustered_points(n, P, w);
+    clustered_points(n, sigma, P, w);
     std::vector<float> modes(6 * n), share(2 * n);
     int m = 0;
     double ms = median_ms([&] {
@@ -126,18 +129,20 @@ int main() {
             "rn_mean_shift");
     });
     char extra[64];
-    std::snprintf(extra, sizeof extra, ",\"modes\":%d", m);
+    std::snprintf(extra, sizeof extra, ",\"sigma\":%g,\"modes\":%d", sigma, m);
     report("mean_shift", n, ms, extra);
   }
   // Step 8: spanning tree over a dense cost matrix.
   for (int nJ : {100, 1000}) {
     Lcg r{7};
     std::vector<float> J;
-    for (int j = 0; j < nJ; ++j) J.insert(J.end(), {float(r.next() - 0.5), float(r.next()), float(r.next())});
+    for (int j = 0; j < nJ; ++j)
+      J.insert(J.end(), {float(r.next() - 0.5), float(r.next()), float(r.next())});
     std::vector<float> cost(static_cast<size_t>(nJ) * nJ);
     for (int i = 0; i < nJ; ++i)
       for (int j = 0; j < nJ; ++j) {
-        double dx = J[3 * i] - J[3 * j], dy = J[3 * i + 1] - J[3 * j + 1], dz = J[3 * i + 2] - J[3 * j + 2];
+        double dx = J[3 * i] - J[3 * j], dy = J[3 * i + 1] - J[3 * j + 1],
+               dz = J[3 * i + 2] - J[3 * j + 2];
         cost[static_cast<size_t>(i) * nJ + j] = float(std::sqrt(dx * dx + dy * dy + dz * dz));
       }
     std::vector<int> parents(nJ);
@@ -159,15 +164,19 @@ int main() {
       parents.push_back(j - 1);
     }
     std::vector<float> D(static_cast<size_t>(nV) * nJ), W(D.size());
+    // D: distance to each joint; W: a smooth falloff along y, rows normalised.
     for (int v = 0; v < nV; ++v) {
+      float* d = &D[static_cast<size_t>(v) * nJ];
+      float* wv = &W[static_cast<size_t>(v) * nJ];
+      const double r2 = V[3 * v] * V[3 * v] + V[3 * v + 2] * V[3 * v + 2];
       double sum = 0;
       for (int j = 0; j < nJ; ++j) {
         double dy = V[3 * v + 1] - J[3 * j + 1];
-        D[static_cast<size_t>(v) * nJ + j] = float(std::sqrt(dy * dy + V[3 * v] * V[3 * v] + V[3 * v + 2] * V[3 * v + 2]));
-        W[static_cast<size_t>(v) * nJ + j] = float(std::exp(-20 * dy * dy));
-        sum += W[static_cast<size_t>(v) * nJ + j];
+        d[j] = float(std::sqrt(dy * dy + r2));
+        wv[j] = float(std::exp(-20 * dy * dy));
+        sum += wv[j];
       }
-      for (int j = 0; j < nJ; ++j) W[static_cast<size_t>(v) * nJ + j] = float(W[static_cast<size_t>(v) * nJ + j] / sum);
+      for (int j = 0; j < nJ; ++j) wv[j] = float(wv[j] / sum);
     }
     const int k = 5;
     std::vector<int> bones(static_cast<size_t>(nV) * k);

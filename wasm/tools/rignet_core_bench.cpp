@@ -5,15 +5,17 @@
 //   stand-in for a character: many components and bones hidden from each other.
 // each at ~5K and ~50K vertices, with a 40-joint skeleton (a chain up the sphere's axis; for the
 // limbs a root and a chain of 3 joints along each limb). One JSON line per measurement, the
-// median of 3 runs:
-//   {"step":"volumetric_geodesic","mesh":"sphere","n":4902,"joints":40,"ms":12.3}
-// Usage: rignet_core_bench
+// median of 3 runs of wall and thread-CPU time:
+//   {"step":"volumetric_geodesic","mesh":"sphere","n":4902,"joints":40,"ms":12.3,"cpu_ms":12.1}
+// Usage: rignet_core_bench [step-substring]   (only the steps whose name contains it)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <ctime>
 #include <functional>
 #include <vector>
 
@@ -22,15 +24,26 @@
 
 namespace {
 
-double median_ms(const std::function<void()>& run) {
-  std::vector<double> t;
+const char* g_filter = "";
+
+// Median over 3 runs of the wall time and of this thread's CPU time (ms). On a machine shared
+// with other jobs the CPU time is the steadier figure.
+struct Timing { double wall, cpu; };
+Timing median_ms(const std::function<void()>& run) {
+  std::vector<double> wall, cpu;
   for (int i = 0; i < 3; ++i) {
+    timespec c0, c1;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
     auto t0 = std::chrono::steady_clock::now();
     run();
-    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    auto t1 = std::chrono::steady_clock::now();
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
+    wall.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    cpu.push_back((c1.tv_sec - c0.tv_sec) * 1e3 + (c1.tv_nsec - c0.tv_nsec) * 1e-6);
   }
-  std::sort(t.begin(), t.end());
-  return t[1];
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  return {wall[1], cpu[1]};
 }
 
 void check(int status, const char* what) {
@@ -94,9 +107,10 @@ void bench(const Scene& s) {
   const int nV = m.nV(), nF = m.nF(), nJ = int(s.parents.size());
   const float* V = m.V.data();
   const int* F = m.F.data();
-  auto report = [&](const char* step, double ms) {
-    std::printf("{\"step\":\"%s\",\"mesh\":\"%s\",\"n\":%d,\"joints\":%d,\"ms\":%.2f}\n", step,
-                s.name, nV, nJ, ms);
+  auto wanted = [&](const char* step) { return std::strstr(step, g_filter) != nullptr; };
+  auto report = [&](const char* step, Timing t) {
+    std::printf("{\"step\":\"%s\",\"mesh\":\"%s\",\"n\":%d,\"joints\":%d,\"ms\":%.2f,\"cpu_ms\":%.2f}\n",
+                step, s.name, nV, nJ, t.wall, t.cpu);
     std::fflush(stdout);
   };
   std::vector<float> Vo(m.V.size()), P(m.V.size());
@@ -107,29 +121,29 @@ void bench(const Scene& s) {
   float box[6], transform[4], errors[3];
   int count = 0;
 
-  report("repair_mesh", median_ms([&] {
+  if (wanted("repair_mesh")) report("repair_mesh", median_ms([&] {
     check(rn_repair_mesh(V, nV, F, nF, 1e-6f, Vo.data(), Fo.data(), map.data(), report_out.data()), "repair");
   }));
-  report("bounding_box", median_ms([&] { check(rn_bounding_box(V, nV, box), "box"); }));
-  report("connected_components", median_ms([&] {
+  if (wanted("bounding_box")) report("bounding_box", median_ms([&] { check(rn_bounding_box(V, nV, box), "box"); }));
+  if (wanted("connected_components")) report("connected_components", median_ms([&] {
     check(rn_connected_components(F, nF, nV, comp.data(), &count), "components");
   }));
-  report("normalization+apply", median_ms([&] {
+  if (wanted("normalization+apply")) report("normalization+apply", median_ms([&] {
     check(rn_normalization(V, nV, transform), "normalization");
     check(rn_apply_normalization(V, nV, transform, P.data()), "apply");
   }));
-  report("mirror_symmetry_errors", median_ms([&] {
+  if (wanted("mirror_symmetry_errors")) report("mirror_symmetry_errors", median_ms([&] {
     check(rn_mirror_symmetry_errors(V, nV, F, nF, errors), "mirror");
   }));
-  report("one_ring_k10", median_ms([&] { check(rn_one_ring(F, nF, nV, 10, nbr.data()), "one_ring"); }));
-  report("geodesic_neighbors_r0.06_k11", median_ms([&] {
+  if (wanted("one_ring_k10")) report("one_ring_k10", median_ms([&] { check(rn_one_ring(F, nF, nV, 10, nbr.data()), "one_ring"); }));
+  if (wanted("geodesic_neighbors_r0.06_k11")) report("geodesic_neighbors_r0.06_k11", median_ms([&] {
     check(rn_geodesic_neighbors(V, nV, F, nF, 0.06f, 11, 1, nbr.data()), "geodesic_neighbors");
   }));
   {
     std::vector<int> sources(40);
     for (int i = 0; i < 40; ++i) sources[i] = int((long(i) * nV) / 40);
     std::vector<float> G(size_t(40) * nV);
-    report("geodesic_distances_40_sources", median_ms([&] {
+    if (wanted("geodesic_distances_40_sources")) report("geodesic_distances_40_sources", median_ms([&] {
       check(rn_geodesic_distances(V, nV, F, nF, sources.data(), 40, G.data()), "geodesic_distances");
     }));
   }
@@ -140,7 +154,7 @@ void bench(const Scene& s) {
       O[3 * v] = 0; O[3 * v + 1] = 0.5f; O[3 * v + 2] = 0;
       Dir[3 * v] = V[3 * v]; Dir[3 * v + 1] = V[3 * v + 1] - 0.5f + 1e-3f; Dir[3 * v + 2] = V[3 * v + 2];
     }
-    report("ray_cast_#V_rays", median_ms([&] {
+    if (wanted("ray_cast_#V_rays")) report("ray_cast_#V_rays", median_ms([&] {
       check(rn_ray_cast(V, nV, F, nF, O.data(), Dir.data(), nV, t_out.data(), face.data()), "ray_cast");
     }));
   }
@@ -148,7 +162,7 @@ void bench(const Scene& s) {
     // #V points: the vertices pulled 10% towards the centre (half in, half out for the limbs).
     for (int v = 0; v < nV; ++v)
       for (int i = 0; i < 3; ++i) P[3 * v + i] = (i == 1 ? 0.5f : 0.0f) + 0.9f * (V[3 * v + i] - (i == 1 ? 0.5f : 0.0f));
-    report("inside_#V_points", median_ms([&] {
+    if (wanted("inside_#V_points")) report("inside_#V_points", median_ms([&] {
       check(rn_inside(V, nV, F, nF, P.data(), nV, mask.data()), "inside");
     }));
   }
@@ -161,34 +175,35 @@ void bench(const Scene& s) {
         B2.insert(B2.end(), s.J.begin() + 3 * j, s.J.begin() + 3 * j + 3);
       }
     std::vector<float> frac(size_t(nJ) * nJ);
-    report("segment_outside_fraction_#J^2x10", median_ms([&] {
+    if (wanted("segment_outside_fraction_#J^2x10")) report("segment_outside_fraction_#J^2x10", median_ms([&] {
       check(rn_segment_outside_fraction(V, nV, F, nF, A2.data(), B2.data(), nJ * nJ, 10, frac.data()), "segments");
     }));
   }
-  report("volumetric_geodesic", median_ms([&] {
+  if (wanted("volumetric_geodesic")) report("volumetric_geodesic", median_ms([&] {
     check(rn_volumetric_geodesic(V, nV, F, nF, s.J.data(), s.parents.data(), nJ, D.data()), "volumetric");
   }));
-  report("attention_mask_14_rays", median_ms([&] {
+  if (wanted("attention_mask_14_rays")) report("attention_mask_14_rays", median_ms([&] {
     check(rn_attention_mask(V, nV, F, nF, s.J.data(), s.parents.data(), nJ, 14, 0.02f, mask.data()), "attention");
   }));
   std::vector<float> diam(nJ);
-  report("local_shape_diameter_14_rays", median_ms([&] {
+  if (wanted("local_shape_diameter_14_rays")) report("local_shape_diameter_14_rays", median_ms([&] {
     check(rn_local_shape_diameter(V, nV, F, nF, s.J.data(), s.parents.data(), nJ, 14, diam.data()), "diameter");
   }));
   for (int v = 0; v < nV; ++v)
     for (int i = 0; i < 3; ++i) P[3 * v + i] = V[3 * v + i] * 1.01f;
-  report("closest_points_#V", median_ms([&] {
+  if (wanted("closest_points_#V")) report("closest_points_#V", median_ms([&] {
     check(rn_closest_points(V, nV, F, nF, P.data(), nV, face.data(), bary.data(), dist.data()), "closest");
   }));
   std::vector<float> W(size_t(nV) * 5, 0.2f), Wo(size_t(nV) * 5);
-  report("interpolate_attributes_C5", median_ms([&] {
+  if (wanted("interpolate_attributes_C5")) report("interpolate_attributes_C5", median_ms([&] {
     check(rn_interpolate_attributes(F, nF, W.data(), nV, 5, face.data(), bary.data(), nV, Wo.data()), "interpolate");
   }));
 }
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  if (argc > 1) g_filter = argv[1];
   bench(sphere_scene(50, 100));    // 4,902 vertices
   bench(limbs_scene(24, 15));      // 13 x 386 = 5,018 vertices
   bench(sphere_scene(158, 316));   // 49,614 vertices

@@ -9,6 +9,7 @@
 import { LoadError, parseModel, type LoadedModel, type ModelFile } from '../load/loadModel.ts';
 import { Viewer } from '../view/viewer.ts';
 import { fetchModelFile, installDropZone, installFilePicker, readFiles } from './fileSources.ts';
+import { RigWorkspace } from './rigWorkspace.ts';
 import { StatusLine } from './statusLine.ts';
 
 const SAMPLE_URL = 'samples/humanoid.glb';
@@ -28,6 +29,10 @@ try {
   document.body.dataset.state = 'error';
   throw error;
 }
+
+const workspace = new RigWorkspace(viewer, status, element('view-hint'), element('weight-legend'));
+// For the end-to-end tests: where a joint is drawn, to click it.
+(window as unknown as { rignetWorkspace: RigWorkspace }).rignetWorkspace = workspace;
 
 /** Each load gets a number; a slower, older load that finishes late is dropped. */
 let latestLoad = 0;
@@ -49,6 +54,7 @@ async function open(source: () => Promise<ModelFile[]>, label: string): Promise<
   }
   if (load !== latestLoad) return;
   viewer.setObject(model.object);
+  workspace.setModel(model);
   viewer.renderNow();
   const summary = describe(model);
   if (model.warnings.length > 0) status.show(`${summary}. ${model.warnings.join('; ')}`, 'warning');

@@ -3,6 +3,7 @@
  * returns the exit code (0 ok, 1 failure, 2 bad usage via UsageError).
  */
 import type { OptionSpec, ParsedCommand } from './cliArgs.ts';
+import { runRig, runSkin } from './rigCommand.ts';
 
 export interface Command {
   name: string;
@@ -26,18 +27,31 @@ export const COMMANDS: Command[] = [
   {
     name: 'rig',
     summary: 'predict joints, bones and skinning weights for a model; write a rigged GLB',
-    usage: 'MODEL [MODEL_RESOURCES...] --out OUT.glb',
-    details: ['  -o, --out FILE   the rigged GLB to write'],
-    options: { ...common, out: { type: 'string', short: 'o' } },
-    run: notImplemented('rig'),
+    usage: '[MODEL [MODEL_RESOURCES...]] --out OUT.glb   (no MODEL: the built-in sample)',
+    details: [
+      '  -o, --out FILE        the rigged GLB to write',
+      '  --bandwidth H         mean-shift bandwidth (level of detail; default: the learnt one, about 0.04)',
+      '  --threshold T         joint density threshold (default 1e-5)',
+      '  --no-symmetry         do not mirror joints and bones across x = 0',
+      '  --json FILE           write a summary: vertex and joint counts, seconds per stage',
+    ],
+    options: {
+      ...common,
+      out: { type: 'string', short: 'o' },
+      bandwidth: { type: 'string' },
+      threshold: { type: 'string' },
+      'no-symmetry': { type: 'boolean' },
+      json: { type: 'string' },
+    },
+    run: runRig,
   },
   {
     name: 'skin',
     summary: 'predict skinning weights for a model that already has a skeleton',
-    usage: 'MODEL --out OUT.glb',
-    details: ['  -o, --out FILE   the skinned GLB to write'],
-    options: { ...common, out: { type: 'string', short: 'o' } },
-    run: notImplemented('skin'),
+    usage: 'RIGGED_MODEL --out OUT.glb',
+    details: ['  -o, --out FILE   the skinned GLB to write', '  --json FILE      write a summary'],
+    options: { ...common, out: { type: 'string', short: 'o' }, json: { type: 'string' } },
+    run: runSkin,
   },
   {
     name: 'eval',

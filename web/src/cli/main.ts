@@ -2,9 +2,11 @@
  * `rignet` command-line entry: `rignet <command> [options]`. Dispatches to the commands in
  * commands.ts. Usage errors print one "error: ..." line on stderr and exit 2.
  */
+import { installNodeExportPolyfills } from '../export/nodeExportPolyfills.ts';
 import { installNodePolyfills } from '../load/nodePolyfills.ts';
 import { parseCommandArgs, UsageError } from './cliArgs.ts';
 import { COMMANDS, type Command } from './commands.ts';
+import { errorLine, exitCodeFor } from './exitCode.ts';
 
 export function generalHelp(): string {
   const width = Math.max(...COMMANDS.map((c) => c.name.length));
@@ -41,12 +43,8 @@ export async function main(argv: string[]): Promise<number> {
   try {
     return await dispatch(argv);
   } catch (error) {
-    if (error instanceof UsageError) {
-      process.stderr.write(`error: ${error.message}\n`);
-      return 2;
-    }
-    process.stderr.write(`error: ${error instanceof Error ? error.message : String(error)}\n`);
-    return 1;
+    process.stderr.write(`${errorLine(error)}\n`);
+    return exitCodeFor(error);
   }
 }
 
@@ -70,6 +68,7 @@ async function dispatch(argv: string[]): Promise<number> {
     return 0;
   }
   installNodePolyfills();
+  installNodeExportPolyfills();
   return command.run(args);
 }
 

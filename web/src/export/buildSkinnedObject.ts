@@ -11,7 +11,7 @@
  *
  * Weights reach each source vertex the way the pipeline's mesh was made: source vertex ->
  * merged vertex (extractMesh's per-part vertexMap) -> repaired vertex (RigResult.vertexMap).
- * Source vertices that repair dropped take the nearest joint with weight 1.
+ * Source vertices that repair dropped (or left without weight) take the nearest joint, weight 1.
  */
 import { Bone, Group, Matrix4, Skeleton as ThreeSkeleton, SkinnedMesh, Vector3, type BufferGeometry, type Object3D } from 'three';
 import { RigError } from '../core/rigError.ts';
@@ -132,7 +132,7 @@ function partInfluences(part: MeshPart, rig: RigResult, order: number[]): SkinIn
   const p = new Vector3();
   for (let v = 0; v < count; v++) {
     const r = rig.vertexMap[part.vertexMap[v]!]!;
-    if (r < 0) {
+    if (r < 0 || !(source.weights[r * source.k]! > 0)) {
       p.fromBufferAttribute(position, v).applyMatrix4(part.mesh.matrixWorld);
       joints[v * k] = boneOf[nearest(p)]!;
       weights[v * k] = 1;

@@ -125,7 +125,7 @@ export function parseRigInfo(text: string): RigInfo {
     if (parents[j] === -1) throw rigInfoError(jointLine[j]!, `joint ${nameOf(jointIndex, j)} has no parent (no hier line) and is not the root`);
     // Every joint must reach the root; a cycle never does.
     let steps = 0;
-    for (let a = j; a !== rootIndex; a = parents[a]!) {
+    for (let a: number = j; a !== rootIndex; a = parents[a]!) {
       if (++steps > jointCount) throw rigInfoError(parentLine[j]!, `joint ${nameOf(jointIndex, j)} is in a loop of hier lines`);
     }
   }

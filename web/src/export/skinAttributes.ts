@@ -67,3 +67,47 @@ function strided<T extends Uint16Array | Float32Array>(source: T, first: number)
   for (let v = 0; v < count; v++) for (let c = 0; c < 4; c++) out[v * 4 + c] = source[v * 8 + first + c]!;
   return out;
 }
+
+/** The (index, weight) attribute pairs of a geometry: skinIndex/skinWeight, then joints_n/weights_n
+ * (the names GLTFLoader gives JOINTS_n/WEIGHTS_n). */
+export function influenceSets(geometry: BufferGeometry): [BufferAttribute, BufferAttribute][] {
+  const sets: [BufferAttribute, BufferAttribute][] = [];
+  const index = geometry.getAttribute('skinIndex');
+  const weight = geometry.getAttribute('skinWeight');
+  if (!index || !weight) return sets;
+  sets.push([index as BufferAttribute, weight as BufferAttribute]);
+  for (let n = 1; ; n++) {
+    const moreIndex = geometry.getAttribute(`joints_${n}`);
+    const moreWeight = geometry.getAttribute(`weights_${n}`);
+    if (!moreIndex || !moreWeight) break;
+    sets.push([moreIndex as BufferAttribute, moreWeight as BufferAttribute]);
+  }
+  return sets;
+}
+
+/** A geometry's influences as its attributes hold them (skeleton bone indices), duplicates summed,
+ * sorted descending, normalised; a vertex without weight goes to bone 0. */
+export function attributeInfluences(geometry: BufferGeometry): SkinInfluences {
+  const sets = influenceSets(geometry);
+  const k = Math.max(1, sets.reduce((n, [index]) => n + index.itemSize, 0));
+  const count = geometry.getAttribute('position').count;
+  const joints = new Uint16Array(count * k);
+  const weights = new Float32Array(count * k);
+  for (let v = 0; v < count; v++) {
+    const merged = new Map<number, number>();
+    for (const [index, weight] of sets) {
+      for (let c = 0; c < index.itemSize; c++) {
+        const w = weight.getComponent(v, c);
+        if (w > 0) merged.set(index.getComponent(v, c), (merged.get(index.getComponent(v, c)) ?? 0) + w);
+      }
+    }
+    const sorted = [...merged].sort((a, b) => b[1] - a[1] || a[0] - b[0]);
+    const sum = sorted.reduce((s, [, w]) => s + w, 0);
+    if (sorted.length === 0) weights[v * k] = 1;
+    sorted.forEach(([j, w], s) => {
+      joints[v * k + s] = j;
+      weights[v * k + s] = w / sum;
+    });
+  }
+  return { k, joints, weights };
+}

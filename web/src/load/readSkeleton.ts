@@ -9,9 +9,10 @@
  * Weights land on extractMesh's merged vertices; a mesh without a skin follows the joint it hangs
  * from (or the root) rigidly. Used by `rignet skin` and to read reference rigs for evaluation.
  */
-import { Matrix4, Vector3, type BufferAttribute, type BufferGeometry, type Object3D, type SkinnedMesh } from 'three';
+import { Matrix4, Vector3, type Object3D, type SkinnedMesh } from 'three';
 import { RigError } from '../core/rigError.ts';
 import { boneNames } from '../export/boneNames.ts';
+import { influenceSets } from '../export/skinAttributes.ts';
 import type { SkinInfluences, Skeleton } from '../rig/types.ts';
 import { extractMesh, type ExtractedMesh, type MeshPart } from './extractMesh.ts';
 
@@ -168,20 +169,6 @@ function appendSkinned(part: MeshPart, mesh: SkinnedMesh, jointOf: Map<Object3D,
 
 function appendRigid(part: MeshPart, joint: number, lists: [number, number][][]): void {
   for (let i = 0; i < part.vertexMap.length; i++) lists[part.vertexMap[i]!] ??= [[joint, 1]];
-}
-
-/** The (index, weight) attribute pairs of a geometry: skinIndex/skinWeight, then joints_n/weights_n. */
-export function influenceSets(geometry: BufferGeometry): [BufferAttribute, BufferAttribute][] {
-  const sets: [BufferAttribute, BufferAttribute][] = [];
-  const first = [geometry.getAttribute('skinIndex'), geometry.getAttribute('skinWeight')];
-  if (first[0] && first[1]) sets.push(first as [BufferAttribute, BufferAttribute]);
-  for (let n = 1; ; n++) {
-    const index = geometry.getAttribute(`joints_${n}`);
-    const weight = geometry.getAttribute(`weights_${n}`);
-    if (!index || !weight) break;
-    sets.push([index as BufferAttribute, weight as BufferAttribute]);
-  }
-  return sets;
 }
 
 function hangingJoint(node: Object3D, jointOf: Map<Object3D, number>): number | undefined {

@@ -36,5 +36,6 @@ async function readFromDisk(url: URL): Promise<Uint8Array> {
 export function loadNets(ort: OrtModule): Promise<Nets> {
   const node = typeof process !== 'undefined' && !!process.versions?.node;
   instance ??= createNets(ort, (net) => (node ? readFromDisk(MODEL_URLS[net]) : fetchCached(MODEL_URLS[net])));
+  instance.catch(() => { instance = undefined; });
   return instance;
 }

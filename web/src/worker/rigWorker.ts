@@ -14,13 +14,15 @@ import { resultBuffers, type RigReply, type RigRequest, type WorkerMessage } fro
 // Threads only when the page is cross-origin isolated (COOP/COEP); the ort wasm files are served
 // from the site itself (vite copies them to ort/), never from a CDN.
 ort.env.wasm.numThreads = self.crossOriginIsolated ? Math.min(4, navigator.hardwareConcurrency || 1) : 1;
-ort.env.wasm.wasmPaths = new URL('./ort/', self.location.origin + import.meta.env.BASE_URL.replace(/^\.\//, '/')).href;
+// The worker runs from <base>assets/ in a build (<base>src/worker/ in dev, where any */ort/* path is served).
+ort.env.wasm.wasmPaths = new URL('../ort/', self.location.href).href;
 
 let env: Promise<RigEnvironment> | undefined;
 let session: RigSession | undefined;
 
 function environment(): Promise<RigEnvironment> {
   env ??= Promise.all([loadCore(), loadNets(ort as never)]).then(([core, nets]) => ({ core, nets }));
+  env.catch(() => { env = undefined; });  // a failed start (network, memory) is retried next time
   return env;
 }
 

@@ -1,0 +1,76 @@
+/**
+ * Stand-ins for the rigging worker, served in place of rigWorker.ts so the page's side of rigging
+ * (progress bars, Cancel, errors, re-clustering, updates) can be tested without trained networks.
+ * Each speaks the real protocol (worker/protocol.ts).
+ *
+ * - 'chain': answers every request with a chain of joints up the middle of the mesh, as many as
+ *   0.2 / bandwidth (so the level-of-detail slider visibly changes the count), each vertex bound
+ *   to its nearest joint; reskin / reconnect keep the joints they are given.
+ * - 'hang': reports the first two stages, then never answers (for Cancel).
+ * - 'fail': fails in the joints stage with a RigError-shaped error.
+ */
+export type StubWorkerKind = 'chain' | 'hang' | 'fail';
+
+const CHAIN = String.raw`
+let mesh = null;
+function chain(count) {
+  const p = mesh.positions;
+  let minY = Infinity, maxY = -Infinity, sx = 0, sz = 0;
+  for (let i = 0; i < p.length; i += 3) { minY = Math.min(minY, p[i + 1]); maxY = Math.max(maxY, p[i + 1]); sx += p[i]; sz += p[i + 2]; }
+  const n = p.length / 3;
+  const joints = new Float32Array(count * 3);
+  for (let j = 0; j < count; j++) joints.set([sx / n, minY + ((j + 0.5) / count) * (maxY - minY), sz / n], 3 * j);
+  const parents = new Int32Array(count).map((_, j) => j - 1);
+  return { joints, parents, names: Array.from({ length: count }, (_, j) => 'joint_' + j), root: 0 };
+}
+function skin(skeleton) {
+  const p = mesh.positions, n = p.length / 3, J = skeleton.parents.length;
+  const joints = new Uint16Array(n), weights = new Float32Array(n).fill(1);
+  for (let v = 0; v < n; v++) {
+    let best = 0, bestD = Infinity;
+    for (let j = 0; j < J; j++) {
+      const d = (p[3 * v] - skeleton.joints[3 * j]) ** 2 + (p[3 * v + 1] - skeleton.joints[3 * j + 1]) ** 2 + (p[3 * v + 2] - skeleton.joints[3 * j + 2]) ** 2;
+      if (d < bestD) { best = j; bestD = d; }
+    }
+    joints[v] = best;
+  }
+  return { k: 1, joints, weights };
+}
+self.onmessage = (e) => {
+  const r = e.data;
+  if (r.mesh) mesh = r.mesh;
+  for (const stage of ['preprocess', 'joints', 'connectivity', 'skinning']) self.postMessage({ type: 'progress', id: r.id, stage, fraction: 0 });
+  let skeleton;
+  if (r.type === 'reskin' || r.type === 'skin') skeleton = r.skeleton;
+  else if (r.type === 'reconnect') {
+    const count = r.joints.length / 3;
+    skeleton = { joints: r.joints, parents: new Int32Array(count).map((_, j) => j - 1), names: Array.from({ length: count }, (_, j) => 'joint_' + j), root: 0 };
+  } else skeleton = chain(Math.max(2, Math.round(0.2 / ((r.options && r.options.bandwidth) || 0.05))));
+  const n = mesh.positions.length / 3;
+  const result = {
+    mesh, vertexMap: Int32Array.from({ length: n }, (_, v) => v), skeleton, influences: skin(skeleton),
+    seconds: { preprocess: 0.1, joints: 0.2, connectivity: 0.1, skinning: 0.3 }, warnings: [], learntBandwidth: 0.05,
+  };
+  setTimeout(() => self.postMessage({ type: r.type, id: r.id, result }), 100);
+};
+`;
+
+const HANG = String.raw`
+self.onmessage = (e) => {
+  const r = e.data;
+  self.postMessage({ type: 'progress', id: r.id, stage: 'preprocess', fraction: 0 });
+  setTimeout(() => self.postMessage({ type: 'progress', id: r.id, stage: 'joints', fraction: 0.2 }), 50);
+};
+`;
+
+const FAIL = String.raw`
+self.onmessage = (e) => {
+  const r = e.data;
+  self.postMessage({ type: 'progress', id: r.id, stage: 'joints', fraction: 0.2 });
+  self.postMessage({ type: r.type, id: r.id, error: { stage: 'joints', code: 'NO_JOINTS', message: 'no joint found: lower the density threshold' } });
+};
+`;
+
+export function stubWorkerSource(kind: StubWorkerKind): string {
+  return kind === 'chain' ? CHAIN : kind === 'hang' ? HANG : FAIL;
+}

@@ -1,0 +1,80 @@
+// `rignet rig` / `rignet skin` as a user runs them: a child process on the built-in sample and on
+// bad input. Needs the committed networks; skips with the reason when they are absent.
+import { spawnSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { describe, expect, it } from 'vitest';
+import { validateGlb } from '../../../web/src/export/validateGlb';
+import { parseModel } from '../../../web/src/load/loadModel';
+import { readSkeleton } from '../../../web/src/load/readSkeleton';
+
+const BIN = fileURLToPath(new URL('../../../bin/rignet.mjs', import.meta.url));
+const MODELS = ['joint', 'bone', 'root', 'skin'].map((n) => fileURLToPath(new URL(`../../../models/onnx/${n}.onnx`, import.meta.url)));
+const haveModels = MODELS.every(existsSync);
+
+function rignet(...args: string[]) {
+  const r = spawnSync(process.execPath, [BIN, ...args], { encoding: 'utf8', timeout: 120_000 });
+  return { code: r.status, stdout: r.stdout, stderr: r.stderr };
+}
+
+describe.skipIf(!haveModels)('rignet rig / skin (needs models/onnx/*.onnx)', () => {
+  const dir = mkdtempSync(join(tmpdir(), 'rignet-cli-'));
+
+  it('rigs the built-in sample when no input is given: a valid rigged GLB and a JSON summary', async () => {
+    const out = join(dir, 'sample.glb'), summary = join(dir, 'sample.json');
+    const r = rignet('rig', '-o', out, '--json', summary);
+    expect(r.stderr.split('\n').filter((l) => l.startsWith('error'))).toEqual([]);
+    expect(r.code).toBe(0);
+    const bytes = readFileSync(out);
+    const validation = await validateGlb(bytes);
+    expect(validation.errors).toBe(0);
+    const s = JSON.parse(readFileSync(summary, 'utf8'));
+    expect(s.vertices).toBeGreaterThan(3000);
+    expect(s.joints).toBeGreaterThanOrEqual(2);
+    for (const stage of ['preprocess', 'joints', 'connectivity', 'skinning']) expect(s.seconds[stage]).toBeGreaterThan(0);
+    const model = await parseModel([{ name: 'sample.glb', data: bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) }]);
+    const { skeleton, influences } = readSkeleton(model.object);
+    expect(skeleton.parents.length).toBe(s.joints);
+    expect(skeleton.parents.filter((p) => p === -1).length).toBe(1);
+    for (let v = 0; v < influences.weights.length / influences.k; v++) {
+      let sum = 0;
+      for (let i = 0; i < influences.k; i++) sum += influences.weights[v * influences.k + i];
+      expect(Math.abs(sum - 1)).toBeLessThan(1e-3);
+    }
+  }, 180_000);
+
+  it('skin keeps the input skeleton and writes new weights', async () => {
+    const sample = fileURLToPath(new URL('../../../web/public/samples/quadruped.glb', import.meta.url));
+    const out = join(dir, 'skinned.glb');
+    const r = rignet('skin', sample, '-o', out);
+    expect(r.code).toBe(0);
+    const bytes = readFileSync(out), ref = readFileSync(sample);
+    const read = async (b: Buffer, name: string) => readSkeleton((await parseModel([{ name, data: b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength) }])).object);
+    const a = await read(bytes, 'skinned.glb'), b = await read(ref, 'quadruped.glb');
+    expect(a.skeleton.names).toEqual(b.skeleton.names);
+    for (let i = 0; i < a.skeleton.joints.length; i++) expect(a.skeleton.joints[i]).toBeCloseTo(b.skeleton.joints[i], 4);
+  }, 180_000);
+
+  it.each([
+    ['empty.obj', ''],
+    ['noise.glb', 'not a glb at all'],
+    ['points.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\n'],
+    ['nan.obj', 'v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n'],
+  ])('refuses %s with exit 2 and one error line', (name, text) => {
+    const file = join(dir, name);
+    writeFileSync(file, text);
+    const r = rignet('rig', file, '-o', join(dir, 'x.glb'));
+    expect(r.code).toBe(2);
+    const lines = r.stderr.trim().split('\n');
+    expect(lines).toHaveLength(1);
+    expect(lines[0]).toMatch(/^error: /);
+  }, 60_000);
+
+  it('requires --out', () => {
+    const r = rignet('rig');
+    expect(r.code).toBe(2);
+    expect(r.stderr).toBe('error: rig: --out FILE is required\n');
+  });
+});

@@ -1,0 +1,31 @@
+/**
+ * The words the rigging workspace shows users: a RigError as one line naming where it happened and
+ * what went wrong, run times, warnings as a sentence.
+ */
+import type { RigError } from '../core/rigError.ts';
+import type { RigResult } from '../rig/types.ts';
+
+const STAGE_LABEL: Record<string, string> = {
+  load: 'Loading', preprocess: 'Preparing the mesh', joints: 'Finding joints', connectivity: 'Connecting bones',
+  skinning: 'Skinning', export: 'Export', validate: 'Checking the rig', core: 'Rigging',
+};
+
+/** A RigError as one line for the user: where it happened, then what. */
+export function userMessage(e: RigError): string {
+  if (e.code === 'TIMEOUT') return `Rigging ${e.message}.`;
+  if (e.code === 'INTERNAL' && /\.onnx|HTTP 404/.test(e.message)) return `The rigging networks could not be loaded (${e.message}).`;
+  return `${STAGE_LABEL[e.stage] ?? 'Rigging'} failed: ${e.message}`;
+}
+
+export function totalSeconds(r: RigResult): string {
+  const s = Object.values(r.seconds).reduce((a, b) => a + b, 0);
+  return s < 10 ? `${s.toFixed(1)} s` : `${Math.round(s)} s`;
+}
+
+export function warningText(warnings: string[]): string {
+  return warnings.length ? ` ${capitalise(warnings.join('; '))}.` : '';
+}
+
+export function capitalise(text: string): string {
+  return text.charAt(0).toUpperCase() + text.slice(1);
+}

@@ -1,0 +1,170 @@
+/**
+ * The "Rig" section of the side panel: the Rig and Cancel buttons, a progress bar per pipeline
+ * stage, the message line (errors name the stage and the problem), the "file's own rig" button, and
+ * the joint detection controls that re-cluster without re-running the networks: level of detail
+ * (mean-shift bandwidth h, normalised units, starting at the network's learnt h), density threshold
+ * (a log slider, 1e-6 .. 1e-2) and left/right symmetry. It only shows state and reports clicks.
+ */
+import type { ClusterOptions } from '../rig/clusterJoints.ts';
+import type { StageName } from '../rig/types.ts';
+
+export interface RigPanelEvents {
+  rig(options: ClusterOptions): void;
+  cancel(): void;
+  showFileRig(): void;
+  /** A detection control was released: re-cluster with these options. */
+  recluster(options: ClusterOptions): void;
+}
+
+export type MessageKind = 'info' | 'warning' | 'error';
+
+const STAGES: StageName[] = ['preprocess', 'joints', 'connectivity', 'skinning'];
+/** RigNet's default density threshold. */
+const DEFAULT_THRESHOLD_LOG10 = -5;
+
+function byId<T extends HTMLElement>(id: string): T {
+  const found = document.getElementById(id);
+  if (!found) throw new Error(`page is missing #${id}`);
+  return found as T;
+}
+
+export class RigPanel {
+  private readonly run = byId<HTMLButtonElement>('rig-run');
+  private readonly cancelButton = byId<HTMLButtonElement>('rig-cancel');
+  private readonly fileRig = byId<HTMLButtonElement>('rig-file');
+  private readonly message = byId<HTMLParagraphElement>('rig-message');
+  private readonly detail = byId<HTMLFieldSetElement>('rig-detail');
+  private readonly bandwidth = byId<HTMLInputElement>('bandwidth');
+  private readonly bandwidthValue = byId<HTMLOutputElement>('bandwidth-value');
+  private readonly threshold = byId<HTMLInputElement>('threshold');
+  private readonly thresholdValue = byId<HTMLOutputElement>('threshold-value');
+  private readonly symmetry = byId<HTMLInputElement>('symmetry');
+  private readonly stageList = byId<HTMLOListElement>('rig-stages');
+  private readonly stageRows = new Map<StageName, HTMLElement>();
+  /** The learnt bandwidth of the current network rig, if any: the detail slider starts there. */
+  private learnt: number | undefined;
+
+  constructor(events: RigPanelEvents) {
+    for (const stage of STAGES) this.stageRows.set(stage, document.querySelector<HTMLElement>(`#rig-stages [data-stage="${stage}"]`)!);
+    this.run.addEventListener('click', () => events.rig(this.clusterOptions(false)));
+    this.cancelButton.addEventListener('click', () => events.cancel());
+    this.fileRig.addEventListener('click', () => events.showFileRig());
+    for (const input of [this.bandwidth, this.threshold]) {
+      input.addEventListener('input', () => this.showValues());
+      // 'change' fires when the thumb is let go: one re-cluster per adjustment, not per pixel.
+      input.addEventListener('change', () => events.recluster(this.clusterOptions(true)));
+    }
+    this.symmetry.addEventListener('change', () => events.recluster(this.clusterOptions(true)));
+    this.showValues();
+  }
+
+  /** A model is loaded (or not); `skinned`: it has a rig of its own to show. */
+  setModel(loaded: boolean, skinned: boolean): void {
+    this.run.disabled = !loaded;
+    this.fileRig.hidden = !skinned;
+    this.resetStages();
+    this.setDetail(undefined);
+    this.showMessage(null);
+  }
+
+  /** While a request runs: Cancel instead of Rig, controls locked. */
+  setBusy(busy: boolean): void {
+    this.run.hidden = busy;
+    this.cancelButton.hidden = !busy;
+    this.fileRig.disabled = busy;
+    this.detail.disabled = busy || this.learnt === undefined;
+  }
+
+  /** Starts showing a request's progress; `stages`: those it will run (the others stay blank). */
+  startStages(stages: StageName[]): void {
+    this.resetStages();
+    this.stageList.hidden = false;
+    for (const stage of STAGES) this.stageRows.get(stage)!.classList.toggle('is-skipped', !stages.includes(stage));
+  }
+
+  /** A progress message: `stage` has started; the stages before it are done. */
+  progress(stage: StageName): void {
+    const at = STAGES.indexOf(stage);
+    STAGES.forEach((s, i) => {
+      const row = this.stageRows.get(s)!;
+      if (row.classList.contains('is-skipped')) return;
+      row.classList.toggle('is-done', i < at);
+      row.classList.toggle('is-active', i === at);
+    });
+  }
+
+  /** The request finished: every stage it ran is done, with its time. */
+  finishStages(seconds: Partial<Record<StageName, number>>): void {
+    for (const stage of STAGES) {
+      const row = this.stageRows.get(stage)!;
+      row.classList.remove('is-active');
+      if (row.classList.contains('is-skipped')) continue;
+      row.classList.add('is-done');
+      const s = seconds[stage];
+      row.querySelector('.stage-time')!.textContent = s !== undefined && s > 0 ? formatSeconds(s) : '';
+    }
+  }
+
+  /** A failed or cancelled request: the active stage stops where it was. */
+  stopStages(): void {
+    for (const row of this.stageRows.values()) row.classList.remove('is-active');
+  }
+
+  /** Blank bars, hidden until the next request. */
+  resetStages(): void {
+    this.stageList.hidden = true;
+    for (const row of this.stageRows.values()) {
+      row.classList.remove('is-active', 'is-done', 'is-skipped');
+      row.querySelector('.stage-time')!.textContent = '';
+    }
+  }
+
+  /** The detection controls work on a network rig only (they re-cluster its joint field). */
+  setDetail(learntBandwidth: number | undefined, keepSlider = false): void {
+    const first = this.learnt === undefined;
+    this.learnt = learntBandwidth;
+    this.detail.disabled = learntBandwidth === undefined;
+    this.detail.hidden = learntBandwidth === undefined;
+    if (learntBandwidth !== undefined && (first || !keepSlider)) {
+      this.bandwidth.value = String(learntBandwidth);
+      this.threshold.value = String(DEFAULT_THRESHOLD_LOG10);
+    }
+    this.showValues();
+  }
+
+  showMessage(text: string | null, kind: MessageKind = 'info'): void {
+    this.message.hidden = !text;
+    this.message.textContent = text ?? '';
+    this.message.classList.toggle('is-error', kind === 'error');
+    this.message.classList.toggle('is-warning', kind === 'warning');
+    this.message.setAttribute('role', kind === 'error' ? 'alert' : 'status');
+  }
+
+  /** The options of the controls; `withBandwidth` false leaves h to the network (a fresh rig). */
+  private clusterOptions(withBandwidth: boolean): ClusterOptions {
+    return {
+      ...(withBandwidth ? { bandwidth: Number(this.bandwidth.value) } : {}),
+      threshold: 10 ** Number(this.threshold.value),
+      symmetry: this.symmetry.checked,
+    };
+  }
+
+  private showValues(): void {
+    const h = Number(this.bandwidth.value);
+    const learnt = this.learnt !== undefined && Math.abs(h - this.learnt) < 5e-4 ? ' (learnt)' : '';
+    this.bandwidthValue.textContent = `h = ${h.toFixed(3)}${learnt}`;
+    this.thresholdValue.textContent = scientific(10 ** Number(this.threshold.value));
+  }
+}
+
+const SUPERSCRIPT: Record<string, string> = { '-': '⁻', '0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵', '6': '⁶', '7': '⁷', '8': '⁸', '9': '⁹' };
+
+/** 3.2e-5 -> "3.2 × 10⁻⁵". */
+function scientific(x: number): string {
+  const [mantissa, exponent] = x.toExponential(1).split('e') as [string, string];
+  return `${mantissa} × 10${[...exponent.replace('+', '')].map((c) => SUPERSCRIPT[c] ?? c).join('')}`;
+}
+
+function formatSeconds(s: number): string {
+  return s < 10 ? `${s.toFixed(1)} s` : `${Math.round(s)} s`;
+}
