@@ -140,14 +140,17 @@ int rn_interpolate_attributes(const int* F, int nF, const float* A, int nV, int 
  * order (the first k when there are more), padded with the vertex's own index. 1 <= k <= 64. */
 int rn_one_ring(const int* F, int nF, int nV, int k, int* nbr_out);
 
-/* Shortest-path distances along mesh edges from each source vertex to every vertex:
- * dist_out: #S x #V. Unreachable pairs (other components) get 8 + Euclidean distance (RigNet). */
+/* Shortest-path distances from each source vertex to every vertex: dist_out: #S x #V.
+ * Paths run along mesh edges and, between separate pieces (connected components), along RigNet's
+ * surface-graph links: each vertex to those of its 5 nearest vertices in another piece whose
+ * normals agree (cosine >= -0.5). Still unreachable pairs get 8 + Euclidean distance (RigNet). */
 int rn_geodesic_distances(const float* V, int nV, const int* F, int nF, const int* sources,
                           int nS, float* dist_out);
 
 /* Geodesic-ball neighbours (RigNet): row v of nbr_out (#V x k) is v itself, then up to k-1 other
- * vertices whose edge-path distance is below radius (chosen at random with seed when there are
- * more), padded with v. Other components are never neighbours. 1 <= k <= 64. */
+ * vertices whose path distance (as rn_geodesic_distances: mesh edges plus RigNet's links between
+ * pieces) is below radius, chosen at random with seed when there are more, padded with v.
+ * 1 <= k <= 64. */
 int rn_geodesic_neighbors(const float* V, int nV, const int* F, int nF, float radius, int k,
                           uint32_t seed, int* nbr_out);
 

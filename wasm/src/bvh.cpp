@@ -1,4 +1,5 @@
-// Internal BVH over triangles (bvh.h): binned-SAH build, watertight ray tests, closest points.
+// Internal BVH over triangles (bvh.h): binned-SAH build collapsed to 4-wide nodes, watertight
+// ray tests, closest points.
 //
 // Determinism: the build uses only float arithmetic, stable partitions and sorts under a total
 // order, so native and wasm builds produce the same tree and the same answers, ties included.
@@ -6,8 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstring>
+#include <limits>
 #include <numeric>
 
 #if defined(__SSE__)
@@ -471,18 +472,27 @@ RayHit Bvh::closest_hit(const float origin[3], const float dir[3], float t_max) 
 }
 
 bool Bvh::occluded(const float origin[3], const float dir[3], float t_max, int ignore_vertex,
-                   int* blocker) const {
+                   const int* hints, int n_hints, int* blocker) const {
   auto incident = [&](int k) {
     const int* tv = &tri_vertex_[3 * size_t(k)];
     return tv[0] == ignore_vertex || tv[1] == ignore_vertex || tv[2] == ignore_vertex;
   };
-  if (blocker && *blocker >= 0 && *blocker < int(face_.size()) && !incident(*blocker)) {
+  bool had_hint = false;
+  if (n_hints > 0) {
     const ShearedRay r = make_ray(origin, dir);
-    float t;
-    if (intersect(r, &tri_[9 * size_t(*blocker)], t_max, &t)) return true;
+    for (int i = 0; i < n_hints; ++i) {
+      const int k = hints[i];
+      if (k < 0 || k >= int(face_.size()) || incident(k)) continue;
+      had_hint = true;
+      float t;
+      if (intersect(r, &tri_[9 * size_t(k)], t_max, &t)) {
+        if (blocker) *blocker = k;
+        return true;
+      }
+    }
   }
   bool blocked = false;
-  traverse<true>(origin, dir, t_max, [&](const ShearedRay& r, int first, int count, float* t_limit) {
+  auto leaf = [&](const ShearedRay& r, int first, int count, float* t_limit) {
     for (int k = first; k < first + count; ++k) {
       if (incident(k)) continue;
       float t;
@@ -492,7 +502,12 @@ bool Bvh::occluded(const float origin[3], const float dir[3], float t_max, int i
       }
     }
     return false;
-  });
+  };
+  // Near the rays that were blocked, nearest first: the blocker is usually close to the origin
+  // (the wall around the bone) and the nearest one is the best hint for the next ray. Elsewhere
+  // the ray is probably free, every box on it must be visited anyway, and sorting only costs.
+  if (had_hint) traverse<true>(origin, dir, t_max, leaf);
+  else traverse<false>(origin, dir, t_max, leaf);
   return blocked;
 }
 
@@ -509,19 +524,33 @@ int Bvh::count_crossings(const float origin[3], const float dir[3]) const {
 }
 
 SurfacePoint Bvh::closest_point(const float p[3]) const {
+  // Boxes and triangle bounds are measured in float and pruned only when clearly farther than
+  // the best point so far (kPrune), so float rounding never changes the answer; the triangle
+  // distances themselves are exact-as-double.
+  constexpr float kPrune = 1.0f - 1e-5f;
   SurfacePoint best;
   best.dist2 = std::numeric_limits<double>::infinity();
+  float best2 = std::numeric_limits<float>::infinity();  // best.dist2 rounded up to a float
   const Vec3 q = load_vec3(p);
-  struct Entry { int child, count; double d2; };
+  const f4 px = broadcast(p[0]), py = broadcast(p[1]), pz = broadcast(p[2]), zero = broadcast(0);
+  struct Entry { int child, count; float d2; };
   Entry stack[kStack];
   int top = 0;
-  stack[top++] = {0, 0, 0.0};
+  stack[top++] = {0, 0, 0.0f};
   while (top > 0) {
     const Entry e = stack[--top];
-    if (e.d2 > best.dist2) continue;
+    if (e.d2 * kPrune > best2) continue;
     if (e.count > 0) {
       for (int k = e.child; k < e.child + e.count; ++k) {
         const float* t = &tri_[9 * size_t(k)];
+        float lower = 0;  // squared distance to the triangle's bounding box
+        for (int a = 0; a < 3; ++a) {
+          const float lo = std::min(t[a], std::min(t[3 + a], t[6 + a]));
+          const float hi = std::max(t[a], std::max(t[3 + a], t[6 + a]));
+          const float d = std::max(std::max(lo - p[a], p[a] - hi), 0.0f);
+          lower += d * d;
+        }
+        if (lower * kPrune > best2) continue;
         const Vec3 a = load_vec3(t), b = load_vec3(t + 3), c = load_vec3(t + 6);
         double w[3] = {1, 0, 0};
         closest_on_triangle(q, a, b, c, w);
@@ -530,24 +559,22 @@ SurfacePoint Bvh::closest_point(const float p[3]) const {
           best.dist2 = d2;
           best.face = face_[k];
           for (int i = 0; i < 3; ++i) best.bary[i] = w[i];
+          best2 = std::nextafter(float(d2), std::numeric_limits<float>::infinity());
         }
       }
       continue;
     }
     const Node& n = nodes_[e.child];
+    const f4 dx = max4(max4(load4(n.box[0][0]) - px, px - load4(n.box[1][0])), zero);
+    const f4 dy = max4(max4(load4(n.box[0][1]) - py, py - load4(n.box[1][1])), zero);
+    const f4 dz = max4(max4(load4(n.box[0][2]) - pz, pz - load4(n.box[1][2])), zero);
+    const f4 d2 = dx * dx + dy * dy + dz * dz;  // empty slots: +inf
+    float dist2[4];
+    std::memcpy(dist2, &d2, sizeof dist2);
     Entry found[4];
     int m = 0;
-    for (int i = 0; i < 4; ++i) {
-      if (n.count[i] < 0) continue;
-      double d2 = 0;
-      for (int a = 0; a < 3; ++a) {
-        double d = 0;
-        if (p[a] < n.box[0][a][i]) d = double(n.box[0][a][i]) - p[a];
-        else if (p[a] > n.box[1][a][i]) d = double(p[a]) - n.box[1][a][i];
-        d2 += d * d;
-      }
-      if (d2 <= best.dist2) found[m++] = {n.child[i], n.count[i], d2};
-    }
+    for (int i = 0; i < 4; ++i)
+      if (n.count[i] >= 0 && dist2[i] * kPrune <= best2) found[m++] = {n.child[i], n.count[i], dist2[i]};
     for (int i = 1; i < m; ++i)  // farthest pushed first
       for (int j = i; j > 0 && found[j].d2 > found[j - 1].d2; --j) std::swap(found[j], found[j - 1]);
     for (int i = 0; i < m; ++i) stack[top++] = found[i];

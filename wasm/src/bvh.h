@@ -39,12 +39,13 @@ class Bvh {
   // Nearest hit with t in (0, t_max]; dir need not be unit (t is in units of |dir|).
   RayHit closest_hit(const float origin[3], const float dir[3], float t_max) const;
   // True when a face not incident to vertex ignore_vertex (-1: none ignored) is hit with t in
-  // (0, t_max). Stops at the first such hit. blocker (may be null): in, a triangle to try first
-  // (-1: none); out, the triangle that blocked this ray (unchanged when none did). Coherent rays
-  // (one joint to neighbouring vertices) are mostly blocked by the same face, so passing the
-  // last blocker back skips most traversals; the answer does not depend on it.
+  // (0, t_max). Stops at the first such hit. hints: n_hints triangles (ids as returned in
+  // *blocker; -1 entries skipped) to try before traversing; blocker (may be null): out, the
+  // triangle that blocked the ray (unchanged when none did). Coherent rays (one joint to
+  // neighbouring vertices) are mostly blocked by the same few faces, so passing recent blockers
+  // back skips most traversals; the answer never depends on the hints.
   bool occluded(const float origin[3], const float dir[3], float t_max, int ignore_vertex,
-                int* blocker = nullptr) const;
+                const int* hints = nullptr, int n_hints = 0, int* blocker = nullptr) const;
   // Number of faces the ray crosses at t > 0, each crossing counted once.
   int count_crossings(const float origin[3], const float dir[3]) const;
   // Closest point of the surface to p.

@@ -19,7 +19,7 @@ int rn_geodesic_distances(const float* V, int nV, const int* F, int nF, const in
     if (nS < 0 || (nS > 0 && (!sources || !dist_out))) return RN_ERR_INVALID_ARGUMENT;
     for (int i = 0; i < nS; ++i)
       if (sources[i] < 0 || sources[i] >= nV) return RN_ERR_INDEX_OUT_OF_RANGE;
-    const rn::MeshGraph g = rn::build_mesh_graph(V, nV, F, nF);
+    const rn::MeshGraph g = rn::build_mesh_graph(V, nV, F, nF, /*bridge_components=*/true);
     rn::Dijkstra dijkstra(g);
     for (int i = 0; i < nS; ++i) {
       const int src = sources[i];

@@ -21,7 +21,7 @@ int rn_geodesic_neighbors(const float* V, int nV, const int* F, int nF, float ra
     if (s != RN_OK) return s;
     if (!std::isfinite(radius)) return RN_ERR_NON_FINITE;
     if (radius < 0 || k < 1 || k > 64 || !nbr_out) return RN_ERR_INVALID_ARGUMENT;
-    const rn::MeshGraph g = rn::build_mesh_graph(V, nV, F, nF);
+    const rn::MeshGraph g = rn::build_mesh_graph(V, nV, F, nF, /*bridge_components=*/true);
     rn::Dijkstra dijkstra(g);
     rn::Random random(seed);
     std::vector<int> candidates;

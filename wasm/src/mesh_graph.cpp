@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 
+#include "component_bridges.h"
 #include "vec3.h"
 
 namespace rn {
@@ -12,6 +13,8 @@ namespace rn {
 const float Dijkstra::kInfinity = std::numeric_limits<float>::infinity();
 
 namespace {
+
+constexpr int kBridgeNeighbors = 5;  // RigNet links each surface sample to its 5 nearest
 
 // Heap key of a non-negative distance and a vertex: integer order = (distance, vertex) order.
 inline uint64_t heap_key(float d, int v) {
@@ -28,7 +31,7 @@ inline float key_distance(uint64_t key) {
 
 }  // namespace
 
-MeshGraph build_mesh_graph(const float* V, int nV, const int* F, int nF) {
+MeshGraph build_mesh_graph(const float* V, int nV, const int* F, int nF, bool bridge_components) {
   // Directed half-edges (a, b) both ways, sorted and deduplicated: CSR rows in index order.
   std::vector<uint64_t> half;
   half.reserve(6 * size_t(nF));
@@ -39,6 +42,7 @@ MeshGraph build_mesh_graph(const float* V, int nV, const int* F, int nF) {
       half.push_back((uint64_t(a) << 32) | b);
       half.push_back((uint64_t(b) << 32) | a);
     }
+  if (bridge_components && V) append_component_bridges(V, nV, F, nF, kBridgeNeighbors, half);
   std::sort(half.begin(), half.end());
   half.erase(std::unique(half.begin(), half.end()), half.end());
 

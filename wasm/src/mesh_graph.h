@@ -25,7 +25,9 @@ struct MeshGraph {
 };
 
 // V: #V x 3 (may be null: all lengths 0), F: #F x 3, indices already checked.
-MeshGraph build_mesh_graph(const float* V, int nV, const int* F, int nF);
+// bridge_components: also link separate pieces the way RigNet's surface graph does
+// (component_bridges.h); needs V. Geodesic distances use it, the one-ring does not.
+MeshGraph build_mesh_graph(const float* V, int nV, const int* F, int nF, bool bridge_components = false);
 
 class Dijkstra {
  public:

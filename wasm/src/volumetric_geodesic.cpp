@@ -37,6 +37,7 @@ constexpr double kStopShort = 1e-5;      // relative to d
 constexpr double kPercentile = 0.15;
 constexpr double kFarFactor = 1.3;
 constexpr double kUnreachable = 8.0;
+constexpr int kMaxHints = 8;             // blocker hints tried before a BVH traversal
 
 // numpy.percentile(values, 100 q) with linear interpolation; values is reordered.
 double percentile(std::vector<double>& values, double q) {
@@ -61,7 +62,7 @@ int rn_volumetric_geodesic(const float* V, int nV, const int* F, int nF, const f
     if (!dist_out) return RN_ERR_INVALID_ARGUMENT;
 
     const rn::Bvh bvh(V, nV, F, nF);
-    const rn::MeshGraph graph = rn::build_mesh_graph(V, nV, F, nF);
+    const rn::MeshGraph graph = rn::build_mesh_graph(V, nV, F, nF, /*bridge_components=*/true);
     rn::Dijkstra dijkstra(graph);
 
     // Children of each joint (CSR), the segments of its bone.
@@ -76,6 +77,7 @@ int rn_volumetric_geodesic(const float* V, int nV, const int* F, int nF, const f
     }
 
     std::vector<double> bone_dist(nV);
+    std::vector<int> blocker_of(nV);  // per bone: the face that hid each vertex, -1 if none
     std::vector<uint8_t> visible(nV);
     std::vector<double> visible_dist;
     std::vector<int> seeds;
@@ -86,7 +88,8 @@ int rn_volumetric_geodesic(const float* V, int nV, const int* F, int nF, const f
       const Vec3 joint = rn::load_vec3(J + 3 * j);
       // 1. Closest bone point and visibility of every vertex.
       visible_dist.clear();
-      int blocker = -1;  // the last face that hid a vertex: tried first for the next one
+      std::fill(blocker_of.begin(), blocker_of.end(), -1);
+      int last_blocker = -1;
       for (int v = 0; v < nV; ++v) {
         const Vec3 q = rn::load_vec3(V + 3 * size_t(v));
         Vec3 p = joint;
@@ -106,7 +109,19 @@ int rn_volumetric_geodesic(const float* V, int nV, const int* F, int nF, const f
           float origin[3], dir[3];
           rn::store_vec3(p, origin);
           rn::store_vec3(q - p, dir);
-          seen = !bvh.occluded(origin, dir, float(1.0 - kStopShort), v, &blocker);
+          // Hints: the faces that hid the previous vertex and v's already-visited neighbours.
+          int hints[kMaxHints];
+          int n_hints = 0;
+          hints[n_hints++] = last_blocker;
+          for (int e = graph.offset[v]; e < graph.offset[v + 1] && n_hints < kMaxHints; ++e) {
+            const int u = graph.nbr[e];
+            const int b = u < v ? blocker_of[u] : -1;
+            if (b >= 0 && b != hints[n_hints - 1]) hints[n_hints++] = b;
+          }
+          int blocker = -1;
+          seen = !bvh.occluded(origin, dir, float(1.0 - kStopShort), v, hints, n_hints, &blocker);
+          blocker_of[v] = blocker;
+          if (blocker >= 0) last_blocker = blocker;
         }
         visible[v] = seen;
         if (seen) visible_dist.push_back(d);

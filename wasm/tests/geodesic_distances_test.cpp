@@ -59,3 +59,42 @@ TEST(GeodesicDistances, RejectsBadSources) {
   EXPECT_EQ(rn_geodesic_distances(m.V.data(), 6, m.F.data(), 2, &ok, 1, D.data()),
             RN_ERR_NON_FINITE);
 }
+
+// Two grids side by side with a gap of one cell, as separately modelled pieces: RigNet's
+// nearest-neighbour links make the second reachable across the gap (not 8 + Euclidean).
+static fx::Mesh two_grids_with_gap(int n, double h, double gap, bool flip_second) {
+  fx::Mesh m = fx::grid(n, n, h);
+  const int base = m.nV();
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.add_vertex(n * h + gap + i * h, j * h, 0);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      int a = base + j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+      if (flip_second) { m.add_face(a, c, b); m.add_face(a, d, c); }
+      else { m.add_face(a, b, c); m.add_face(a, c, d); }
+    }
+  return m;
+}
+
+TEST(GeodesicDistances, SeparatePiecesAreBridgedLikeRigNet) {
+  const int n = 4;
+  const double h = 0.1;
+  fx::Mesh m = two_grids_with_gap(n, h, h, false);
+  const int src = n;  // (n, 0): the first grid's corner facing the gap
+  std::vector<float> D(m.nV());
+  ASSERT_EQ(rn_geodesic_distances(m.V.data(), m.nV(), m.F.data(), m.nF(), &src, 1, D.data()), RN_OK);
+  const int across = (n + 1) * (n + 1);  // (0, 0) of the second grid, h away from the source
+  EXPECT_NEAR(D[across], h, 1e-6);
+  for (float d : D) EXPECT_LT(d, 2.0f);  // every vertex reached through the bridge
+}
+
+TEST(GeodesicDistances, PiecesFacingAwayAreNotBridged) {
+  // Opposite normals (cosine -1 < -0.5): RigNet drops the link, so the pieces stay apart.
+  const int n = 4;
+  const double h = 0.1;
+  fx::Mesh m = two_grids_with_gap(n, h, h, true);
+  const int src = n;
+  std::vector<float> D(m.nV());
+  ASSERT_EQ(rn_geodesic_distances(m.V.data(), m.nV(), m.F.data(), m.nF(), &src, 1, D.data()), RN_OK);
+  EXPECT_NEAR(D[(n + 1) * (n + 1)], 8 + h, 1e-5);
+}

@@ -3,6 +3,8 @@
  * returns the exit code (0 ok, 1 failure, 2 bad usage via UsageError).
  */
 import type { OptionSpec, ParsedCommand } from './cliArgs.ts';
+import { BENCH_DETAILS, BENCH_OPTIONS, runBench } from './benchCommand.ts';
+import { EVAL_DETAILS, EVAL_OPTIONS, runEval } from './evalCommand.ts';
 import { runRig, runSkin } from './rigCommand.ts';
 
 export interface Command {
@@ -15,11 +17,6 @@ export interface Command {
   options: OptionSpec;
   run(args: ParsedCommand): Promise<number>;
 }
-
-const notImplemented = (name: string) => async () => {
-  process.stderr.write(`error: ${name}: not implemented yet\n`);
-  return 1;
-};
 
 const common: OptionSpec = { help: { type: 'boolean', short: 'h' } };
 
@@ -56,17 +53,17 @@ export const COMMANDS: Command[] = [
   {
     name: 'eval',
     summary: "score predicted rigs against reference rigs (the paper's Tables 1 and 2)",
-    usage: 'DATASET_DIR',
-    details: [],
-    options: { ...common },
-    run: notImplemented('eval'),
+    usage: '--data DIR [--list ids.txt] [--limit N] [--out report.json] [--md report.md] [--name NAME]',
+    details: EVAL_DETAILS,
+    options: { ...common, ...EVAL_OPTIONS },
+    run: runEval,
   },
   {
     name: 'bench',
-    summary: 'time each pipeline stage on a model',
-    usage: 'MODEL',
-    details: [],
-    options: { ...common },
-    run: notImplemented('bench'),
+    summary: 'time each pipeline stage and core step on 1K-100K-vertex inputs (Node, headless Chromium)',
+    usage: '[core] [--browser] [--json FILE] [--md FILE] [--runs N]',
+    details: BENCH_DETAILS,
+    options: { ...common, ...BENCH_OPTIONS },
+    run: runBench,
   },
 ];

@@ -1,0 +1,64 @@
+// Benchmark inputs: midpoint subdivision's counts, the sample at each target size within 10%,
+// the native benchmark's scenes rebuilt with its exact vertex counts, and the timing proxy.
+import { fileURLToPath } from 'node:url';
+import { readFileSync } from 'node:fs';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { BENCH_SIZES, meshOfSize, midpointSubdivide } from '../../web/src/bench/benchMeshes';
+import { benchScenes } from '../../web/src/bench/benchScenes';
+import { timedCore } from '../../web/src/bench/timedCore';
+import { loadCore } from '../../web/src/core/loadCore';
+import type { RignetCore } from '../../web/src/core/rignetCore';
+import { extractMesh } from '../../web/src/load/extractMesh';
+import { parseModel } from '../../web/src/load/loadModel';
+import type { TriangleMesh } from '../../web/src/rig/types';
+
+let core: RignetCore;
+let sample: TriangleMesh;
+
+beforeAll(async () => {
+  core = await loadCore();
+  const b = readFileSync(fileURLToPath(new URL('../../web/public/samples/humanoid.glb', import.meta.url)));
+  const model = await parseModel([{ name: 'humanoid.glb', data: b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength) as ArrayBuffer }]);
+  const e = extractMesh(model.object, { weld: 'all' });
+  sample = { positions: e.positions, faces: Int32Array.from(e.indices) };
+});
+
+describe('bench meshes', () => {
+  it('midpoint subdivision adds one vertex per edge and quadruples the faces, on the same surface', () => {
+    // Two triangles sharing an edge: 4 vertices, 5 edges.
+    const quad = { positions: new Float32Array([0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0]), faces: new Int32Array([0, 1, 2, 0, 2, 3]) };
+    const s = midpointSubdivide(quad);
+    expect(s.positions.length / 3).toBe(9);
+    expect(s.faces.length / 3).toBe(8);
+    expect([...s.positions].filter((_, i) => i % 3 === 2).every((z) => z === 0)).toBe(true);
+    const sub = midpointSubdivide(sample);
+    const repaired = core.repairMesh(sub.positions, sub.faces, 0);
+    expect(repaired.report.welded).toBe(0);
+    expect(repaired.report.nonManifoldEdges).toBe(0);
+  });
+
+  it.each(BENCH_SIZES)('makes the sample into %i vertices, within 10%%, the same twice', (target) => {
+    const mesh = meshOfSize(core, sample, target);
+    const n = mesh.positions.length / 3;
+    expect(Math.abs(n - target)).toBeLessThanOrEqual(0.1 * target);
+    if (target <= 5000) expect(meshOfSize(core, sample, target).positions).toEqual(mesh.positions);
+  }, 60_000);
+
+  it("rebuilds the native benchmark's scenes with its vertex counts", () => {
+    expect(benchScenes().map((s) => [s.name, s.mesh.positions.length / 3, s.parents.length])).toEqual([
+      ['sphere', 4902, 40], ['limbs', 5018, 40], ['sphere', 49614, 40], ['limbs', 50778, 40],
+    ]);
+  });
+
+  it('times every core call under the label current when it was made, through forStage too', () => {
+    const { core: timed, timings } = timedCore(core);
+    timings.label = 'preprocess';
+    timed.boundingBox(sample.positions);
+    timings.label = 'skinning';
+    timed.forStage('skinning').boundingBox(sample.positions);
+    timed.forStage('skinning').oneRing(sample.faces, sample.positions.length / 3, 10);
+    expect([...timings.totals.keys()].sort()).toEqual(['preprocess.boundingBox', 'skinning.boundingBox', 'skinning.oneRing']);
+    expect(timings.totals.get('skinning.boundingBox')!.calls).toBe(1);
+    expect(timed.boundingBox(sample.positions)).toEqual(core.boundingBox(sample.positions));
+  });
+});

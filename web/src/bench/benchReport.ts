@@ -1,0 +1,119 @@
+/**
+ * The benchmark report: pipeline stage timings per input size (Node and browser), the core steps
+ * inside each stage, artefact sizes, and the core steps one by one (wasm beside native). Pure; the
+ * CLI supplies the header and the measurements and writes the files.
+ */
+import type { CoreStepTiming } from './coreStepsBench';
+import { STAGES, type PipelineTimings } from './pipelineBench';
+
+export interface SizedTimings extends PipelineTimings {
+  /** The size asked for. */
+  target: number;
+  /** Peak resident memory of the process that ran this size alone (Node), MiB. */
+  peakRssMiB?: number;
+  /** Browser: JS heap (and wasm memories, when the browser measured them) after the runs, MiB. */
+  memoryMiB?: number;
+  memoryNote?: string;
+}
+
+export interface BrowserBench {
+  userAgent: string;
+  crossOriginIsolated: boolean;
+  ortThreads: number;
+  /** Since navigation start: page and modules loaded, core + networks downloaded and compiled. */
+  environmentReadyMs: number;
+  /** Since navigation start: the end of the first rig of the built-in sample. */
+  firstRigMs: number;
+  firstRigVertices: number;
+  sizes: SizedTimings[];
+  notes: string[];
+}
+
+export interface BenchReport {
+  header: string[];
+  artefacts: { name: string; bytes: number }[];
+  node?: { environmentMs: number; baselineRssMiB: number; sizes: SizedTimings[] };
+  browser?: BrowserBench;
+  core?: { wasm: CoreStepTiming[]; native: CoreStepTiming[]; nativeNote: string };
+  notes: string[];
+}
+
+const ms = (x: number | undefined) => (x === undefined || !Number.isFinite(x) ? '–' : x >= 100 ? x.toFixed(0) : x >= 10 ? x.toFixed(1) : x.toFixed(2));
+const mib = (bytes: number) => (bytes / 2 ** 20).toFixed(2);
+
+export function formatBenchMarkdown(r: BenchReport): string {
+  const out: string[] = [...r.header, ''];
+  if (r.artefacts.length) {
+    out.push('## Artefacts', '', '| file | bytes | MiB |', '|---|---|---|');
+    for (const a of r.artefacts) out.push(`| ${a.name} | ${a.bytes.toLocaleString('en')} | ${mib(a.bytes)} |`);
+    out.push('');
+  }
+  if (r.node) {
+    out.push('## Pipeline in Node (wasm core + onnxruntime-web)', '');
+    out.push(`Networks and core loaded and compiled in ${ms(r.node.environmentMs)} ms (the first size's process). A process that only loads them peaks at ${r.node.baselineRssMiB.toFixed(0)} MiB resident.`, '');
+    out.push(...stageTable(r.node.sizes, 'peak RSS MiB', (s) => s.peakRssMiB?.toFixed(0) ?? '–'), '');
+    out.push('### Core calls inside each stage (ms, median)', '', ...coreCallTable(r.node.sizes), '');
+  }
+  if (r.browser) {
+    const b = r.browser;
+    out.push('## Pipeline in headless Chromium', '');
+    out.push(`${b.userAgent}; cross-origin isolated: ${b.crossOriginIsolated}; onnxruntime threads: ${b.ortThreads}.`, '');
+    out.push(`- **first rig after page load: ${(b.firstRigMs / 1000).toFixed(2)} s** from navigation start to the end of the first rig of the built-in sample (${b.firstRigVertices} vertices), fresh browser profile: page, modules, wasm core and the four networks downloaded and compiled (${(b.environmentReadyMs / 1000).toFixed(2)} s of it), then preprocess, joints, connectivity and skinning.`);
+    for (const n of b.notes) out.push(`- ${n}`);
+    out.push('', ...stageTable(b.sizes, 'memory MiB', (s) => (s.memoryMiB === undefined ? '–' : `${s.memoryMiB.toFixed(0)}${s.memoryNote ? ` (${s.memoryNote})` : ''}`)), '');
+    out.push('### Core calls inside each stage (ms, median)', '', ...coreCallTable(b.sizes), '');
+  }
+  if (r.core) {
+    out.push('## Core steps one by one (ms, median)', '');
+    out.push(`The synthetic scenes of wasm/tools/rignet_core_bench.cpp (a sphere and 13 limbs, 40 joints), rebuilt identically for wasm. ${r.core.nativeNote}`, '');
+    out.push(...coreStepTable(r.core.wasm, r.core.native), '');
+  }
+  if (r.notes.length) out.push('## Notes', '', ...r.notes.map((n) => `- ${n}`), '');
+  return out.join('\n');
+}
+
+function stageTable(sizes: SizedTimings[], memoryTitle: string, memory: (s: SizedTimings) => string): string[] {
+  const lines = [
+    `| target | vertices | faces | joints found | ${STAGES.join(' ms | ')} ms | total ms | ${memoryTitle} |`,
+    `|---|---|---|---|${STAGES.map(() => '---|').join('')}---|---|`,
+  ];
+  for (const s of sizes) {
+    lines.push(`| ${s.target.toLocaleString('en')} | ${s.vertices.toLocaleString('en')} | ${s.faces.toLocaleString('en')} | ${s.joints} | ${STAGES.map((st) => ms(s.stageMs[st])).join(' | ')} | ${ms(s.totalMs)} | ${memory(s)} |`);
+  }
+  return lines;
+}
+
+function coreCallTable(sizes: SizedTimings[]): string[] {
+  const keys = [...new Set(sizes.flatMap((s) => Object.keys(s.coreMs)))];
+  keys.sort((a, b) => STAGES.indexOf(a.split('.')[0] as never) - STAGES.indexOf(b.split('.')[0] as never));
+  const lines = [`| stage | core call | ${sizes.map((s) => `${s.vertices.toLocaleString('en')} v`).join(' | ')} |`, `|---|---|${sizes.map(() => '---|').join('')}`];
+  for (const k of keys) {
+    const [stage, fn] = k.split('.');
+    lines.push(`| ${stage} | ${fn} | ${sizes.map((s) => ms(s.coreMs[k])).join(' | ')} |`);
+  }
+  // What is not in the core: networks (onnxruntime) and the TypeScript around them.
+  for (const stage of STAGES) {
+    lines.push(`| ${stage} | *not core (networks, JS)* | ${sizes.map((s) => {
+      const core = Object.entries(s.coreMs).filter(([k]) => k.startsWith(`${stage}.`)).reduce((t, [, v]) => t + v, 0);
+      return ms(Math.max(0, s.stageMs[stage] - core));
+    }).join(' | ')} |`);
+  }
+  return lines;
+}
+
+function coreStepTable(wasm: CoreStepTiming[], native: CoreStepTiming[]): string[] {
+  const scenes = [...new Map(wasm.map((w) => [`${w.mesh}/${w.n}`, w])).values()];
+  const lines = [
+    `| step | ${scenes.map((s) => `${s.mesh} ${s.n.toLocaleString('en')} v: wasm / native`).join(' | ')} |`,
+    `|---|${scenes.map(() => '---|').join('')}`,
+  ];
+  const steps = [...new Set(wasm.map((w) => w.step))];
+  for (const step of steps) {
+    lines.push(`| ${step} | ${scenes.map((s) => {
+      const w = wasm.find((x) => x.step === step && x.mesh === s.mesh && x.n === s.n);
+      const n = native.find((x) => x.step === step && x.mesh === s.mesh && x.n === s.n);
+      return `${ms(w?.ms)} / ${ms(n?.ms)}`;
+    }).join(' | ')} |`);
+  }
+  return lines;
+}

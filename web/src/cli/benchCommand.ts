@@ -1,0 +1,149 @@
+/**
+ * `rignet bench`: per-stage timings and peak memory of the pipeline on the built-in sample made
+ * into ~1K, 5K, 20K and 100K-vertex inputs (benchMeshes.ts), in Node and, with --browser, in
+ * headless Chromium; artefact sizes; and the core steps one by one (`rignet bench core`: wasm under
+ * Node beside the native binary when it is built). Medians of --runs runs.
+ *
+ * Each size runs in its own child process (`rignet bench --size N`), so its peak resident memory is
+ * that size's alone and one size's garbage never slows the next.
+ */
+import { execFileSync, spawnSync } from 'node:child_process';
+import { existsSync, readdirSync, statSync } from 'node:fs';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { benchCoreSteps, type CoreStepTiming } from '../bench/coreStepsBench.ts';
+import { BENCH_SIZES, meshOfSize } from '../bench/benchMeshes.ts';
+import { formatBenchMarkdown, type BenchReport, type SizedTimings } from '../bench/benchReport.ts';
+import { benchScenes } from '../bench/benchScenes.ts';
+import { benchPipeline } from '../bench/pipelineBench.ts';
+import { loadCore } from '../core/loadCore.ts';
+import { extractMesh } from '../load/extractMesh.ts';
+import type { TriangleMesh } from '../rig/types.ts';
+import { runBrowserBenchmark } from './browserBenchRunner.ts';
+import { numberOption, UsageError, type ParsedCommand } from './cliArgs.ts';
+import { readModel, writeOutput } from './modelFiles.ts';
+import { nodeEnvironment } from './nodeEnvironment.ts';
+import { SAMPLE_PATH } from './rigCommand.ts';
+import { formatRunHeader, runInfo } from './runHeader.ts';
+
+const REPO = fileURLToPath(new URL('../../../', import.meta.url));
+const BIN = join(REPO, 'bin/rignet.mjs');
+const NATIVE_BENCH = join(REPO, 'wasm/build/native/rignet_core_bench');
+const CHILD_TIMEOUT_MS = 1_800_000;
+
+export const BENCH_DETAILS = [
+  '  core               only the core steps, wasm under Node (and native when wasm/build/native/rignet_core_bench exists)',
+  '  --runs N           runs per measurement; the median is reported (default 3)',
+  `  --sizes LIST       comma-separated vertex counts (default ${BENCH_SIZES.join(',')})`,
+  '  --browser          also time the pipeline in headless Chromium (/usr/bin/chromium), with the first rig after page load',
+  '  --no-core          skip the core steps section',
+  '  --json FILE        write the measurements as JSON',
+  '  --md FILE          write the markdown report (docs/BENCHMARKS.md)',
+  '  --size N           time one size in this process and print one JSON line (what each size\'s child runs)',
+];
+
+export const BENCH_OPTIONS = {
+  runs: { type: 'string' }, sizes: { type: 'string' }, browser: { type: 'boolean' }, 'no-core': { type: 'boolean' },
+  json: { type: 'string' }, md: { type: 'string' }, size: { type: 'string' },
+} as const;
+
+export async function runBench(args: ParsedCommand): Promise<number> {
+  const v = args.values;
+  const sub = args.positionals[0];
+  if (args.positionals.length > 1 || (sub !== undefined && sub !== 'core')) throw new UsageError(`bench: unexpected argument ${args.positionals.at(-1)} (only "core")`);
+  const runs = Math.floor(numberOption('bench', 'runs', v.runs, 3, 1, 1000));
+  if (v.size !== undefined) return childSize(Math.floor(numberOption('bench', 'size', v.size, 0, 0, 2_000_000)), runs);
+  const sizes = typeof v.sizes === 'string' ? v.sizes.split(',').map((s) => Math.floor(numberOption('bench', 'sizes', s.trim(), 0, 100, 2_000_000))) : BENCH_SIZES;
+
+  const info = runInfo();
+  const report: BenchReport = { header: formatRunHeader(sub === 'core' ? 'Benchmarks: core steps' : 'Benchmarks', info), artefacts: artefacts(), notes: [] };
+  if (sub !== 'core') {
+    report.node = nodePipeline(sizes, runs);
+    if (v.browser) {
+      process.stderr.write('bench: headless Chromium...\n');
+      report.browser = await runBrowserBenchmark(sizes, runs);
+    }
+    report.notes.push('Inputs: the built-in humanoid sample (web/public/samples/humanoid.glb) simplified (rn_simplify) or midpoint-subdivided then simplified to each size (web/src/bench/benchMeshes.ts); deterministic.',
+      'Stages as RigSession times them; core calls by a timing proxy around the core (web/src/bench/timedCore.ts); "not core" is the networks (onnxruntime-web, wasm) and the TypeScript around them.',
+      `Machine shared with other jobs while measured; medians of ${runs} runs.`);
+  }
+  if (sub === 'core' || !v['no-core']) report.core = await coreSteps(runs);
+
+  if (typeof v.json === 'string') await writeOutput(v.json, JSON.stringify({ info, ...report }, null, 1) + '\n');
+  const md = formatBenchMarkdown(report);
+  if (typeof v.md === 'string') await writeOutput(v.md, md);
+  else process.stdout.write(md);
+  return 0;
+}
+
+/** One size in this process: one JSON line on stdout (size 0: only load the environment). */
+async function childSize(size: number, runs: number): Promise<number> {
+  const t0 = performance.now();
+  const env = await nodeEnvironment();
+  const environmentMs = performance.now() - t0;
+  let timings: SizedTimings | undefined;
+  if (size > 0) {
+    const mesh = meshOfSize(env.core, await sampleMesh(), size);
+    timings = { ...(await benchPipeline(env, mesh, runs)), target: size };
+  }
+  const peakRssMiB = process.resourceUsage().maxRSS / 1024;
+  process.stdout.write(JSON.stringify({ environmentMs, peakRssMiB, timings }) + '\n');
+  return 0;
+}
+
+function child(size: number, runs: number): { environmentMs: number; peakRssMiB: number; timings?: SizedTimings } {
+  process.stderr.write(`bench: ${size ? `${size.toLocaleString('en')} vertices` : 'environment only'} (${runs} runs)...\n`);
+  const r = spawnSync(process.execPath, [BIN, 'bench', '--size', String(size), '--runs', String(runs)], {
+    encoding: 'utf8', timeout: CHILD_TIMEOUT_MS, stdio: ['ignore', 'pipe', 'inherit'], maxBuffer: 1 << 26,
+  });
+  const line = r.stdout?.trim().split('\n').at(-1);
+  if (r.status !== 0 || !line) throw new Error(`bench: the ${size}-vertex run failed (exit ${r.status ?? r.signal})`);
+  return JSON.parse(line);
+}
+
+function nodePipeline(sizes: number[], runs: number): NonNullable<BenchReport['node']> {
+  const baseline = child(0, runs);
+  const rows: SizedTimings[] = [];
+  for (const size of sizes) {
+    const c = child(size, runs);
+    rows.push({ ...c.timings!, peakRssMiB: c.peakRssMiB });
+  }
+  return { environmentMs: baseline.environmentMs, baselineRssMiB: baseline.peakRssMiB, sizes: rows };
+}
+
+async function coreSteps(runs: number): Promise<NonNullable<BenchReport['core']>> {
+  const core = await loadCore();
+  const wasm: CoreStepTiming[] = [];
+  for (const scene of benchScenes()) {
+    process.stderr.write(`bench core: ${scene.name}, ${(scene.mesh.positions.length / 3).toLocaleString('en')} vertices (wasm)...\n`);
+    wasm.push(...benchCoreSteps(core, scene, runs));
+  }
+  let native: CoreStepTiming[] = [];
+  let nativeNote = 'No native figures: wasm/build/native/rignet_core_bench is not built (scripts/build-native).';
+  if (existsSync(NATIVE_BENCH)) {
+    process.stderr.write('bench core: native binary...\n');
+    try {
+      const text = execFileSync(NATIVE_BENCH, [], { encoding: 'utf8', timeout: 600_000 });
+      native = text.split('\n').filter((l) => l.startsWith('{')).map((l) => JSON.parse(l) as CoreStepTiming);
+      nativeNote = 'Native: wasm/build/native/rignet_core_bench (median of 3, its own timer), run right after the wasm steps.';
+    } catch (error) {
+      nativeNote = `The native benchmark failed: ${(error as Error).message.split('\n')[0]}`;
+    }
+  }
+  return { wasm, native, nativeNote };
+}
+
+function artefacts(): { name: string; bytes: number }[] {
+  const files: string[] = [];
+  const onnx = join(REPO, 'models/onnx');
+  if (existsSync(onnx)) files.push(...readdirSync(onnx).filter((f) => f.endsWith('.onnx')).sort().map((f) => `models/onnx/${f}`));
+  files.push('wasm/dist/rignet_core.wasm', 'wasm/dist/rignet_core.mjs',
+    'node_modules/onnxruntime-web/dist/ort-wasm-simd-threaded.wasm', 'node_modules/onnxruntime-web/dist/ort-wasm-simd-threaded.mjs');
+  return files.filter((f) => existsSync(join(REPO, f))).map((name) => ({ name, bytes: statSync(join(REPO, name)).size }));
+}
+
+async function sampleMesh(): Promise<TriangleMesh> {
+  const model = await readModel([SAMPLE_PATH]);
+  const e = extractMesh(model.object, { weld: 'all' });
+  return { positions: e.positions, faces: Int32Array.from(e.indices) };
+}

@@ -1,0 +1,78 @@
+/**
+ * Node side of `rignet bench --browser`: serves the app's sources with vite (the repository's
+ * vite.config.ts, so the same headers, cross-origin isolation and onnxruntime files as the app),
+ * opens headless Chromium (/usr/bin/chromium through playwright-core; never downloaded) on a page
+ * of that origin and runs web/src/bench/browserBench.ts in it.
+ *
+ * A first, throw-away browser profile loads the modules once so vite has transformed them and
+ * optimised its dependencies; the measured run then uses a fresh profile (empty HTTP and Cache API
+ * caches), so its first rig pays the downloads and compiles a first visit pays, but not vite's
+ * one-off transforms.
+ */
+import { mkdtemp, rm } from 'node:fs/promises';
+import { createServer as createNetServer, type AddressInfo } from 'node:net';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import type { BrowserBench } from '../bench/benchReport.ts';
+
+const REPO_ROOT = fileURLToPath(new URL('../../..', import.meta.url));
+const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+const CHROMIUM_ARGS = [
+  '--headless=new', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+  '--enable-blink-features=ForceEagerMeasureMemory',
+];
+const BENCH_MODULE = '/src/bench/browserBench.ts';
+// A small file of the site to open: the app itself would render (and compete for the cores).
+const BLANK_PAGE = 'samples/humanoid_rig.txt';
+const SAMPLE = '/samples/humanoid.glb';
+
+async function freePort(): Promise<number> {
+  const server = createNetServer();
+  await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
+  const { port } = server.address() as AddressInfo;
+  await new Promise((resolve) => server.close(resolve));
+  return port;
+}
+
+export async function runBrowserBenchmark(sizes: number[], runs: number, timeoutMs = 1_800_000): Promise<BrowserBench> {
+  const { createServer } = await import('vite');
+  const { chromium } = await import('playwright-core');
+  const port = await freePort();
+  const server = await createServer({
+    configFile: join(REPO_ROOT, 'vite.config.ts'),
+    root: join(REPO_ROOT, 'web'),
+    logLevel: 'warn',
+    clearScreen: false,
+    server: { host: '127.0.0.1', port, strictPort: true, open: false, hmr: false },
+  });
+  await server.listen();
+  const url = `http://127.0.0.1:${port}/`;
+  const run = async (measure: boolean): Promise<BrowserBench | undefined> => {
+    const profile = await mkdtemp(join(tmpdir(), 'rignet-bench-chromium-'));
+    const context = await chromium.launchPersistentContext(profile, { executablePath: CHROMIUM, args: CHROMIUM_ARGS });
+    try {
+      const page = context.pages()[0] ?? (await context.newPage());
+      page.setDefaultTimeout(timeoutMs);
+      await page.goto(url + BLANK_PAGE);
+      return await page.evaluate(async ({ module, sizes, runs, sample, measure }) => {
+        const m = await import(/* @vite-ignore */ module);
+        return measure ? m.runBrowserBench(sizes, runs, sample) : undefined;
+      }, { module: BENCH_MODULE, sizes, runs, sample: SAMPLE, measure });
+    } finally {
+      await context.close();
+      await rm(profile, { recursive: true, force: true });
+    }
+  };
+  try {
+    // Warm vite (a dependency re-optimisation may reload the page once: try twice).
+    await run(false).catch(() => run(false));
+    const result = await run(true);
+    if (!result) throw new Error('bench: the browser returned no result');
+    result.notes.unshift(`served by the vite dev server (unbundled modules, ${url}); modules transformed before the measured profile opened.`);
+    return result;
+  } finally {
+    await server.close();
+  }
+}

@@ -1,0 +1,121 @@
+/**
+ * Skeleton baseline (c), no networks: what the pipeline's clustering and tree building give when
+ * the joint network is replaced by plain geometry.
+ *
+ * 1. Repair and normalise the mesh as the pipeline does (longest side 1), simplified to the
+ *    networks' vertex budget when larger (rn_simplify).
+ * 2. Push every vertex inward along its negative (area-weighted) normal by half the distance to the
+ *    first surface hit of a ray cast that way: a point near the medial axis (the local shape
+ *    diameter's midpoint). Vertices whose ray hits nothing (open or inverted surfaces) are left out.
+ * 3. Cluster those points with the core's mean-shift (unit weights, RigNet's step and iteration
+ *    count, symmetric about x = 0 like the pipeline).
+ * 4. Root: the joint nearest the mesh centroid; bones: the minimum spanning tree of the joints on
+ *    Euclidean distance (rn_minimum_spanning_tree, no symmetry).
+ */
+import type { RignetCore } from '../core/rignetCore';
+import type { Skeleton, TriangleMesh } from '../rig/types';
+
+export interface GeometricSkeletonOptions {
+  /** Mean-shift bandwidth in the normalised frame. */
+  bandwidth?: number;
+  /** Density share below which a mode is dropped (see mean_shift.cpp). */
+  threshold?: number;
+  /** Simplify larger meshes to this many vertices first (the networks' budget). */
+  vertexBudget?: number;
+}
+
+export const GEOMETRIC_SKELETON_DEFAULTS: Required<GeometricSkeletonOptions> = {
+  bandwidth: 0.05,
+  threshold: 1e-4,
+  vertexBudget: 3000,
+};
+
+/** Offset of the ray origin below the surface, normalised units, so a ray never hits its own face. */
+const RAY_OFFSET = 1e-4;
+
+/** mesh in input units -> a skeleton in input units. Throws (RigError) when no point is found. */
+export function geometricSkeleton(core: RignetCore, mesh: TriangleMesh, options: GeometricSkeletonOptions = {}): Skeleton {
+  const o = { ...GEOMETRIC_SKELETON_DEFAULTS, ...options };
+  const repaired = core.repairMesh(mesh.positions, mesh.faces, 1e-6);
+  const transform = core.normalization(repaired.positions);
+  let positions = core.applyNormalization(repaired.positions, transform);
+  let faces = repaired.faces;
+  if (positions.length / 3 > o.vertexBudget) ({ positions, faces } = core.simplify(positions, faces, o.vertexBudget));
+
+  const normals = vertexNormals(positions, faces);
+  const nV = positions.length / 3;
+  const origins = new Float32Array(3 * nV), dirs = new Float32Array(3 * nV);
+  for (let i = 0; i < 3 * nV; i++) {
+    dirs[i] = -normals[i];
+    origins[i] = positions[i] + RAY_OFFSET * dirs[i];
+  }
+  const hits = core.rayCast(positions, faces, origins, dirs);
+  const medial: number[] = [];
+  for (let v = 0; v < nV; v++) {
+    const t = hits.t[v];
+    if (hits.face[v] < 0 || !Number.isFinite(t)) continue;
+    const half = (t + RAY_OFFSET) / 2;
+    for (let c = 0; c < 3; c++) medial.push(positions[3 * v + c] + half * dirs[3 * v + c]);
+  }
+  if (medial.length === 0) throw new Error('geometricSkeleton: no inward ray hit the surface (open or inverted mesh)');
+
+  const points = new Float32Array(medial);
+  const { joints } = core.meanShift(points, new Float32Array(points.length / 3).fill(1), {
+    bandwidth: o.bandwidth, densityThreshold: o.threshold, symmetric: true,
+  });
+  const nJ = joints.length / 3;
+  if (nJ === 0) throw new Error('geometricSkeleton: mean-shift found no mode');
+
+  const root = nearestTo(joints, centroid(positions));
+  const cost = new Float32Array(nJ * nJ);
+  for (let i = 0; i < nJ; i++) {
+    for (let j = 0; j < nJ; j++) {
+      cost[i * nJ + j] = Math.hypot(joints[3 * i] - joints[3 * j], joints[3 * i + 1] - joints[3 * j + 1], joints[3 * i + 2] - joints[3 * j + 2]);
+    }
+  }
+  const parents = nJ === 1 ? Int32Array.of(-1) : core.minimumSpanningTree(cost, nJ, root);
+  return {
+    joints: core.applyDenormalization(joints, transform),
+    parents,
+    root,
+    names: Array.from({ length: nJ }, (_, j) => `joint_${j}`),
+  };
+}
+
+/** #V x 3 unit vertex normals: the sum of the incident faces' area-weighted normals. */
+export function vertexNormals(positions: Float32Array, faces: Int32Array): Float32Array {
+  const n = new Float32Array(positions.length);
+  for (let f = 0; f < faces.length; f += 3) {
+    const a = 3 * faces[f], b = 3 * faces[f + 1], c = 3 * faces[f + 2];
+    const ux = positions[b] - positions[a], uy = positions[b + 1] - positions[a + 1], uz = positions[b + 2] - positions[a + 2];
+    const vx = positions[c] - positions[a], vy = positions[c + 1] - positions[a + 1], vz = positions[c + 2] - positions[a + 2];
+    // The cross product's length is twice the area: summing it weights each face by its area.
+    const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+    for (const v of [a, b, c]) {
+      n[v] += nx;
+      n[v + 1] += ny;
+      n[v + 2] += nz;
+    }
+  }
+  for (let v = 0; v < n.length; v += 3) {
+    const l = Math.hypot(n[v], n[v + 1], n[v + 2]);
+    if (l > 0) for (let c = 0; c < 3; c++) n[v + c] /= l;
+  }
+  return n;
+}
+
+function centroid(positions: Float32Array): [number, number, number] {
+  const s = [0, 0, 0];
+  for (let i = 0; i < positions.length; i++) s[i % 3] += positions[i];
+  const n = positions.length / 3;
+  return [s[0] / n, s[1] / n, s[2] / n];
+}
+
+function nearestTo(points: Float32Array, p: [number, number, number]): number {
+  let best = 0, bestDistance = Infinity;
+  for (let i = 0; i < points.length / 3; i++) {
+    const d = Math.hypot(points[3 * i] - p[0], points[3 * i + 1] - p[1], points[3 * i + 2] - p[2]);
+    if (d < bestDistance) [best, bestDistance] = [i, d];
+  }
+  return best;
+}

@@ -1,0 +1,52 @@
+/**
+ * A rigged model as the evaluation sees it: the bare mesh to rig, the reference skeleton and its
+ * dense weights on that mesh, and the metric frame's scale (METRICS.md: 1 / the longest side of the
+ * reference mesh's bounding box).
+ *
+ * The mesh is extractMesh's merge welded by position (as `rignet rig` reads a file), so the
+ * pipeline sees exactly what a user's file gives it and the weights live on the same vertices.
+ * For game rigs the reference keeps only its deforming joints (deformingJoints.ts).
+ */
+import type { Object3D } from 'three';
+import { extractMesh } from '../load/extractMesh';
+import { readSkeleton } from '../load/readSkeleton';
+import type { Skeleton, TriangleMesh } from '../rig/types';
+import { deformingJoints } from './deformingJoints';
+import { denseWeights } from './denseWeights';
+import { normalisationScale } from './normalisation';
+
+/** 'all': every joint of the file (RigNet data); 'deforming': weighted joints and their connectors. */
+export type ReferenceJoints = 'all' | 'deforming';
+
+export interface ReferenceRig {
+  /** The bare mesh, input units: positions #V x 3, faces #F x 3. */
+  mesh: TriangleMesh;
+  /** The reference skeleton, input units (the deforming subset when asked for). */
+  skeleton: Skeleton;
+  /** #V x #J reference weights on mesh's vertices, rows summing to 1. */
+  weights: Float32Array;
+  /** Multiply input-unit distances by this to get the metric frame's. */
+  scale: number;
+  /** Joints in the file, before any subset. */
+  fileJoints: number;
+  /** readSkeleton's repairs (separate trees joined, unweighted vertices bound). */
+  warnings: string[];
+}
+
+export function referenceRig(object: Object3D, joints: ReferenceJoints = 'all'): ReferenceRig {
+  const extracted = extractMesh(object, { weld: 'all' });
+  const reading = readSkeleton(object, { extracted });
+  const mesh = { positions: extracted.positions, faces: Int32Array.from(extracted.indices) };
+  const nV = mesh.positions.length / 3;
+  const fileJoints = reading.skeleton.parents.length;
+  let skeleton = reading.skeleton;
+  let jointMap: Int32Array | undefined;
+  if (joints === 'deforming') {
+    const subset = deformingJoints(reading.skeleton, reading.influences);
+    skeleton = subset.skeleton;
+    jointMap = new Int32Array(fileJoints).fill(-1);
+    subset.kept.forEach((j, i) => { jointMap![j] = i; });
+  }
+  const weights = denseWeights(reading.influences, nV, skeleton.parents.length, { jointMap });
+  return { mesh, skeleton, weights, scale: normalisationScale(mesh.positions), fileJoints, warnings: reading.warnings };
+}
