@@ -90,8 +90,21 @@ def _character():
     pytest.skip("no validation character of 800-2500 vertices among the first 40")
 
 
+def _largest_piece(V, F):
+    """The largest connected component as a mesh of its own: the exact geodesic stays on one
+    piece, while the core links separate pieces as RigNet does, which may shortcut between them."""
+    comp, _ = rc.connected_components(F, len(V))
+    big = np.bincount(comp).argmax()
+    keep = np.flatnonzero(comp == big)
+    remap = np.full(len(V), -1, np.int64)
+    remap[keep] = np.arange(len(keep))
+    F2 = remap[F[np.all(comp[F] == big, axis=1)]]
+    return V[keep], F2.astype(np.int32)
+
+
 def test_character_edge_paths_close_to_exact():
     name, V, F = _character()
+    V, F = _largest_piece(V, F)
     sources = [0, len(V) // 3, (2 * len(V)) // 3]
     mean, p99, worst, absolute = compare(V, F, sources)
     print(f"\ncharacter {name} ({len(V)} vertices): edge-path excess over exact geodesic: "

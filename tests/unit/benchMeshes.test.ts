@@ -37,7 +37,7 @@ describe('bench meshes', () => {
     expect(repaired.report.nonManifoldEdges).toBe(0);
   });
 
-  it.each(BENCH_SIZES)('makes the sample into %i vertices, within 10%%, the same twice', (target) => {
+  it.each(BENCH_SIZES)('makes the sample into %i vertices, within 10 percent, the same twice', (target) => {
     const mesh = meshOfSize(core, sample, target);
     const n = mesh.positions.length / 3;
     expect(Math.abs(n - target)).toBeLessThanOrEqual(0.1 * target);

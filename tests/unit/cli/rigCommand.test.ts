@@ -34,7 +34,7 @@ describe.skipIf(!haveModels)('rignet rig / skin (needs models/onnx/*.onnx)', () 
     expect(s.vertices).toBeGreaterThan(3000);
     expect(s.joints).toBeGreaterThanOrEqual(2);
     for (const stage of ['preprocess', 'joints', 'connectivity', 'skinning']) expect(s.seconds[stage]).toBeGreaterThan(0);
-    const model = await parseModel([{ name: 'sample.glb', data: bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) }]);
+    const model = await parseModel([{ name: 'sample.glb', data: bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer }]);
     const { skeleton, influences } = readSkeleton(model.object);
     expect(skeleton.parents.length).toBe(s.joints);
     expect(skeleton.parents.filter((p) => p === -1).length).toBe(1);
@@ -51,7 +51,7 @@ describe.skipIf(!haveModels)('rignet rig / skin (needs models/onnx/*.onnx)', () 
     const r = rignet('skin', sample, '-o', out);
     expect(r.code).toBe(0);
     const bytes = readFileSync(out), ref = readFileSync(sample);
-    const read = async (b: Buffer, name: string) => readSkeleton((await parseModel([{ name, data: b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength) }])).object);
+    const read = async (b: Buffer, name: string) => readSkeleton((await parseModel([{ name, data: b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength) as ArrayBuffer }])).object);
     const a = await read(bytes, 'skinned.glb'), b = await read(ref, 'quadruped.glb');
     expect(a.skeleton.names).toEqual(b.skeleton.names);
     for (let i = 0; i < a.skeleton.joints.length; i++) expect(a.skeleton.joints[i]).toBeCloseTo(b.skeleton.joints[i], 4);

@@ -50,7 +50,7 @@ export function formatBenchMarkdown(r: BenchReport): string {
   }
   if (r.node) {
     out.push('## Pipeline in Node (wasm core + onnxruntime-web)', '');
-    out.push(`Networks and core loaded and compiled in ${ms(r.node.environmentMs)} ms (the first size's process). A process that only loads them peaks at ${r.node.baselineRssMiB.toFixed(0)} MiB resident.`, '');
+    out.push(`Core and networks loaded and compiled in ${ms(r.node.environmentMs)} ms by a process that does nothing else, which peaks at ${r.node.baselineRssMiB.toFixed(0)} MiB resident. Each size runs in a fresh process: its peak RSS includes that baseline.`, '');
     out.push(...stageTable(r.node.sizes, 'peak RSS MiB', (s) => s.peakRssMiB?.toFixed(0) ?? '–'), '');
     out.push('### Core calls inside each stage (ms, median)', '', ...coreCallTable(r.node.sizes), '');
   }
@@ -85,14 +85,12 @@ function stageTable(sizes: SizedTimings[], memoryTitle: string, memory: (s: Size
 
 function coreCallTable(sizes: SizedTimings[]): string[] {
   const keys = [...new Set(sizes.flatMap((s) => Object.keys(s.coreMs)))];
-  keys.sort((a, b) => STAGES.indexOf(a.split('.')[0] as never) - STAGES.indexOf(b.split('.')[0] as never));
   const lines = [`| stage | core call | ${sizes.map((s) => `${s.vertices.toLocaleString('en')} v`).join(' | ')} |`, `|---|---|${sizes.map(() => '---|').join('')}`];
-  for (const k of keys) {
-    const [stage, fn] = k.split('.');
-    lines.push(`| ${stage} | ${fn} | ${sizes.map((s) => ms(s.coreMs[k])).join(' | ')} |`);
-  }
-  // What is not in the core: networks (onnxruntime) and the TypeScript around them.
   for (const stage of STAGES) {
+    for (const k of keys.filter((key) => key.startsWith(`${stage}.`))) {
+      lines.push(`| ${stage} | ${k.slice(stage.length + 1)} | ${sizes.map((s) => ms(s.coreMs[k])).join(' | ')} |`);
+    }
+    // What is not in the core: networks (onnxruntime) and the TypeScript around them.
     lines.push(`| ${stage} | *not core (networks, JS)* | ${sizes.map((s) => {
       const core = Object.entries(s.coreMs).filter(([k]) => k.startsWith(`${stage}.`)).reduce((t, [, v]) => t + v, 0);
       return ms(Math.max(0, s.stageMs[stage] - core));

@@ -5,6 +5,7 @@
  * skeleton, score. A model that cannot be read or rigged is an invalid row, never a stopped run;
  * the JSON is rewritten every few models so a long run that is cut short keeps what it measured.
  */
+import { existsSync, readFileSync } from 'node:fs';
 import { basename, resolve } from 'node:path';
 import { loadCore } from '../core/loadCore.ts';
 import { evaluateModel, METHOD_TASKS, METHODS, type MethodName, type ModelEvaluation } from '../eval/evaluateModel.ts';
@@ -16,7 +17,7 @@ import { errorLine } from './exitCode.ts';
 import { datasetEntries } from './evalDataset.ts';
 import { readModel, writeOutput } from './modelFiles.ts';
 import { nodeEnvironment } from './nodeEnvironment.ts';
-import { formatRunHeader, runInfo } from './runHeader.ts';
+import { formatRunHeader, runInfo, runInfoLines } from './runHeader.ts';
 
 /** CLI spelling of each method. */
 const METHOD_FLAGS: Record<string, MethodName> = {
@@ -36,17 +37,20 @@ export const EVAL_DETAILS = [
   '  --joints all|deforming  reference joints: all (RigNet data) or weighted + connecting (game rigs; default all)',
   '  --dump DIR            also write each model\'s scored mesh and skeleton for scripts/baseline_bbw.py',
   '  --bbw DIR             merge the BBW weights scripts/baseline_bbw.py wrote in DIR',
+  '  --from A.json,B.json  no scoring: one markdown (--md) from the JSON reports of earlier runs, e.g. docs/QUALITY.md',
 ];
 
 export const EVAL_OPTIONS = {
   data: { type: 'string' }, list: { type: 'string' }, limit: { type: 'string' },
   out: { type: 'string', short: 'o' }, md: { type: 'string' }, name: { type: 'string' },
   methods: { type: 'string' }, joints: { type: 'string' }, dump: { type: 'string' }, bbw: { type: 'string' },
+  from: { type: 'string' },
 } as const;
 
 export async function runEval(args: ParsedCommand): Promise<number> {
   const v = args.values;
   const str = (k: string) => (typeof v[k] === 'string' ? (v[k] as string) : undefined);
+  if (str('from')) return mergeReports(str('from')!.split(',').filter(Boolean), str('md'));
   const data = str('data');
   if (!data) throw new UsageError('eval: --data DIR is required');
   if (args.positionals.length) throw new UsageError(`eval: unexpected argument ${args.positionals[0]} (the data set goes after --data)`);
@@ -96,6 +100,22 @@ export async function runEval(args: ParsedCommand): Promise<number> {
   }
   const report = await save(true);
   process.stdout.write(summaryLines(report).join('\n') + '\n');
+  return 0;
+}
+
+/** Several runs' JSON reports -> one markdown: this command's header, then each data set with its own run's header. */
+async function mergeReports(files: string[], md?: string): Promise<number> {
+  if (!md) throw new UsageError('eval: --from needs --md FILE to write');
+  const out = [...formatRunHeader('Quality', runInfo()), '', 'Each data set below was scored by its own run (its command, machine, date and commit under its heading); this file merges their JSON reports.', ''];
+  for (const file of files) {
+    if (!existsSync(file)) throw new UsageError(`eval: --from ${file}: no such file`);
+    const j = JSON.parse(readFileSync(file, 'utf8')) as ReturnType<typeof jsonReport>;
+    if (!j.options?.complete) process.stderr.write(`warning: ${file} is from a run that did not finish (${j.models.length} models)\n`);
+    const header = [`## ${j.dataset}`, '', ...runInfoLines(j.info), `- report: ${file}${j.options?.complete ? '' : ' (run not finished)'}`];
+    out.push(formatEvalMarkdown(summariseEvaluations(j.models, header, j.dataset, j.notes), 3));
+  }
+  await writeOutput(md, out.join('\n'));
+  process.stdout.write(`${md}: ${files.length} data sets\n`);
   return 0;
 }
 

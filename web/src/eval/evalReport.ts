@@ -51,9 +51,11 @@ const num = (x: number | null | undefined, digits: number) => (x === null || x =
 const printed = (x: number | null, digits = 1) => (x === null ? '–' : x.toFixed(digits));
 const seconds = (x: number | null) => (x === null || !Number.isFinite(x) ? '–' : x < 10 ? x.toFixed(2) : x.toFixed(1));
 
-export function formatEvalMarkdown(r: EvalReport): string {
+/** level: the heading level of the sections (2 in a report of its own, 3 under a data set's heading). */
+export function formatEvalMarkdown(r: EvalReport, level = 2): string {
+  const h = '#'.repeat(level);
   const out: string[] = [...r.header, ''];
-  out.push(`## Skeletons (Table 1): ${r.dataset}`, '');
+  out.push(`${h} Skeletons (Table 1): ${r.dataset}`, '');
   out.push('IoU, precision, recall and the Chamfer distances in % (distances x 100, the reference mesh scaled to longest side 1). Means over valid models.', '');
   out.push('| method | data | models | invalid | IoU | Prec | Rec | CD-J2J | CD-J2B | CD-B2B | joints pred / ref | s / model |');
   out.push('|---|---|---|---|---|---|---|---|---|---|---|---|');
@@ -66,7 +68,7 @@ export function formatEvalMarkdown(r: EvalReport): string {
   for (const p of PUBLISHED_SKELETON) {
     out.push(`| ${p.method} (published) | ${p.source} | 270 | – | ${printed(p.iou)} | ${printed(p.precision)} | ${printed(p.recall)} | ${printed(p.cdJ2J, 2)} | ${printed(p.cdJ2B, 2)} | ${printed(p.cdB2B, 2)} | – | – |`);
   }
-  out.push('', `## Skinning on the reference skeleton (Table 2): ${r.dataset}`, '');
+  out.push('', `${h} Skinning on the reference skeleton (Table 2): ${r.dataset}`, '');
   out.push('Influence precision and recall in %; avg L1 per vertex; avg / max distance between the meshes deformed with reference and predicted weights under 10 seeded random poses (normalised units, not x 100).', '');
   out.push('| method | data | models | invalid | Prec | Rec | avg L1 | avg dist | max dist | s / model |');
   out.push('|---|---|---|---|---|---|---|---|---|---|');
@@ -83,9 +85,9 @@ export function formatEvalMarkdown(r: EvalReport): string {
   if (r.notes.length) out.push('', ...r.notes.map((n) => `- ${n}`));
 
   const invalid = invalidLines(r);
-  out.push('', '## Invalid models', '');
+  out.push('', `${h} Invalid models`, '');
   out.push(...(invalid.length ? invalid : ['None.']));
-  out.push('', '## Per model', '', '<details><summary>one row per model</summary>', '', ...perModelTable(r.models), '', '</details>', '');
+  out.push('', `${h} Per model`, '', '<details><summary>one row per model</summary>', '', ...perModelTable(r.models), '', '</details>', '');
   return out.join('\n');
 }
 
