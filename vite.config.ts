@@ -18,6 +18,8 @@ function serveOrtRuntime(): Plugin {
         if (!file) return next();
         res.setHeader('Content-Type', file.endsWith('.wasm') ? 'application/wasm' : 'text/javascript');
         res.setHeader('Cross-Origin-Resource-Policy', 'same-origin');
+        // The .mjs also starts onnxruntime's thread workers: they must be isolated like the page.
+        for (const [k, v] of Object.entries(isolationHeaders)) res.setHeader(k, v);
         res.end(readFileSync(ortDist + file));
       });
     },

@@ -24,7 +24,7 @@ static void exercise(const float* V, int nV, const int* F, int nF, const FuzzMes
     parents[j] = j == 0 ? -1 : static_cast<int>((m.choice >> (3 + j)) % j);
   }
   std::vector<float> D(static_cast<size_t>(nV) * nJ), diam(nJ);
-  std::vector<uint8_t> mask(nV), inside(nV);
+  std::vector<uint8_t> mask(nV), inside(nJ);  // inside: one per query point (the joints)
   rn_volumetric_geodesic(V, nV, F, nF, J.data(), parents.data(), nJ, D.data());
   rn_attention_mask(V, nV, F, nF, J.data(), parents.data(), nJ, 14, 0.02f, mask.data());
   rn_local_shape_diameter(V, nV, F, nF, J.data(), parents.data(), nJ, 14, diam.data());
@@ -32,8 +32,9 @@ static void exercise(const float* V, int nV, const int* F, int nF, const FuzzMes
   std::vector<float> frac(nJ);
   std::vector<float> J2(J.rbegin(), J.rend());  // a second point set of the same size
   rn_segment_outside_fraction(V, nV, F, nF, J.data(), J2.data(), nJ, 5, frac.data());
-  std::vector<int> face(nV);
-  std::vector<float> bary(3 * nV), dist(nV), tt(nV);
+  // One result per query point (nJ of them), which may outnumber the vertices.
+  std::vector<int> face(nJ);
+  std::vector<float> bary(3 * nJ), dist(nJ), tt(nJ);
   rn_closest_points(V, nV, F, nF, J.data(), nJ, face.data(), bary.data(), dist.data());
   rn_ray_cast(V, nV, F, nF, J.data(), J2.data(), nJ, tt.data(), face.data());
   std::vector<float> Vs(3 * nV);

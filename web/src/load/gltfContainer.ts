@@ -4,6 +4,7 @@
  * loader stack trace. GLB layout: 12-byte header (magic "glTF", version 2, total length), then
  * chunks of (length, type, data); the first is JSON, an optional second is BIN.
  */
+import { checkGltfReferences } from './gltfReferences.ts';
 import { LoadError } from './loadError.ts';
 
 const GLB_MAGIC = 0x46546c67; // "glTF" little-endian
@@ -67,6 +68,7 @@ function checkJson(name: string, json: GltfJson): GltfJson {
   const version = json.asset?.version;
   if (typeof version !== 'string') throw new LoadError(name, 'not a valid glTF (no asset.version)');
   if (!version.startsWith('2.')) throw new LoadError(name, `glTF ${version} is not supported; convert it to glTF 2.0`);
+  checkGltfReferences(name, json);
   return json;
 }
 

@@ -8,6 +8,7 @@
  * triangles is an error: there is nothing to rig.
  */
 import type { Object3D } from 'three';
+import { checkGeometry } from './checkGeometry.ts';
 import { DroppedResources } from './droppedResources.ts';
 import { LoadError, loaderMessage } from './loadError.ts';
 import { baseName, detectFormat, pickModelFile, type ModelFormat } from './modelFormat.ts';
@@ -56,6 +57,7 @@ export async function parseModel(files: ModelFile[]): Promise<LoadedModel> {
     }
     const stats = modelStats(object);
     if (stats.triangles === 0) throw new LoadError(name, 'no faces found');
+    checkGeometry(name, object);
     object.name ||= name;
     return { object, format, fileName: name, warnings, stats };
   } catch (error) {

@@ -8,11 +8,13 @@ import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
 import { defaultMaterial } from './defaultMaterial.ts';
 import type { DroppedResources } from './droppedResources.ts';
 import { LoadError, loaderMessage } from './loadError.ts';
+import { checkObjReferences } from './objReferences.ts';
 import { decodeText, looksLikeText } from './textCheck.ts';
 
 export function parseObj(name: string, data: ArrayBuffer, resources: DroppedResources, warnings: string[]): Object3D {
   if (!looksLikeText(data)) throw new LoadError(name, 'not a valid OBJ (binary data, OBJ is a text format)');
   const text = decodeText(data);
+  checkObjReferences(name, text);
   const loader = new OBJLoader(resources.manager);
 
   const mtlNames = [...text.matchAll(/^\s*mtllib\s+(.+?)\s*$/gm)].map((m) => m[1]!);
