@@ -1,0 +1,82 @@
+// The whole pipeline in Node on the built-in samples, with the committed networks: structure of
+// the result (validated tree, weights), level-of-detail behaviour, and skinning quality against
+// the samples' own ground-truth weights. Skips with the reason when the networks are absent.
+import { existsSync, readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import * as ort from 'onnxruntime-web';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { loadCore } from '../../../web/src/core/loadCore';
+import { extractMesh } from '../../../web/src/load/extractMesh';
+import { parseModel } from '../../../web/src/load/loadModel';
+import { readSkeleton } from '../../../web/src/load/readSkeleton';
+import { loadNets } from '../../../web/src/nets/loadNets';
+import type { OrtModule } from '../../../web/src/nets/netSession';
+import { rig, RigSession, skin, type RigEnvironment } from '../../../web/src/rig/rig';
+import type { TriangleMesh } from '../../../web/src/rig/types';
+
+const root = new URL('../../../', import.meta.url);
+const haveModels = ['joint', 'bone', 'root', 'skin'].every((n) => existsSync(fileURLToPath(new URL(`models/onnx/${n}.onnx`, root))));
+
+async function sample(name: string) {
+  const bytes = readFileSync(fileURLToPath(new URL(`web/public/samples/${name}.glb`, root)));
+  const model = await parseModel([{ name: `${name}.glb`, data: bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer }]);
+  const extracted = extractMesh(model.object, { weld: 'all' });
+  const mesh: TriangleMesh = { positions: extracted.positions, faces: Int32Array.from(extracted.indices) };
+  return { mesh, reference: readSkeleton(model.object, { extracted }) };
+}
+
+describe.skipIf(!haveModels)('pipeline on the samples (needs models/onnx)', () => {
+  let env: RigEnvironment;
+  beforeAll(async () => {
+    env = { core: await loadCore(), nets: await loadNets(ort as unknown as OrtModule) };
+  });
+
+  it('rigs the humanoid: one tree, joints inside the body box, every vertex weighted', async () => {
+    const { mesh } = await sample('humanoid');
+    const r = await rig(env, mesh);
+    const nJ = r.skeleton.parents.length;
+    expect(nJ).toBeGreaterThanOrEqual(5);
+    expect(r.skeleton.parents.filter((p) => p === -1)).toHaveLength(1);
+    const box = env.core.boundingBox(mesh.positions);
+    for (let j = 0; j < nJ; j++) for (let c = 0; c < 3; c++) {
+      expect(r.skeleton.joints[3 * j + c]).toBeGreaterThanOrEqual(box[c] - 1e-3);
+      expect(r.skeleton.joints[3 * j + c]).toBeLessThanOrEqual(box[3 + c] + 1e-3);
+    }
+    expect(r.influences.weights.length).toBe((mesh.positions.length / 3) * r.influences.k);
+    // symmetric mode: the skeleton is its own mirror image across x = 0
+    for (let j = 0; j < nJ; j++) {
+      const [x, y, z] = r.skeleton.joints.subarray(3 * j, 3 * j + 3);
+      let best = Infinity;
+      for (let k = 0; k < nJ; k++) {
+        const d = Math.hypot(r.skeleton.joints[3 * k] + x, r.skeleton.joints[3 * k + 1] - y, r.skeleton.joints[3 * k + 2] - z);
+        best = Math.min(best, d);
+      }
+      expect(best).toBeLessThan(1e-4);
+    }
+  }, 60_000);
+
+  it('a larger bandwidth gives fewer joints, without re-running the joint network', async () => {
+    const { mesh } = await sample('quadruped');
+    const session = RigSession.create(env, mesh);
+    const fine = (await session.joints({ bandwidth: 0.05 })).length / 3;
+    const t = performance.now();
+    const coarse = (await session.joints({ bandwidth: 0.15 })).length / 3;
+    expect(performance.now() - t).toBeLessThan(1500);  // clustering only: no network
+    expect(coarse).toBeLessThan(fine);
+    expect(coarse).toBeGreaterThanOrEqual(1);
+  }, 60_000);
+
+  it('skins the humanoid on its own skeleton close to the reference weights', async () => {
+    const { mesh, reference } = await sample('humanoid');
+    const r = await skin(env, mesh, reference.skeleton);
+    const nV = mesh.positions.length / 3, k = r.influences.k, kr = reference.influences.k;
+    let agree = 0;
+    for (let v = 0; v < nV; v++) {
+      const mine = r.influences.joints[r.vertexMap[v] * k];  // sorted: slot 0 is the largest
+      const ref = reference.influences.joints[v * kr];
+      if (mine === ref) agree++;
+    }
+    // The dominant joint agrees with the reference on most of the body.
+    expect(agree / nV).toBeGreaterThan(0.75);  // measured 0.88 with the first exported networks
+  }, 60_000);
+});
