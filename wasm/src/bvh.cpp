@@ -23,6 +23,13 @@ namespace rn {
 namespace {
 
 constexpr int kBins = 16;
+
+// SAH bin of a centroid, clamped before the int conversion: with extents past FLT_MAX the scale
+// is 0 and (x - lo) * 0 is inf x 0 = NaN, whose conversion to int is undefined (fuzzer finding).
+// fmax turns NaN into 0; finite values get the same bin as plain truncation and clamping.
+inline int bin_of(float x, float lo, float scale) {
+  return int(std::fmin(std::fmax((x - lo) * scale, 0.0f), kBins - 1.0f));
+}
 constexpr int kMaxSahDepth = 64;  // past it: median splits, so depth <= 64 + log2(#F) = 89
 constexpr int kStack = 3 * 90 + 8;  // a 4-wide node visit adds at most 3 entries per level
 constexpr int kMaxLeaf = 8;         // SAH may keep up to this many triangles in a leaf
@@ -272,8 +279,7 @@ void Bvh::build(const float* V, const int* F, int nF) {
       for (int k = task.begin; k < task.end; ++k) {
         const int f = order[k];
         for (int a = 0; a < 3; ++a) {
-          int bi = std::min(kBins - 1, int((cen[3 * f + a] - cbox.lo[a]) * scale[a]));
-          bi = std::max(bi, 0);
+          const int bi = bin_of(cen[3 * f + a], cbox.lo[a], scale[a]);
           ++counts[a][bi];
           bins[a][bi].grow(&lo[3 * f], &hi[3 * f]);
         }
@@ -313,8 +319,7 @@ void Bvh::build(const float* V, const int* F, int nF) {
         const float s = scale[best_axis], base = cbox.lo[best_axis];
         auto it = std::stable_partition(
             order.begin() + task.begin, order.begin() + task.end, [&](int f) {
-              int bi = std::min(kBins - 1, int((cen[3 * f + best_axis] - base) * s));
-              return std::max(bi, 0) <= best_split;
+              return bin_of(cen[3 * f + best_axis], base, s) <= best_split;
             });
         mid = int(it - order.begin());
         if (mid == task.begin || mid == task.end) mid = -1;

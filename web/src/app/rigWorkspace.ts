@@ -25,6 +25,7 @@ import type { Viewer } from '../view/viewer.ts';
 import { WeightHeatmap, rigVertexMaps, type HeatmapMode } from '../view/weightHeatmap.ts';
 import { boundingRadius, findWeightProblems, type WeightProblems } from '../view/weightProblems.ts';
 import { RigClient } from '../worker/rigClient.ts';
+import { AvatarPanel } from './avatarPanel.ts';
 import { installEditShortcuts } from './editShortcuts.ts';
 import { ExportPanel } from './exportPanel.ts';
 import { PosePanel } from './posePanel.ts';
@@ -63,6 +64,9 @@ export class RigWorkspace {
   private readonly skeletonPanel: SkeletonPanel;
   private readonly posePanel: PosePanel;
   private readonly exportPanel: ExportPanel;
+  private readonly avatarPanel: AvatarPanel;
+  /** The avatar panel is playing a clip on its own object: the rig and its overlay step aside. */
+  private avatarPreview = false;
   private readonly undo = new UndoStack<Skeleton>();
   private client: RigClient | null = null;
 
@@ -112,6 +116,18 @@ export class RigWorkspace {
     });
     this.posePanel = new PosePanel(this.pose, () => this.refresh());
     this.exportPanel = new ExportPanel(() => this.exportSource(), (message) => this.status.show(message, 'error'));
+    this.avatarPanel = new AvatarPanel(viewer, {
+      source: () => (this.rig && this.model && this.extracted
+        ? { object: this.model.object, result: this.rig.result, extracted: this.extracted, baseName: this.model.fileName.replace(/\.[^.]+$/, '') || 'model' }
+        : null),
+      status: (message, kind) => this.status.show(message, kind),
+      previewing: (on) => {
+        this.avatarPreview = on;
+        if (on) this.pose.stopMotion();
+        if (this.rig) this.rig.rigged.group.visible = !on;
+        this.refresh();
+      },
+    });
     installEditShortcuts(document, {
       active: () => this.rig !== null,
       undo: () => this.undoOrRedo('undo'),
@@ -342,6 +358,7 @@ export class RigWorkspace {
       this.skeletonPanel.hide();
       this.posePanel.hide();
       this.exportPanel.hide();
+      this.avatarPanel.hide();
       delete document.body.dataset.joints;
       this.viewer.requestRender();
       return;
@@ -351,7 +368,7 @@ export class RigWorkspace {
       this.overlay.setSkeleton(skeleton, rig.radius);
       this.drawnSkeleton = skeleton;
     }
-    this.overlay.visible = true;
+    this.overlay.visible = !this.avatarPreview;
     this.overlay.setSelected(this.selected);
     this.posePanel.show(rig.result.skeleton, this.selected, !edited && !this.busy);
     this.overlay.setPositions(edited ? skeleton.joints : this.pose.jointPositions());
@@ -366,6 +383,7 @@ export class RigWorkspace {
       pickingParent: this.pickingParent,
     });
     this.exportPanel.show(!this.busy, edited);
+    this.avatarPanel.show(rig.result, !this.busy && !edited);
     this.editor.enabled = !this.busy;
     this.editor.mode = this.posePanel.mouseRotates ? 'pose' : 'edit';
     if (this.pickingParent && this.selected !== null) this.hint.textContent = `Click the joint to hang ${skeleton.names[this.selected]} from · Esc cancels`;

@@ -1,62 +1,40 @@
 /**
- * The browser side of `rignet bench --browser`: loaded into a headless Chromium page from the
- * vite dev server (web/src/cli/browserBenchRunner.ts drives it). Loads the core and the networks as
- * the app's worker does (onnxruntime-web/wasm, threads when cross-origin isolated, the runtime
- * served by the site), rigs the built-in sample once (the first rig after page load, measured from
- * navigation start), then times the pipeline per size like the Node benchmark.
+ * The page side of `rignet bench --browser`, loaded into a headless Chromium page from the vite
+ * dev server (web/src/cli/browserBenchRunner.ts drives it): starts browserBenchWorker.ts, relays
+ * its progress to the console, reports memory when the worker asks, and resolves to
+ * the worker's measurements.
  */
-import * as ort from 'onnxruntime-web/wasm';
-import { loadCore } from '../core/loadCore';
-import { extractMesh } from '../load/extractMesh';
-import { parseModel } from '../load/loadModel';
-import { loadNets } from '../nets/loadNets';
-import { rig, type RigEnvironment } from '../rig/rig';
-import type { TriangleMesh } from '../rig/types';
-import { meshOfSize } from './benchMeshes';
-import type { BrowserBench, SizedTimings } from './benchReport';
-import { benchPipeline } from './pipelineBench';
+import type { BrowserBench } from './benchReport';
 
-const MEMORY_TIMEOUT_MS = 20_000;
-
-export async function runBrowserBench(sizes: number[], runs: number, sampleUrl: string): Promise<BrowserBench> {
-  const threads = self.crossOriginIsolated ? Math.min(4, navigator.hardwareConcurrency || 1) : 1;
-  ort.env.wasm.numThreads = threads;
-  ort.env.wasm.wasmPaths = new URL('/ort/', location.href).href;
-  const [core, nets] = await Promise.all([loadCore(), loadNets(ort as never)]);
-  const environmentReadyMs = performance.now();
-  const env: RigEnvironment = { core, nets };
-
-  const bytes = await (await fetch(sampleUrl)).arrayBuffer();
-  const extracted = extractMesh((await parseModel([{ name: 'humanoid.glb', data: bytes }])).object, { weld: 'all' });
-  const sample: TriangleMesh = { positions: extracted.positions, faces: Int32Array.from(extracted.indices) };
-  await rig(env, sample);
-  const firstRigMs = performance.now();
-
-  const timed: SizedTimings[] = [];
-  const notes: string[] = [];
-  for (const target of sizes) {
-    const mesh = meshOfSize(core, sample, target);
-    const t = await benchPipeline(env, mesh, runs);
-    const memory = await pageMemory();
-    timed.push({ ...t, target, memoryMiB: memory.bytes / 2 ** 20, memoryNote: memory.note });
-  }
-  if (timed.some((t) => t.memoryNote === 'JS heap only')) {
-    notes.push('memory: performance.memory.usedJSHeapSize (the JS heap; wasm memories are not included) where measureUserAgentSpecificMemory did not answer.');
-  } else {
-    notes.push('memory: performance.measureUserAgentSpecificMemory() after each size (JS heaps and wasm memories of the page, which only grow).');
-  }
-  return { userAgent: navigator.userAgent, crossOriginIsolated: self.crossOriginIsolated, ortThreads: threads, environmentReadyMs, firstRigMs, firstRigVertices: sample.positions.length / 3, sizes: timed, notes };
+export function runBrowserBench(sizes: number[], runs: number, sampleUrl: string): Promise<BrowserBench> {
+  const worker = new Worker(new URL('./browserBenchWorker.ts', import.meta.url), { type: 'module' });
+  return new Promise<BrowserBench>((resolve, reject) => {
+    worker.onerror = (e) => reject(new Error(`bench worker: ${e.message}`));
+    worker.onmessage = async (event: MessageEvent) => {
+      const m = event.data;
+      if (m.type === 'progress') console.log(`bench: ${m.text}`);
+      else if (m.type === 'measure') worker.postMessage({ type: 'measured', ...(await pageMemory()) });
+      else if (m.type === 'error') reject(new Error(m.message));
+      else if (m.type === 'result') {
+        const result = m.result as BrowserBench;
+        result.notes.push(result.sizes.some((s) => s.memoryNote)
+          ? 'memory: performance.memory.usedJSHeapSize of the page (its JS heap only: the peak of the renderer process was not available).'
+          : 'memory: peak resident memory (VmHWM) of the renderer process running the page and its worker, read after each size; a peak so far, so it covers every size up to that row.');
+        resolve(result);
+      }
+    };
+    worker.postMessage({ type: 'start', sizes, runs, sampleUrl, pageOrigin: performance.timeOrigin });
+  }).finally(() => worker.terminate());
 }
 
+/** The renderer's peak resident memory, from the Node side (exposed by browserBenchRunner.ts), else
+ * the page's JS heap (performance.memory: Chromium only, the page's heap without the worker's). */
 async function pageMemory(): Promise<{ bytes: number; note?: string }> {
-  const p = performance as Performance & {
-    measureUserAgentSpecificMemory?: () => Promise<{ bytes: number }>;
-    memory?: { usedJSHeapSize: number };
-  };
-  if (p.measureUserAgentSpecificMemory && self.crossOriginIsolated) {
-    const timeout = new Promise<undefined>((resolve) => setTimeout(() => resolve(undefined), MEMORY_TIMEOUT_MS));
-    const result = await Promise.race([p.measureUserAgentSpecificMemory().catch(() => undefined), timeout]);
-    if (result) return { bytes: result.bytes };
+  const fromNode = (self as unknown as { rignetRendererPeakBytes?: () => Promise<number> }).rignetRendererPeakBytes;
+  if (fromNode) {
+    const bytes = await fromNode();
+    if (Number.isFinite(bytes) && bytes > 0) return { bytes };
   }
+  const p = performance as Performance & { memory?: { usedJSHeapSize: number } };
   return { bytes: p.memory?.usedJSHeapSize ?? Number.NaN, note: 'JS heap only' };
 }

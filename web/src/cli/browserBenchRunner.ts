@@ -9,6 +9,7 @@
  * caches), so its first rig pays the downloads and compiles a first visit pays, but not vite's
  * one-off transforms.
  */
+import { readdirSync, readFileSync } from 'node:fs';
 import { mkdtemp, rm } from 'node:fs/promises';
 import { createServer as createNetServer, type AddressInfo } from 'node:net';
 import { tmpdir } from 'node:os';
@@ -21,12 +22,46 @@ const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 const CHROMIUM_ARGS = [
   '--headless=new', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync',
-  '--enable-blink-features=ForceEagerMeasureMemory',
 ];
 const BENCH_MODULE = '/src/bench/browserBench.ts';
 // A small file of the site to open: the app itself would render (and compete for the cores).
 const BLANK_PAGE = 'samples/humanoid_rig.txt';
 const SAMPLE = '/samples/humanoid.glb';
+
+/**
+ * The onnxruntime files must carry Cross-Origin-Embedder-Policy like every other response: under
+ * COEP a worker script without it is refused, and the threaded runtime's own workers then never
+ * start (onnxruntime waits forever). vite.config.ts's middleware for them answers before vite adds
+ * its headers, so this one, registered first (enforce: 'pre'), adds the header to those responses.
+ */
+function isolateOrtRuntime(): import('vite').Plugin {
+  return {
+    name: 'rignet-bench-isolate-ort',
+    enforce: 'pre',
+    configureServer(server) {
+      server.middlewares.use((req, res, next) => {
+        if (req.url?.split('?')[0].includes('/ort/')) res.setHeader('Cross-Origin-Embedder-Policy', 'require-corp');
+        next();
+      });
+    },
+  };
+}
+
+/** Largest VmHWM (peak resident set) among the renderer processes of the Chromium using `profile`. */
+function rendererPeakBytes(profile: string): number {
+  let peak = 0;
+  for (const pid of readdirSync('/proc').filter((d) => /^\d+$/.test(d))) {
+    try {
+      const cmdline = readFileSync(`/proc/${pid}/cmdline`, 'utf8');
+      if (!cmdline.includes('--type=renderer') || !cmdline.includes(profile)) continue;
+      const kb = /VmHWM:\s+(\d+) kB/.exec(readFileSync(`/proc/${pid}/status`, 'utf8'));
+      if (kb) peak = Math.max(peak, Number(kb[1]) * 1024);
+    } catch {
+      // the process ended meanwhile
+    }
+  }
+  return peak;
+}
 
 async function freePort(): Promise<number> {
   const server = createNetServer();
@@ -46,6 +81,7 @@ export async function runBrowserBenchmark(sizes: number[], runs: number, timeout
     logLevel: 'warn',
     clearScreen: false,
     server: { host: '127.0.0.1', port, strictPort: true, open: false, hmr: false },
+    plugins: [isolateOrtRuntime()],
   });
   await server.listen();
   const url = `http://127.0.0.1:${port}/`;
@@ -55,6 +91,15 @@ export async function runBrowserBenchmark(sizes: number[], runs: number, timeout
     try {
       const page = context.pages()[0] ?? (await context.newPage());
       page.setDefaultTimeout(timeoutMs);
+      // The page's progress lines ("bench: ...") and errors go to stderr.
+      page.on('console', (m) => {
+        if (m.text().startsWith('bench:') || m.type() === 'error') process.stderr.write(`browser: ${m.text()}\n`);
+      });
+      page.on('pageerror', (e) => process.stderr.write(`browser: ${e.message}\n`));
+      await page.exposeFunction('rignetRendererPeakBytes', () => rendererPeakBytes(profile));
+      page.on('response', (r) => {
+        if (r.status() >= 400) process.stderr.write(`browser: HTTP ${r.status()} ${r.url()}\n`);
+      });
       await page.goto(url + BLANK_PAGE);
       return await page.evaluate(async ({ module, sizes, runs, sample, measure }) => {
         const m = await import(/* @vite-ignore */ module);

@@ -20,6 +20,27 @@ export interface Command {
 
 const common: OptionSpec = { help: { type: 'boolean', short: 'h' } };
 
+/** Export profiles for avatar tools (rig and skin). */
+const PROFILE_OPTIONS: OptionSpec = {
+  profile: { type: 'string' },
+  'vrm-name': { type: 'string' },
+  'vrm-author': { type: 'string' },
+  'vrm-license-url': { type: 'string' },
+  height: { type: 'string' },
+  tpose: { type: 'boolean' },
+  'keep-pose': { type: 'boolean' },
+  clip: { type: 'string' },
+};
+
+const PROFILE_DETAILS = [
+  '  --profile P           glb (default) | avatar (metres, Y up, facing +Z, named joints)',
+  '                        | mixamo (mixamorig: joint names) | vrm (VRM 1.0; write OUT.vrm)',
+  '  --vrm-name N, --vrm-author A, --vrm-license-url U   VRM meta (U goes in otherLicenseUrl)',
+  '  --height M            height in metres (humanoids: 1.7)',
+  '  --tpose | --keep-pose straighten the arms to a T-pose (vrm: on unless --keep-pose)',
+  '  --clip C              bake a clip in: idle | walk | swing | a BVH/GLB/VRMA/FBX file',
+];
+
 export const COMMANDS: Command[] = [
   {
     name: 'rig',
@@ -31,6 +52,7 @@ export const COMMANDS: Command[] = [
       '  --threshold T         joint density threshold (default 1e-5)',
       '  --no-symmetry         do not mirror joints and bones across x = 0',
       '  --json FILE           write a summary: vertex and joint counts, seconds per stage',
+      ...PROFILE_DETAILS,
     ],
     options: {
       ...common,
@@ -39,6 +61,7 @@ export const COMMANDS: Command[] = [
       threshold: { type: 'string' },
       'no-symmetry': { type: 'boolean' },
       json: { type: 'string' },
+      ...PROFILE_OPTIONS,
     },
     run: runRig,
   },
@@ -46,8 +69,8 @@ export const COMMANDS: Command[] = [
     name: 'skin',
     summary: 'predict skinning weights for a model that already has a skeleton',
     usage: 'RIGGED_MODEL --out OUT.glb',
-    details: ['  -o, --out FILE   the skinned GLB to write', '  --json FILE      write a summary'],
-    options: { ...common, out: { type: 'string', short: 'o' }, json: { type: 'string' } },
+    details: ['  -o, --out FILE   the skinned GLB to write', '  --json FILE      write a summary', ...PROFILE_DETAILS],
+    options: { ...common, out: { type: 'string', short: 'o' }, json: { type: 'string' }, ...PROFILE_OPTIONS },
     run: runSkin,
   },
   {

@@ -4,12 +4,8 @@
  */
 import { readFile, stat, writeFile } from 'node:fs/promises';
 import { basename } from 'node:path';
-import { parseModel, type LoadedModel } from '../load/loadModel.ts';
-import { LoadError } from '../load/loadError.ts';
+import { MAX_MODEL_BYTES, parseModel, tooLarge, type LoadedModel } from '../load/loadModel.ts';
 import { UsageError } from './cliArgs.ts';
-
-/** Larger inputs are refused before reading: parsing alone would exhaust memory. */
-const MAX_FILE_BYTES = 1 << 30;
 
 export async function readModel(paths: string[]): Promise<LoadedModel> {
   const files = [];
@@ -17,11 +13,32 @@ export async function readModel(paths: string[]): Promise<LoadedModel> {
     const info = await stat(path).catch(() => undefined);
     if (!info) throw new UsageError(`${path}: no such file`);
     if (!info.isFile()) throw new UsageError(`${path}: not a file`);
-    if (info.size > MAX_FILE_BYTES) throw new LoadError(basename(path), `the file is ${(info.size / 2 ** 20).toFixed(0)} MiB; at most 1024 MiB are accepted`);
+    // Refused before reading (parseModel checks the same limit for the app's drops).
+    if (info.size > MAX_MODEL_BYTES) throw tooLarge(basename(path), info.size);
     const data = await readFile(path);
     files.push({ name: basename(path), data: data.buffer.slice(data.byteOffset, data.byteOffset + data.byteLength) as ArrayBuffer });
   }
-  return parseModel(files);
+  const { value: model, logs } = await withLoaderLogs(() => parseModel(files));
+  model.warnings.push(...logs);
+  return model;
+}
+
+/**
+ * three's loaders write to the console as they go (PLYLoader dumps the whole geometry when a
+ * position is NaN; OBJLoader names each line it skips). The CLI owes its caller exactly one
+ * "error: ..." line for a refused file, so while parsing, their messages are held: kept as the
+ * model's warnings (first line only) when it loads, dropped when it does not (the error says why).
+ */
+async function withLoaderLogs<T>(run: () => Promise<T>): Promise<{ value: T; logs: string[] }> {
+  const logs: string[] = [];
+  const saved = { log: console.log, warn: console.warn, error: console.error };
+  const hold = (first: unknown) => { logs.push(String(first).split('\n')[0]!); };
+  Object.assign(console, { log: hold, warn: hold, error: hold });
+  try {
+    return { value: await run(), logs };
+  } finally {
+    Object.assign(console, saved);
+  }
 }
 
 export async function writeOutput(path: string, data: ArrayBuffer | string): Promise<void> {

@@ -2,8 +2,14 @@
  * `rignet rig` and `rignet skin`: model in, rigged GLB out, on the same library as the app.
  * rig: any rig already in the input is ignored; the whole pipeline runs.
  * skin: the input's own skeleton is kept and only the weights are predicted.
+ * --profile avatar | mixamo | vrm writes the avatar-tool file instead (avatar/avatarExport.ts).
  */
+import { readFile } from 'node:fs/promises';
+import { basename } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { AVATAR_PROFILES, exportAvatar, type AvatarExportRequest, type AvatarProfile } from '../avatar/avatarExport.ts';
+import { motionFromFile } from '../avatar/modelClip.ts';
+import { BUILT_IN_CLIPS, type BuiltInClip } from '../avatar/proceduralClips.ts';
 import { RigError } from '../core/rigError.ts';
 import { buildSkinnedObject } from '../export/buildSkinnedObject.ts';
 import { exportGlb } from '../export/exportGlb.ts';
@@ -22,7 +28,48 @@ function outPath(command: string, args: ParsedCommand): string {
   const out = args.values.out;
   if (typeof out !== 'string' || out === '') throw new UsageError(`${command}: --out FILE is required`);
   if (!/\.(glb|vrm)$/i.test(out)) throw new UsageError(`${command}: --out must end in .glb`);
+  if (/\.vrm$/i.test(out) && args.values.profile !== 'vrm') throw new UsageError(`${command}: a .vrm output needs --profile vrm`);
   return out;
+}
+
+/** --profile and its options; null for the plain GLB. */
+async function avatarRequest(command: string, args: ParsedCommand): Promise<AvatarExportRequest | null> {
+  const v = args.values;
+  const profile = v.profile;
+  if (profile === undefined || profile === 'glb') {
+    const stray = ['vrm-name', 'vrm-author', 'vrm-license-url', 'height', 'tpose', 'keep-pose', 'clip'].find((o) => v[o] !== undefined);
+    if (stray) throw new UsageError(`${command}: --${stray} needs --profile avatar, mixamo or vrm`);
+    return null;
+  }
+  if (!AVATAR_PROFILES.includes(profile as AvatarProfile)) throw new UsageError(`${command}: --profile must be glb, ${AVATAR_PROFILES.join(', ')}, not "${String(profile)}"`);
+  if (v.tpose && v['keep-pose']) throw new UsageError(`${command}: --tpose and --keep-pose contradict each other`);
+  const request: AvatarExportRequest = {
+    profile: profile as AvatarProfile,
+    tPose: v.tpose ? true : v['keep-pose'] ? false : undefined,
+    height: v.height === undefined ? undefined : numberOption(command, 'height', v.height, 1.7, 0.01, 1000),
+  };
+  if (request.profile === 'vrm') {
+    const name = typeof v['vrm-name'] === 'string' ? v['vrm-name'] : '';
+    const author = typeof v['vrm-author'] === 'string' ? v['vrm-author'] : '';
+    request.meta = {
+      name: name || basename(args.positionals[0] ?? 'humanoid').replace(/\.[^.]+$/, ''),
+      authors: [author || 'unknown'],
+      licenseUrl: typeof v['vrm-license-url'] === 'string' ? v['vrm-license-url'] : undefined,
+    };
+  } else if (v['vrm-name'] !== undefined || v['vrm-author'] !== undefined || v['vrm-license-url'] !== undefined) {
+    throw new UsageError(`${command}: --vrm-name, --vrm-author and --vrm-license-url need --profile vrm`);
+  }
+  const clip = v.clip;
+  if (typeof clip === 'string') {
+    if (clip in BUILT_IN_CLIPS) request.clip = clip as BuiltInClip;
+    else {
+      const data = await readFile(clip).catch(() => {
+        throw new UsageError(`${command}: --clip must be ${Object.keys(BUILT_IN_CLIPS).join(', ')} or a clip file; ${clip}: no such file`);
+      });
+      request.clip = await motionFromFile({ name: basename(clip), data: data.buffer.slice(data.byteOffset, data.byteOffset + data.byteLength) as ArrayBuffer });
+    }
+  }
+  return request;
 }
 
 function rigOptions(args: ParsedCommand): RigOptions {
@@ -39,13 +86,26 @@ function triangleMesh(e: ReturnType<typeof extractMesh>): TriangleMesh {
 }
 
 async function writeRig(out: string, args: ParsedCommand, source: import('three').Object3D,
-  extracted: ReturnType<typeof extractMesh>, result: RigResult, started: number, inputName: string): Promise<number> {
-  const built = buildSkinnedObject(source, result, { extracted });
-  const warnings = [...result.warnings, ...built.warnings];
-  const glb = await exportGlb(built.group, { influences: 4, warnings });
-  const validation = await validateGlb(glb);
-  if (validation.errors > 0) {
-    throw new RigError('validate', 'INVALID_GLB', `the exported GLB fails the glTF validator: ${formatIssues(validation.messages.filter((i) => i.severity === 'error')).split('\n')[0]}`);
+  extracted: ReturnType<typeof extractMesh>, result: RigResult, started: number, inputName: string,
+  avatar: AvatarExportRequest | null = null): Promise<number> {
+  let glb: ArrayBuffer;
+  let joints = result.skeleton.parents.length;
+  const warnings = [...result.warnings];
+  let profile: Record<string, unknown> = {};
+  if (avatar) {
+    const made = await exportAvatar(source, result, extracted, avatar);
+    glb = made.bytes;
+    joints = made.avatar.result.skeleton.parents.length;
+    warnings.push(...made.notes);
+    profile = { profile: avatar.profile, humanoid: made.avatar.humanoid, labels: made.avatar.labels.filter(Boolean).length };
+  } else {
+    const built = buildSkinnedObject(source, result, { extracted });
+    warnings.push(...built.warnings);
+    glb = await exportGlb(built.group, { influences: 4, warnings });
+    const validation = await validateGlb(glb);
+    if (validation.errors > 0) {
+      throw new RigError('validate', 'INVALID_GLB', `the exported GLB fails the glTF validator: ${formatIssues(validation.messages.filter((i) => i.severity === 'error')).split('\n')[0]}`);
+    }
   }
   await writeOutput(out, glb);
   for (const w of warnings) process.stderr.write(`warning: ${w}\n`);
@@ -54,7 +114,8 @@ async function writeRig(out: string, args: ParsedCommand, source: import('three'
     output: out,
     vertices: result.mesh.positions.length / 3,
     faces: result.mesh.faces.length / 3,
-    joints: result.skeleton.parents.length,
+    joints,
+    ...profile,
     seconds: { ...result.seconds, total: (performance.now() - started) / 1000 },
     warnings,
   };
@@ -66,18 +127,20 @@ async function writeRig(out: string, args: ParsedCommand, source: import('three'
 export async function runRig(args: ParsedCommand): Promise<number> {
   const started = performance.now();
   const out = outPath('rig', args);
+  const avatar = await avatarRequest('rig', args);
   const inputs = args.positionals.length ? args.positionals : [SAMPLE_PATH];
   const options = rigOptions(args);
   const model = await readModel(inputs);
   const extracted = extractMesh(model.object, { weld: 'all' });
   const env = await nodeEnvironment();
   const result = await rig(env, triangleMesh(extracted), options);
-  return writeRig(out, args, model.object, extracted, result, started, model.fileName);
+  return writeRig(out, args, model.object, extracted, result, started, model.fileName, avatar);
 }
 
 export async function runSkin(args: ParsedCommand): Promise<number> {
   const started = performance.now();
   const out = outPath('skin', args);
+  const avatar = await avatarRequest('skin', args);
   if (args.positionals.length === 0) throw new UsageError('skin: give a rigged model (GLB/glTF or FBX with a skeleton)');
   const model = await readModel(args.positionals);
   const extracted = extractMesh(model.object, { weld: 'all' });
@@ -90,5 +153,5 @@ export async function runSkin(args: ParsedCommand): Promise<number> {
   const env = await nodeEnvironment();
   const result = await skin(env, triangleMesh(extracted), reading.skeleton);
   result.warnings.unshift(...reading.warnings);
-  return writeRig(out, args, model.object, extracted, result, started, model.fileName);
+  return writeRig(out, args, model.object, extracted, result, started, model.fileName, avatar);
 }

@@ -21,6 +21,9 @@ import { parsePly, parseStl } from './parseStlPly.ts';
 export { LoadError } from './loadError.ts';
 export type { ModelFormat } from './modelFormat.ts';
 
+/** Larger model files are refused: parsing would need several times their size in memory. */
+export const MAX_MODEL_BYTES = 1 << 30;
+
 /** How long to wait for textures a loader fetches after parse() has returned. */
 const RESOURCE_TIMEOUT_MS = 20_000;
 
@@ -43,6 +46,7 @@ export interface LoadedModel {
 export async function parseModel(files: ModelFile[]): Promise<LoadedModel> {
   const file = pickModelFile(files);
   const name = baseName(file.name);
+  if (file.data.byteLength > MAX_MODEL_BYTES) throw tooLarge(name, file.data.byteLength);
   const { format, warning } = detectFormat(file);
   const warnings: string[] = warning ? [warning] : [];
   const resources = new DroppedResources(files);
@@ -89,4 +93,8 @@ function parseFormat(
     case 'ply':
       return parsePly(name, data);
   }
+}
+
+export function tooLarge(name: string, bytes: number): LoadError {
+  return new LoadError(name, `the file is ${(bytes / 2 ** 20).toFixed(0)} MiB; at most ${MAX_MODEL_BYTES / 2 ** 20} MiB are accepted`);
 }

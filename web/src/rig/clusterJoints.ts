@@ -20,6 +20,12 @@ export interface ClusterOptions {
 /** Beyond this many joints connectivity stalls and no rig is usable: refuse with advice. */
 export const MAX_JOINTS = 200;
 
+/** Skinning holds dense #V x #J weights of the full mesh, several copies at once (JS and wasm):
+ * a 1M-vertex run peaked at 1.3 GB with 50 joints, 2.8 GB with 128, 4.1 GB with 200 (the wasm
+ * ceiling is 4 GB). 128M entries (512 MiB a copy) keeps the peak under 3 GB: 1M vertices with up
+ * to 134 joints, 670K with up to 200. */
+export const MAX_WEIGHT_ENTRIES = 128 * 2 ** 20;
+
 /** -> joints #J x 3, normalised frame, densest first. */
 export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField, o: ClusterOptions = {}): Float32Array {
   const c = core.forStage('joints');
@@ -44,6 +50,10 @@ export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField,
   if (nJ === 0) throw new RigError('joints', 'NO_JOINTS', 'no joint found: lower the density threshold');
   if (nJ > MAX_JOINTS) {
     throw new RigError('joints', 'TOO_MANY_JOINTS', `${nJ} joints found (at most ${MAX_JOINTS}): raise the bandwidth or the density threshold`);
+  }
+  if (nJ * net.fullVertices > MAX_WEIGHT_ENTRIES) {
+    const mb = Math.ceil((nJ * net.fullVertices * 4) / 2 ** 20);
+    throw new RigError('joints', 'TOO_LARGE', `${nJ} joints for ${net.fullVertices.toLocaleString('en')} vertices: the skinning weights would need ${mb} MiB per copy (at most ${MAX_WEIGHT_ENTRIES * 4 / 2 ** 20} MiB); raise the bandwidth for fewer joints, or decimate the mesh`);
   }
   return joints;
 }

@@ -1,0 +1,120 @@
+// Big inputs must work or be refused within bounded time and memory, with a message that says why.
+// Measured here and recorded in docs/ROBUSTNESS.md: a 1M-vertex closed sphere through preprocess
+// (library, no networks) and through `rignet rig` (needs the networks), the cost growth from 250K
+// to 1M vertices (an O(V^2) step would show as 16x), and the refusal above MAX_INPUT_VERTICES.
+import { execFile } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { loadCore } from '../../../web/src/core/loadCore.ts';
+import { RigError } from '../../../web/src/core/rigError.ts';
+import type { RignetCore } from '../../../web/src/core/rignetCore.ts';
+import { DEFAULT_FEATURES } from '../../../web/src/nets/netSession.ts';
+import { MAX_INPUT_VERTICES, preprocess } from '../../../web/src/rig/preprocess.ts';
+import { clusterJoints, MAX_WEIGHT_ENTRIES } from '../../../web/src/rig/clusterJoints.ts';
+import { box, glbOf, sampleMesh, subdivide, uvSphere } from '../../fixtures/badInputs.ts';
+
+const BIN = fileURLToPath(new URL('../../../bin/rignet.mjs', import.meta.url));
+const MODELS = ['joint', 'bone', 'root', 'skin'].map((n) => fileURLToPath(new URL(`../../../models/onnx/${n}.onnx`, import.meta.url)));
+const haveModels = MODELS.every(existsSync);
+
+/** The rig worker's time limit (web/src/worker/rigClient.ts): the app gives up after this. */
+const WORKER_LIMIT_MS = 120_000;
+
+let core: RignetCore;
+beforeAll(async () => { core = await loadCore(); });
+
+/** Bytes of wasm memory: it only grows, so after a call it is that call's peak heap. */
+function wasmBytes(c: RignetCore): number {
+  return (c as unknown as { m: { HEAPU8: Uint8Array } }).m.HEAPU8.buffer.byteLength;
+}
+
+function timed<T>(run: () => T): { value: T; ms: number } {
+  const t = performance.now();
+  const value = run();
+  return { value, ms: performance.now() - t };
+}
+
+describe('large meshes through the library (no networks)', () => {
+  it(`refuses more than ${MAX_INPUT_VERTICES.toLocaleString('en')} vertices at once, saying how many`, () => {
+    const positions = new Float32Array((MAX_INPUT_VERTICES + 1) * 3);
+    const { value: error, ms } = timed(() => {
+      try {
+        preprocess(core, { positions, faces: Int32Array.of(0, 1, 2) }, DEFAULT_FEATURES);
+      } catch (e) {
+        return e as RigError;
+      }
+      return undefined;
+    });
+    expect(error).toBeInstanceOf(RigError);
+    expect(error!.code).toBe('TOO_LARGE');
+    expect(error!.message).toBe('the mesh has 2,000,001 vertices; at most 2,000,000 are accepted (decimate it first)');
+    expect(ms).toBeLessThan(100);
+  });
+
+  it('preprocesses 1M vertices within the worker limit and 1.5 GB of wasm memory, and grows linearly', () => {
+    const small = uvSphere(500, 500), big = uvSphere(1000, 1000); // 250,002 and 1,000,002 vertices
+    const a = timed(() => preprocess(core, small, DEFAULT_FEATURES));
+    const b = timed(() => preprocess(core, big, DEFAULT_FEATURES));
+    const heap = wasmBytes(core);
+    console.log(`preprocess: 250K vertices ${(a.ms / 1000).toFixed(1)} s, 1M ${(b.ms / 1000).toFixed(1)} s (x${(b.ms / a.ms).toFixed(1)}); wasm memory ${(heap / 2 ** 20).toFixed(0)} MiB`);
+    expect(b.value.net.positions.length / 3).toBe(DEFAULT_FEATURES.vertex_budget);
+    expect(b.value.net.fullVertices).toBe(1_000_002);
+    expect(b.value.transfer!.face.length).toBe(1_000_002);
+    expect(b.ms).toBeLessThan(WORKER_LIMIT_MS);
+    expect(heap).toBeLessThan(1.5 * 2 ** 30);
+    expect(b.ms / a.ms).toBeLessThan(8); // 4x the input: linear ~4x, O(V^2) 16x
+  }, 300_000);
+});
+
+describe('the skinning memory budget (no networks)', () => {
+  it(`refuses joints whose dense #V x #J weights would pass ${MAX_WEIGHT_ENTRIES / 2 ** 20}M entries, naming the sizes`, () => {
+    const b = box([-0.5, 0, -0.5], [0.5, 1, 0.5]);
+    // A joint field of 70 tight, well separated clusters inside the box (what the network gives
+    // a busy mesh), and a full-resolution mesh of 2M vertices behind the network mesh.
+    const side = 5, displaced: number[] = [];
+    for (let k = 0; k < 70; k++) for (let r = 0; r < 4; r++) {
+      displaced.push(-0.4 + 0.2 * (k % side), 0.1 + 0.2 * (Math.floor(k / side) % side) - 0.001 * r, -0.4 + 0.2 * Math.floor(k / 25));
+    }
+    const n = displaced.length / 3;
+    const net = { positions: b.positions, faces: b.faces, oneRing: new Int32Array(0), geoNeighbors: new Int32Array(0), fullVertices: 2_000_000 };
+    const field = { displaced: Float32Array.from(displaced), attention: new Float32Array(n).fill(1), bandwidth: 0.02 };
+    expect(clusterJoints(core, { ...net, fullVertices: 1000 }, field, { symmetry: false })).toHaveLength(70 * 3);
+    expect(() => clusterJoints(core, net, field, { symmetry: false })).toThrow(
+      '70 joints for 2,000,000 vertices: the skinning weights would need 535 MiB per copy (at most 512 MiB); raise the bandwidth for fewer joints, or decimate the mesh');
+  });
+});
+
+// About 3 minutes on 2 cores, so only on request: RIGNET_LARGE=1 npx vitest run tests/unit/robustness
+describe.skipIf(!haveModels || !process.env.RIGNET_LARGE)('a 1.27M-vertex character through `rignet rig` (needs models/onnx/*.onnx and RIGNET_LARGE=1)', () => {
+  it('rigs it, or refuses with the reason, in bounded time and memory', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'rignet-large-'));
+    const input = join(dir, 'humanoid-1m.glb'), out = join(dir, 'out.glb'), rss = join(dir, 'rss.txt'), summary = join(dir, 'summary.json');
+    let mesh = await sampleMesh('humanoid');
+    for (let level = 0; level < 4; level++) mesh = subdivide(mesh); // 4,968 -> 1,271,298 vertices, same shape
+    expect(mesh.positions.length / 3).toBeGreaterThan(1_000_000);
+    writeFileSync(input, new Uint8Array(await glbOf(mesh))); // 45 MB
+    // The child's peak resident memory, written as it exits (kB, from getrusage).
+    const probe = join(dir, 'rss.mjs');
+    writeFileSync(probe, `import { writeFileSync } from 'node:fs';\nprocess.on('exit', () => writeFileSync(${JSON.stringify(rss)}, String(process.resourceUsage().maxRSS)));\n`);
+    const started = performance.now();
+    const r = await new Promise<{ code: number | null; stderr: string; stdout: string }>((resolve) => {
+      execFile(process.execPath, ['--import', pathToFileURL(probe).href, BIN, 'rig', input, '-o', out, '--json', summary], { encoding: 'utf8', timeout: 540_000 },
+        (error, stdout, stderr) => resolve({ code: error ? (typeof error.code === 'number' ? error.code : null) : 0, stdout, stderr }));
+    });
+    const seconds = (performance.now() - started) / 1000, peakMiB = Number(readFileSync(rss, 'utf8')) / 1024;
+    console.log(`rignet rig, ${mesh.positions.length / 3} vertices: exit ${r.code} in ${seconds.toFixed(1)} s, peak RSS ${peakMiB.toFixed(0)} MiB; ${r.stdout.trim()}${r.stderr.trim()}`);
+    expect(r.stderr).not.toMatch(/\n\s+at |Error:/);
+    if (r.code === 2) {
+      expect(r.stderr.trim()).toMatch(/^error: (\d+ joints for 1,271,298 vertices: the skinning weights would need \d+ MiB per copy|\d+ joints found \(at most 200\))/);
+    } else {
+      expect(r.code, r.stderr).toBe(0);
+      expect(existsSync(out)).toBe(true);
+      console.log('seconds per stage:', JSON.stringify(JSON.parse(readFileSync(summary, 'utf8')).seconds));
+    }
+    expect(seconds).toBeLessThan(300);
+    expect(peakMiB).toBeLessThan(3072);
+  }, 600_000);
+});

@@ -1,0 +1,159 @@
+// A seeded random-mutation property test of the file parsers (TypeScript over three's loaders, so
+// libFuzzer cannot reach them): 300 buffers mutated from the built-in samples (GLB as shipped; OBJ,
+// PLY and STL written from the same mesh). Each must either load, giving a mesh whose positions are
+// finite and whose indices are in range, or be refused with a LoadError that names the file;
+// never another exception, never a hang. Deterministic: the same seeds give the same buffers.
+import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
+import { extractMesh } from '../../../web/src/load/extractMesh.ts';
+import { LoadError, parseModel } from '../../../web/src/load/loadModel.ts';
+import { toPly } from '../../fixtures/testModels.ts';
+import {
+  bytes, joinGlb, meshObject, objText, plyText, sampleBytes, sampleMesh, splitGlb, stlBinary, type RawMesh,
+} from '../../fixtures/badInputs.ts';
+
+const PER_FORMAT = 75; // x 4 formats = 300 buffers
+const TIME_LIMIT_MS = 3000; // per buffer; the slowest seen is recorded in the log line
+
+/** xorshift32: small, seedable, the same everywhere. */
+function rng(seed: number) {
+  let s = seed >>> 0 || 1;
+  const next = () => { s ^= s << 13; s >>>= 0; s ^= s >>> 17; s ^= s << 5; s >>>= 0; return s; };
+  return { int: (n: number) => next() % n, pick: <T>(a: readonly T[]) => a[next() % a.length]! };
+}
+type Rng = ReturnType<typeof rng>;
+
+const INTERESTING_BYTES = [0x00, 0xff, 0x7f, 0x80, 0x2d, 0x39, 0x6e, 0x0a, 0x20, 0x2f];
+const INTERESTING_U32 = [0, 1, 0xffffffff, 0x7fffffff, 0x80000000, 3, 1 << 20];
+const TOKENS = ['nan', 'inf', '-0', '1e39', '-1e39', '0', '-1', '-99999', '99999', '/', ' f ', '\n', '\nf 1 2\n', '\nv 1 2\n', 'end_header\n', 'element face 9\n', '\\\n', '#', 'e'];
+
+/** One to four byte-level edits: bit flips, interesting bytes, a random u32, cuts, deletions, copies. */
+function mutateBytes(src: Uint8Array, r: Rng, u32Offsets: number[] = []): Uint8Array {
+  let b = src.slice();
+  for (let edits = 1 + r.int(4); edits > 0; edits--) {
+    const at = r.int(Math.max(b.length, 1));
+    switch (r.int(6)) {
+      case 0: b[at] ^= 1 << r.int(8); break;
+      case 1: b[at] = r.pick(INTERESTING_BYTES); break;
+      case 2: { // a count or length field, where the format has one
+        const off = u32Offsets.length && r.int(2) ? r.pick(u32Offsets) : at & ~3;
+        if (off + 4 <= b.length) new DataView(b.buffer).setUint32(off, r.pick(INTERESTING_U32) ^ (r.int(2) ? r.int(1 << 16) : 0), true);
+        break;
+      }
+      case 3: b = b.slice(0, at); break;
+      case 4: { const n = 1 + r.int(64); b = Uint8Array.from([...b.subarray(0, at), ...b.subarray(at + n)]); break; }
+      default: { const n = 1 + r.int(64), piece = b.slice(at, at + n); b = Uint8Array.from([...b.subarray(0, at), ...piece, ...b.subarray(at)]); }
+    }
+  }
+  return b;
+}
+
+/** Token-level edits for the text formats: a token spliced in, a line dropped or repeated. */
+function mutateText(src: string, r: Rng): string {
+  let t = src;
+  for (let edits = 1 + r.int(4); edits > 0; edits--) {
+    const at = r.int(t.length);
+    switch (r.int(3)) {
+      case 0: t = t.slice(0, at) + r.pick(TOKENS) + t.slice(at); break;
+      case 1: { const end = t.indexOf('\n', at); t = t.slice(0, at) + (end < 0 ? '' : t.slice(end)); break; }
+      default: { const start = t.lastIndexOf('\n', at) + 1, end = t.indexOf('\n', at); t = t.slice(0, end < 0 ? t.length : end) + '\n' + t.slice(start); }
+    }
+  }
+  return t;
+}
+
+/** A number in the GLB's JSON replaced (an accessor count, an offset, an index), chunks kept consistent. */
+function mutateGlbJson(glb: ArrayBuffer, r: Rng): Uint8Array {
+  const { json, bin } = splitGlb(glb);
+  const text = JSON.stringify(json);
+  const numbers = [...text.matchAll(/-?\d+(\.\d+)?(e[+-]?\d+)?/g)];
+  let out = text;
+  for (let edits = 1 + r.int(3); edits > 0; edits--) {
+    const m = r.pick(numbers);
+    const value = r.pick(['0', '-1', '1', '3', '65535', '4294967295', '1e9', '0.5', String(Number(m[0]) * 2 + 1)]);
+    out = out.slice(0, m.index!) + value + out.slice(m.index! + m[0].length);
+  }
+  return new Uint8Array(joinGlb(out, bin));
+}
+
+interface Sources { glb: Uint8Array[]; obj: string; ply: string; plyBinary: Uint8Array; stl: Uint8Array }
+let sources: Sources;
+let mesh: RawMesh;
+const outcomes = { parsed: 0, refused: 0, slowestMs: 0 };
+
+beforeAll(async () => {
+  // The loaders' own console chatter ("THREE.OBJLoader: Unexpected line") is not under test here.
+  vi.spyOn(console, 'warn').mockImplementation(() => {});
+  vi.spyOn(console, 'error').mockImplementation(() => {});
+  mesh = await sampleMesh('quadruped');
+  sources = {
+    glb: [new Uint8Array(sampleBytes('humanoid')), new Uint8Array(sampleBytes('quadruped'))],
+    obj: objText(mesh),
+    ply: plyText(mesh),
+    plyBinary: new Uint8Array(toPly(meshObject(mesh), true)),
+    stl: new Uint8Array(stlBinary(mesh)),
+  };
+});
+
+afterAll(() => {
+  vi.restoreAllMocks();
+  console.log(`parser fuzz: ${outcomes.parsed} loaded, ${outcomes.refused} refused with LoadError, slowest ${outcomes.slowestMs.toFixed(0)} ms`);
+});
+
+/** The property: loads to a sound mesh, or a LoadError naming the file; and quickly. */
+async function check(name: string, data: Uint8Array): Promise<void> {
+  const started = performance.now();
+  let model;
+  try {
+    model = await parseModel([{ name, data: data.buffer.slice(data.byteOffset, data.byteOffset + data.byteLength) as ArrayBuffer }]);
+  } catch (error) {
+    if (!(error instanceof LoadError)) throw new Error(`${name}: ${String(error)} is not a LoadError`, { cause: error });
+    expect(error.message.startsWith(`${name}: `)).toBe(true);
+    outcomes.refused++;
+  }
+  if (model) {
+    const e = extractMesh(model.object, { weld: 'all' });
+    const nV = e.positions.length / 3;
+    for (let i = 0; i < e.positions.length; i++) if (!Number.isFinite(e.positions[i])) throw new Error(`${name}: position ${i} is ${e.positions[i]}`);
+    for (let i = 0; i < e.indices.length; i++) if (e.indices[i]! >= nV) throw new Error(`${name}: index ${i} is ${e.indices[i]} of ${nV} vertices`);
+    outcomes.parsed++;
+  }
+  const ms = performance.now() - started;
+  outcomes.slowestMs = Math.max(outcomes.slowestMs, ms);
+  expect(ms, name).toBeLessThan(TIME_LIMIT_MS);
+}
+
+const seeds = Array.from({ length: PER_FORMAT }, (_, i) => i + 1);
+
+describe('mutated model files load soundly or fail with a LoadError', () => {
+  it.each(seeds)('GLB #%i', async (seed) => {
+    const r = rng(seed * 7919);
+    const glb = sources.glb[seed % 2]!;
+    // Half the time a JSON-level edit (re-chunked, so it reaches GLTFLoader), else raw bytes with the
+    // header's length fields and the JSON chunk length as favoured targets.
+    const data = seed % 2 ? mutateGlbJson(glb.buffer.slice(0) as ArrayBuffer, r) : mutateBytes(glb, r, [8, 12]);
+    await check(`mutant-${seed}.glb`, data);
+  });
+
+  it.each(seeds)('OBJ #%i', async (seed) => {
+    const r = rng(seed * 104729);
+    const data = seed % 3 ? bytes(mutateText(sources.obj, r)) : mutateBytes(new Uint8Array(bytes(sources.obj)), r);
+    await check(`mutant-${seed}.obj`, new Uint8Array(data));
+  });
+
+  it.each(seeds)('PLY #%i', async (seed) => {
+    const r = rng(seed * 15485863);
+    const data = seed % 2 ? new Uint8Array(bytes(mutateText(sources.ply, r))) : mutateBytes(sources.plyBinary, r);
+    await check(`mutant-${seed}.ply`, data);
+  });
+
+  it.each(seeds)('STL #%i', async (seed) => {
+    const r = rng(seed * 32452843);
+    await check(`mutant-${seed}.stl`, mutateBytes(sources.stl, r, [80]));
+  });
+
+  it('the mutants are varied: some still load, most are refused', () => {
+    expect(outcomes.parsed + outcomes.refused).toBe(4 * PER_FORMAT);
+    expect(outcomes.parsed).toBeGreaterThan(20);
+    expect(outcomes.refused).toBeGreaterThan(20);
+  });
+});

@@ -1,0 +1,140 @@
+/**
+ * restPoseTransform: the similarity that puts a rig in the avatar frame every avatar tool expects:
+ * metres, Y up, facing +Z (so its left is at +X), standing on y = 0, centred on the hips (on the
+ * middle of its footprint for a creature). Files come Z up (OBJ, STL, many FBX), facing -Z,
+ * in centimetres or arbitrary units, off the origin; this finds out which.
+ *
+ *  - Up: the axis along which the skeleton reads as a standing biped (findHumanoidFrame on the
+ *    cleaned skeleton, for each of the six axes, arms along x or z; the file's own +Y wins when it
+ *    works). A creature keeps the file's up unless the caller names one.
+ *  - Facing: where the feet point (the last bone of each leg, ankle to toe tip, averaged over both
+ *    feet so their splay cancels), snapped to a quarter turn. Without toes the file's facing stays.
+ *  - Scale: a humanoid is made `height` tall (default 1.7 m); a creature keeps its size unless a
+ *    height is given.
+ */
+import { Box3, Matrix4, Vector3 } from 'three';
+import type { RigResult, Skeleton } from '../rig/types.ts';
+import { findHumanoidFrame, type HumanoidFrame } from './detectHumanoid.ts';
+import { cleanRig } from './rigCleanup.ts';
+import { position, treePath } from './skeletonTopology.ts';
+
+export type UpAxis = '+x' | '-x' | '+y' | '-y' | '+z' | '-z';
+
+export interface RestPoseOptions {
+  /** Height to scale to, metres; default 1.7 for a humanoid, the model's own size otherwise. */
+  height?: number;
+  /** The model's up axis when known; default: found from the skeleton (humanoids) or +y. */
+  up?: UpAxis;
+}
+
+export interface RestPoseFix {
+  /** Source world -> avatar frame. */
+  transform: Matrix4;
+  /** Whether the skeleton reads as a humanoid in the avatar frame. */
+  humanoid: boolean;
+  /** What was changed, for the user ("turned Z up to Y up", "scaled x0.01 to 1.70 m"). */
+  notes: string[];
+}
+
+/** Rotation taking `axis` to +Y (a proper rotation, so handedness is kept). */
+export function upRotation(axis: UpAxis): Matrix4 {
+  const m = new Matrix4();
+  switch (axis) {
+    case '+y': return m;
+    case '-y': return m.makeRotationX(Math.PI);
+    case '+z': return m.makeRotationX(-Math.PI / 2);
+    case '-z': return m.makeRotationX(Math.PI / 2);
+    case '+x': return m.makeRotationZ(Math.PI / 2);
+    case '-x': return m.makeRotationZ(-Math.PI / 2);
+  }
+}
+
+const AXES: UpAxis[] = ['+y', '+z', '-z', '-y', '+x', '-x'];
+
+function rotated(rig: RigResult, m: Matrix4): RigResult {
+  const joints = new Float32Array(rig.skeleton.joints.length);
+  const v = new Vector3();
+  for (let j = 0; j < joints.length / 3; j++) joints.set(v.fromArray(rig.skeleton.joints, 3 * j).applyMatrix4(m).toArray(), 3 * j);
+  return { ...rig, skeleton: { ...rig.skeleton, joints } };
+}
+
+/** The frame found with `up` applied, and how upright its trunk stands (1: straight up). */
+function frameWithUp(rig: RigResult, up: Matrix4): { frame: HumanoidFrame; upright: number; cleaned: RigResult } | null {
+  const cleaned = cleanRig(rotated(rig, up));
+  const frame = findHumanoidFrame(cleaned.skeleton);
+  if (!frame) return null;
+  const [h, t] = [position(cleaned.skeleton, frame.hips), position(cleaned.skeleton, frame.head)];
+  const d = [t[0] - h[0], t[1] - h[1], t[2] - h[2]];
+  return { frame, upright: d[1]! / Math.hypot(...d), cleaned };
+}
+
+/**
+ * The quarter turn about +Y that makes a standing skeleton face +Z, from its feet: the last bone
+ * of each leg (ankle to toe tip), horizontal part, averaged over both feet so their splay cancels.
+ * quarters: how many quarter turns it faced away (0: +z, 1: +x, 2: -z, 3: -x); 0 without toes.
+ */
+export function facingTurn(s: Skeleton, frame: HumanoidFrame): { quarters: number; rotation: Matrix4 } {
+  const forward = new Vector3();
+  for (const foot of frame.feet) {
+    const leg = treePath(s.parents, frame.hips, foot);
+    if (leg.length < 2) continue;
+    const [a, b] = [position(s, leg[leg.length - 2]!), position(s, leg[leg.length - 1]!)];
+    const d = new Vector3(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+    if (Math.hypot(d.x, d.z) > 0.5 * Math.abs(d.y)) forward.add(new Vector3(d.x, 0, d.z).normalize());
+  }
+  if (forward.lengthSq() < 0.25) return { quarters: 0, rotation: new Matrix4() };
+  const quarters = (((Math.round(Math.atan2(forward.x, forward.z) / (Math.PI / 2))) % 4) + 4) % 4;
+  return { quarters, rotation: new Matrix4().makeRotationY(-quarters * (Math.PI / 2)) };
+}
+
+export function restPoseTransform(rig: RigResult, options: RestPoseOptions = {}): RestPoseFix {
+  const notes: string[] = [];
+  // Candidates: each up axis, with the arms along x or along z (the feet settle the facing below).
+  const ups = options.up ? [options.up] : AXES;
+  const quarterTurn = new Matrix4().makeRotationY(Math.PI / 2);
+  let found: ReturnType<typeof frameWithUp> = null;
+  let up: UpAxis = options.up ?? '+y';
+  let upRot = upRotation(up);
+  for (const axis of ups) {
+    for (const turn of [new Matrix4(), quarterTurn]) {
+      const m = turn.clone().multiply(upRotation(axis));
+      const tried = frameWithUp(rig, m);
+      if (tried && (!found || tried.upright > found.upright + 1e-6)) [found, up, upRot] = [tried, axis, m];
+    }
+    if (found && axis === '+y' && !options.up) break; // the file's own up wins when it works
+  }
+  if (found && up !== '+y') notes.push(`the model stood ${up} up; turned it Y up`);
+
+  // Facing: where the feet point.
+  let yaw = new Matrix4();
+  if (found) {
+    const turn = facingTurn(found.cleaned.skeleton, found.frame);
+    if (turn.quarters !== 0) {
+      yaw = turn.rotation;
+      notes.push(`the model faced ${['+z', '+x', '-z', '-x'][turn.quarters]}; turned it to face +z`);
+    }
+  }
+
+  // Scale and placement from the mesh in the rotated frame.
+  const rotation = yaw.clone().multiply(upRot);
+  const box = new Box3();
+  const v = new Vector3();
+  const positions = rig.mesh.positions;
+  for (let i = 0; i < positions.length / 3; i++) box.expandByPoint(v.fromArray(positions, 3 * i).applyMatrix4(rotation));
+  const meshHeight = box.max.y - box.min.y;
+  const target = options.height ?? (found ? 1.7 : undefined);
+  const scale = target !== undefined && meshHeight > 0 ? target / meshHeight : 1;
+  if (Math.abs(scale - 1) > 1e-3) notes.push(`scaled x${scale.toPrecision(3)} to ${(meshHeight * scale).toFixed(2)} m tall`);
+  const centre = new Vector3();
+  if (found) {
+    // The cleaned skeleton is already turned up; only the yaw is still to come.
+    centre.fromArray(position(found.cleaned.skeleton, found.frame.hips)).applyMatrix4(yaw);
+  } else {
+    box.getCenter(centre);
+  }
+  const transform = new Matrix4()
+    .makeTranslation(-centre.x * scale, -box.min.y * scale, -centre.z * scale)
+    .multiply(new Matrix4().makeScale(scale, scale, scale))
+    .multiply(rotation);
+  return { transform, humanoid: found !== null, notes };
+}

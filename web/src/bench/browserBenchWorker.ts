@@ -1,0 +1,75 @@
+/**
+ * The worker of `rignet bench --browser`: the pipeline runs in a Web Worker as in the app (the
+ * app's rigWorker.ts), where onnxruntime may use threads; on a page's main thread its threaded
+ * build cannot block and would hang. Loads the core and the networks as the app's worker does,
+ * rigs the built-in sample once (the first rig after page load), then times each size, asking the
+ * page to measure memory after each (only the page can).
+ *
+ * Messages: in {type: 'start', sizes, runs, sampleUrl} and {type: 'measured', bytes, note};
+ * out {type: 'progress', text}, {type: 'measure'}, {type: 'result', result}, {type: 'error', message}.
+ */
+import * as ort from 'onnxruntime-web/wasm';
+import { loadCore } from '../core/loadCore';
+import { extractMesh } from '../load/extractMesh';
+import { parseModel } from '../load/loadModel';
+import { loadNets } from '../nets/loadNets';
+import { rig, type RigEnvironment } from '../rig/rig';
+import type { TriangleMesh } from '../rig/types';
+import { meshOfSize } from './benchMeshes';
+import type { BrowserBench, SizedTimings } from './benchReport';
+import { benchPipeline } from './pipelineBench';
+
+type Incoming = { type: 'start'; sizes: number[]; runs: number; sampleUrl: string } | { type: 'measured'; bytes: number; note?: string };
+
+const scope = self as unknown as Worker;
+const post = (m: unknown) => scope.postMessage(m);
+let measured: ((m: { bytes: number; note?: string }) => void) | undefined;
+
+/** Milliseconds since the page's navigation start (the worker's own clock starts later). */
+const sinceNavigation = (pageOrigin: number) => performance.timeOrigin + performance.now() - pageOrigin;
+
+async function bench(sizes: number[], runs: number, sampleUrl: string, pageOrigin: number): Promise<BrowserBench> {
+  const threads = self.crossOriginIsolated ? Math.min(4, navigator.hardwareConcurrency || 1) : 1;
+  ort.env.wasm.numThreads = threads;
+  ort.env.wasm.wasmPaths = new URL('/ort/', self.location.href).href;
+  post({ type: 'progress', text: `loading the core and the networks (${threads} onnxruntime threads)` });
+  const core = await loadCore();
+  post({ type: 'progress', text: 'core ready; loading the networks' });
+  const nets = await loadNets(ort as never);
+  const environmentReadyMs = sinceNavigation(pageOrigin);
+  const env: RigEnvironment = { core, nets };
+
+  const bytes = await (await fetch(sampleUrl)).arrayBuffer();
+  const extracted = extractMesh((await parseModel([{ name: 'humanoid.glb', data: bytes }])).object, { weld: 'all' });
+  const sample: TriangleMesh = { positions: extracted.positions, faces: Int32Array.from(extracted.indices) };
+  post({ type: 'progress', text: 'first rig' });
+  await rig(env, sample);
+  const firstRigMs = sinceNavigation(pageOrigin);
+
+  const timed: SizedTimings[] = [];
+  for (const target of sizes) {
+    post({ type: 'progress', text: `${target} vertices, ${runs} runs` });
+    const mesh = meshOfSize(core, sample, target);
+    const t = await benchPipeline(env, mesh, runs);
+    const memory = await new Promise<{ bytes: number; note?: string }>((resolve) => {
+      measured = resolve;
+      post({ type: 'measure' });
+    });
+    timed.push({ ...t, target, memoryMiB: memory.bytes / 2 ** 20, memoryNote: memory.note });
+  }
+  return {
+    userAgent: navigator.userAgent, crossOriginIsolated: self.crossOriginIsolated, ortThreads: threads,
+    environmentReadyMs, firstRigMs, firstRigVertices: sample.positions.length / 3, sizes: timed, notes: [],
+  };
+}
+
+scope.onmessage = (event: MessageEvent<Incoming & { pageOrigin?: number }>) => {
+  const m = event.data;
+  if (m.type === 'measured') {
+    measured?.(m);
+    return;
+  }
+  bench(m.sizes, m.runs, m.sampleUrl, m.pageOrigin ?? performance.timeOrigin)
+    .then((result) => post({ type: 'result', result }))
+    .catch((e: unknown) => post({ type: 'error', message: e instanceof Error ? e.message : String(e) }));
+};
