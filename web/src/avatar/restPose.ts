@@ -15,8 +15,8 @@
 import { Box3, Matrix4, Vector3 } from 'three';
 import type { RigResult, Skeleton } from '../rig/types.ts';
 import { findHumanoidFrame, type HumanoidFrame } from './detectHumanoid.ts';
-import { cleanRig } from './rigCleanup.ts';
-import { position, treePath } from './skeletonTopology.ts';
+import { planCleanup } from './rigCleanup.ts';
+import { position, treePath, weightedFlags } from './skeletonTopology.ts';
 
 export type UpAxis = '+x' | '-x' | '+y' | '-y' | '+z' | '-z';
 
@@ -51,19 +51,19 @@ export function upRotation(axis: UpAxis): Matrix4 {
 
 const AXES: UpAxis[] = ['+y', '+z', '-z', '-y', '+x', '-x'];
 
-function rotated(rig: RigResult, m: Matrix4): RigResult {
-  const joints = new Float32Array(rig.skeleton.joints.length);
+function rotated(s: Skeleton, m: Matrix4): Skeleton {
+  const joints = new Float32Array(s.joints.length);
   const v = new Vector3();
-  for (let j = 0; j < joints.length / 3; j++) joints.set(v.fromArray(rig.skeleton.joints, 3 * j).applyMatrix4(m).toArray(), 3 * j);
-  return { ...rig, skeleton: { ...rig.skeleton, joints } };
+  for (let j = 0; j < joints.length / 3; j++) joints.set(v.fromArray(s.joints, 3 * j).applyMatrix4(m).toArray(), 3 * j);
+  return { ...s, joints };
 }
 
-/** The frame found with `up` applied, and how upright its trunk stands (1: straight up). */
-function frameWithUp(rig: RigResult, up: Matrix4): { frame: HumanoidFrame; upright: number; cleaned: RigResult } | null {
-  const cleaned = cleanRig(rotated(rig, up));
-  const frame = findHumanoidFrame(cleaned.skeleton);
+/** The frame found with `up` applied to the cleaned skeleton, and how upright its trunk stands (1: straight up). */
+function frameWithUp(s: Skeleton, weighted: Uint8Array, up: Matrix4): { frame: HumanoidFrame; upright: number; cleaned: Skeleton } | null {
+  const cleaned = planCleanup(rotated(s, up), weighted).skeleton;
+  const frame = findHumanoidFrame(cleaned);
   if (!frame) return null;
-  const [h, t] = [position(cleaned.skeleton, frame.hips), position(cleaned.skeleton, frame.head)];
+  const [h, t] = [position(cleaned, frame.hips), position(cleaned, frame.head)];
   const d = [t[0] - h[0], t[1] - h[1], t[2] - h[2]];
   return { frame, upright: d[1]! / Math.hypot(...d), cleaned };
 }
@@ -92,14 +92,16 @@ export function restPoseTransform(rig: RigResult, options: RestPoseOptions = {})
   // Candidates: each up axis, with the arms along x or along z (the feet settle the facing below).
   const ups = options.up ? [options.up] : AXES;
   const quarterTurn = new Matrix4().makeRotationY(Math.PI / 2);
+  const weighted = weightedFlags(rig.influences, rig.skeleton.parents.length);
   let found: ReturnType<typeof frameWithUp> = null;
   let up: UpAxis = options.up ?? '+y';
   let upRot = upRotation(up);
+  let turned = 0;
   for (const axis of ups) {
-    for (const turn of [new Matrix4(), quarterTurn]) {
+    for (const [quarters, turn] of [[0, new Matrix4()], [1, quarterTurn]] as const) {
       const m = turn.clone().multiply(upRotation(axis));
-      const tried = frameWithUp(rig, m);
-      if (tried && (!found || tried.upright > found.upright + 1e-6)) [found, up, upRot] = [tried, axis, m];
+      const tried = frameWithUp(rig.skeleton, weighted, m);
+      if (tried && (!found || tried.upright > found.upright + 1e-6)) [found, up, upRot, turned] = [tried, axis, m, quarters];
     }
     if (found && axis === '+y' && !options.up) break; // the file's own up wins when it works
   }
@@ -108,11 +110,11 @@ export function restPoseTransform(rig: RigResult, options: RestPoseOptions = {})
   // Facing: where the feet point.
   let yaw = new Matrix4();
   if (found) {
-    const turn = facingTurn(found.cleaned.skeleton, found.frame);
-    if (turn.quarters !== 0) {
-      yaw = turn.rotation;
-      notes.push(`the model faced ${['+z', '+x', '-z', '-x'][turn.quarters]}; turned it to face +z`);
-    }
+    const turn = facingTurn(found.cleaned, found.frame);
+    yaw = turn.rotation;
+    // The search's own quarter turn (arms along z) counts towards where the file faced.
+    const faced = (turn.quarters - turned + 4) % 4;
+    if (faced !== 0) notes.push(`the model faced ${['+z', '+x', '-z', '-x'][faced]}; turned it to face +z`);
   }
 
   // Scale and placement from the mesh in the rotated frame.
@@ -128,7 +130,7 @@ export function restPoseTransform(rig: RigResult, options: RestPoseOptions = {})
   const centre = new Vector3();
   if (found) {
     // The cleaned skeleton is already turned up; only the yaw is still to come.
-    centre.fromArray(position(found.cleaned.skeleton, found.frame.hips)).applyMatrix4(yaw);
+    centre.fromArray(position(found.cleaned, found.frame.hips)).applyMatrix4(yaw);
   } else {
     box.getCenter(centre);
   }

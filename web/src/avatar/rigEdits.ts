@@ -105,12 +105,25 @@ export function insertJoint(rig: RigResult, child: number, at: Point3, name: str
 
 /** Removes joint j: its children hang from its parent, its weights go to its parent (the root's to its first child). */
 export function removeJoint(rig: RigResult, j: number): RigResult {
-  const s = rig.skeleton;
-  const heir = s.parents[j]! >= 0 ? s.parents[j]! : childLists(s.parents)[j]![0];
-  if (heir === undefined) throw new Error('removeJoint: cannot remove the only joint');
-  const skeleton = deleteJoint(s, j);
-  const renumber = (k: number) => (k === j ? heir - (heir > j ? 1 : 0) : k - (k > j ? 1 : 0));
-  const influences = editInfluences(rig.influences, (_, list) => list.map(([k, w]) => [renumber(k), w]));
+  return removeJoints(rig, [j]);
+}
+
+/**
+ * Removes joints one after another (each index as the removals before it left the skeleton),
+ * weights handed on as removeJoint does, in one pass over the vertices.
+ */
+export function removeJoints(rig: RigResult, sequence: number[]): RigResult {
+  let skeleton = rig.skeleton;
+  // where[k]: the current index of original joint k's weights.
+  const where = Int32Array.from(skeleton.parents.keys());
+  for (const j of sequence) {
+    const heir = skeleton.parents[j]! >= 0 ? skeleton.parents[j]! : childLists(skeleton.parents)[j]![0];
+    if (heir === undefined) throw new Error('removeJoint: cannot remove the only joint');
+    const renumber = (k: number) => (k === j ? heir - (heir > j ? 1 : 0) : k - (k > j ? 1 : 0));
+    for (let k = 0; k < where.length; k++) where[k] = renumber(where[k]!);
+    skeleton = deleteJoint(skeleton, j);
+  }
+  const influences = editInfluences(rig.influences, (_, list) => list.map(([k, w]) => [where[k]!, w]));
   return { ...rig, skeleton, influences };
 }
 

@@ -138,7 +138,7 @@ function protocolNotes(joints: string, methods: MethodName[], bbwDir?: string): 
   if (methods.includes('rignet')) notes.push('rignet-web seconds: the whole rig() (preprocess, joints, connectivity, skinning) for the skeleton row; skin() on the reference skeleton for the skinning row; 2 shared CPU cores.');
   if (methods.includes('geometric')) notes.push('Geometric baseline: vertices pushed inward along -normal by half the first-hit ray distance, clustered by the core mean-shift (h = 0.05, density share 1e-4, symmetric; both chosen on 40 training models), root nearest the centroid, Euclidean MST (web/src/eval/geometricSkeleton.ts).');
   if (methods.includes('inverseDistance')) notes.push('Inverse-distance baseline: w ~ 1/d² to each joint\'s bone (segments to its children; a leaf: the joint), 4 largest kept, renormalised (web/src/eval/inverseDistanceSkinning.ts).');
-  if (methods.includes('bbw')) notes.push(`BBW baseline: scripts/baseline_bbw.py (libigl bbw on the surface triangle mesh, handles = surface vertices nearest each bone; see the script), weights read from ${bbwDir}; only the models it was run on have a row (its "models" count).`);
+  if (methods.includes('bbw')) notes.push(`BBW baseline: scripts/baseline_bbw.py (libigl bbw on the surface triangle mesh, handles = surface vertices nearest each bone; see the script), weights read from ${bbwDir}; only the models it was run on have a row (its "models" count); its seconds are the Python solve alone.`);
   return notes;
 }
 

@@ -4,11 +4,11 @@
  */
 import { readFile, stat, writeFile } from 'node:fs/promises';
 import { basename } from 'node:path';
-import { MAX_MODEL_BYTES, parseModel, tooLarge, type LoadedModel } from '../load/loadModel.ts';
+import { MAX_MODEL_BYTES, parseModel, tooLarge, type LoadedModel, type ModelFile } from '../load/loadModel.ts';
 import { UsageError } from './cliArgs.ts';
 
 export async function readModel(paths: string[]): Promise<LoadedModel> {
-  const files = [];
+  const files: ModelFile[] = [];
   for (const path of paths) {
     const info = await stat(path).catch(() => undefined);
     if (!info) throw new UsageError(`${path}: no such file`);

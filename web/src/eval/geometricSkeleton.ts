@@ -24,6 +24,8 @@ export interface GeometricSkeletonOptions {
   vertexBudget?: number;
 }
 
+/** Bandwidth and threshold chosen on 40 training models (train.txt, never val): near the reference
+ * joint count there (predicted / reference 1.2), the best IoU of the few settings tried. */
 export const GEOMETRIC_SKELETON_DEFAULTS: Required<GeometricSkeletonOptions> = {
   bandwidth: 0.05,
   threshold: 1e-4,

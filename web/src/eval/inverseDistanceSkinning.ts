@@ -5,7 +5,8 @@
  *
  * Bones follow the pipeline's convention (RigNet: rn_volumetric_geodesic, rn_skin_features): joint
  * j's bone is the segments from j to each of its children; a leaf's is the zero-length bone at the
- * joint itself. So a vertex's weight goes to the joint its nearest bone starts at, as in the data.
+ * joint itself (the RigNet data do weight some leaves, e.g. heads). So a vertex's weight goes to the
+ * joint its nearest bone starts at, as in the data.
  */
 
 /** Squared distance floor, in squared input units: a vertex on a bone would otherwise divide by 0. */
