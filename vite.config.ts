@@ -66,5 +66,12 @@ export default defineConfig({
     // Wasm and ONNX files are emitted as files, never inlined as base64.
     assetsInlineLimit: 0,
     chunkSizeWarningLimit: 2048,
+    // The app, and the embedding example (docs/API.md).
+    rollupOptions: {
+      input: {
+        main: fileURLToPath(new URL('web/index.html', import.meta.url)),
+        embed: fileURLToPath(new URL('web/embed.html', import.meta.url)),
+      },
+    },
   },
 });
