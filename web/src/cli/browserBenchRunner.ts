@@ -115,7 +115,8 @@ export async function runBrowserBenchmark(sizes: number[], runs: number, timeout
     await run(false).catch(() => run(false));
     const result = await run(true);
     if (!result) throw new Error('bench: the browser returned no result');
-    result.notes.unshift(`served by the vite dev server (unbundled modules, ${url}); modules transformed before the measured profile opened.`);
+    result.notes.unshift(`served by the vite dev server (unbundled modules, ${url}); modules transformed before the measured profile opened.`,
+      'the benchmark adds Cross-Origin-Embedder-Policy to the dev server\'s onnxruntime files (vite.config.ts serves them without it; a threaded onnxruntime in a worker then never starts).');
     return result;
   } finally {
     await server.close();

@@ -7,12 +7,13 @@
 import type { RignetCore } from '../core/rignetCore';
 import { RigError } from '../core/rigError';
 import type { JointField } from '../nets/jointNet';
+import { DEFAULT_BANDWIDTH, DEFAULT_THRESHOLD } from './clusteringDefaults';
 import type { NetMesh } from './preprocess';
 
 export interface ClusterOptions {
-  /** Mean-shift bandwidth h in the normalised frame; default: the network's learnt h. */
+  /** Mean-shift bandwidth h in the normalised frame; default: chosen on val (clusteringDefaults.ts). */
   bandwidth?: number;
-  /** Minimum share of the total density for a mode to become a joint (RigNet: 1e-5). */
+  /** Minimum share of the total density for a mode to become a joint; default chosen on val. */
   threshold?: number;
   symmetry?: boolean;
 }
@@ -42,8 +43,8 @@ export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField,
     weights[i] = Math.max(field.attention[v], 1e-6);
   });
   const { joints } = c.meanShift(points, weights, {
-    bandwidth: o.bandwidth ?? field.bandwidth,
-    densityThreshold: o.threshold ?? 1e-5,
+    bandwidth: o.bandwidth ?? DEFAULT_BANDWIDTH ?? field.bandwidth,
+    densityThreshold: o.threshold ?? DEFAULT_THRESHOLD,
     symmetric: o.symmetry ?? true,
   });
   const nJ = joints.length / 3;

@@ -10,6 +10,7 @@ import { RigError } from '../core/rigError';
 import { runJointNet, type JointField } from '../nets/jointNet';
 import type { Nets } from '../nets/netSession';
 import { clusterJoints, type ClusterOptions } from './clusterJoints';
+import { DEFAULT_BANDWIDTH } from './clusteringDefaults';
 import { connectJoints } from './connectJoints';
 import { predictSkin } from './predictSkin';
 import { preprocess, type Prepared } from './preprocess';
@@ -54,9 +55,10 @@ export class RigSession {
     return s;
   }
 
-  /** The learnt bandwidth, once the joint network has run. */
+  /** The bandwidth used when none is given, once the joint network has run: the one chosen on
+   * val (clusteringDefaults.ts) or else the network's learnt h. */
   get learntBandwidth(): number | undefined {
-    return this.field?.bandwidth;
+    return this.field ? DEFAULT_BANDWIDTH ?? this.field.bandwidth : undefined;
   }
 
   /** Joints in input units (#J x 3). Runs the joint network once per session. */

@@ -1,0 +1,75 @@
+/**
+ * Choose the mean-shift bandwidth and density threshold on val.txt (the issue asks for the
+ * threshold chosen on val, as RigNet tunes it on its validation set): for each model the joint
+ * network runs once (RigSession), then every (h, threshold) of a grid is clustered and scored by
+ * IoU and CD-J2J against the reference joints (METRICS.md). The best mean IoU wins (ties: lower
+ * CD-J2J) and is written to web/src/rig/clusteringDefaults.ts, which the pipeline uses by default.
+ *   npx tsx scripts/choose-clustering.ts [--limit N]      (needs ../shared/data)
+ */
+import { readFileSync, writeFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
+import { parseModel } from '../web/src/load/loadModel.ts';
+import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
+import { datasetEntries } from '../web/src/cli/evalDataset.ts';
+import { referenceRig } from '../web/src/eval/referenceRig.ts';
+import { skeletonMetrics } from '../web/src/eval/skeletonMetrics.ts';
+import { RigSession } from '../web/src/rig/rig.ts';
+
+const BANDWIDTHS = [0, 0.05, 0.06, 0.08, 0.1];  // 0: the learnt h
+const THRESHOLDS = [1e-5, 1e-4, 3e-4, 1e-3, 3e-3, 1e-2];
+const limitArg = process.argv.indexOf('--limit');
+const limit = limitArg > 0 ? Number(process.argv[limitArg + 1]) : 40;
+
+installNodePolyfills();
+const env = await nodeEnvironment();
+const data = fileURLToPath(new URL('../../shared/data/rignet-v1', import.meta.url));
+const entries = datasetEntries(data, 'val.txt', limit);
+const sums = new Map<string, { iou: number; j2j: number; joints: number; n: number }>();
+let learnt = 0;
+for (const entry of entries) {
+  const bytes = readFileSync(entry.path);
+  const model = await parseModel([{ name: entry.name, data: bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer }]);
+  const ref = referenceRig(model.object);
+  const s = ref.scale, scale = (a: Float32Array) => a.map((x) => x * s);
+  const refJoints = scale(ref.skeleton.joints);
+  const diameters = env.core.localShapeDiameter(scale(ref.mesh.positions), ref.mesh.faces, refJoints, ref.skeleton.parents);
+  const session = RigSession.create(env, ref.mesh);
+  for (const h of BANDWIDTHS) for (const threshold of THRESHOLDS) {
+    const key = `${h} ${threshold}`;
+    const acc = sums.get(key) ?? { iou: 0, j2j: 0, joints: 0, n: 0 };
+    let joints: Float32Array;
+    try {
+      joints = await session.joints({ bandwidth: h || undefined, threshold });
+    } catch {
+      acc.n++; sums.set(key, acc); continue;  // no joint / too many joints: IoU 0, counted
+    }
+    learnt = session.learntBandwidth ?? learnt;
+    const nJ = joints.length / 3;
+    const star = Int32Array.from({ length: nJ }, (_, j) => (j === 0 ? -1 : 0));  // bones unused here
+    const m = skeletonMetrics({ joints: scale(joints), parents: star }, { joints: refJoints, parents: ref.skeleton.parents }, diameters);
+    if (m.valid) { acc.iou += m.iou; acc.j2j += m.cdJ2J; acc.joints += nJ; }
+    acc.n++;
+    sums.set(key, acc);
+  }
+  process.stderr.write('.');
+}
+process.stderr.write('\n');
+let best: [string, number, number] | undefined;
+console.log(`| h | threshold | IoU % | CD-J2J % | joints |\n|---|---|---|---|---|`);
+for (const [key, a] of sums) {
+  const [h, t] = key.split(' ').map(Number);
+  const iou = a.iou / a.n, j2j = a.j2j / a.n;
+  console.log(`| ${h || `learnt ${learnt.toFixed(4)}`} | ${t} | ${(100 * iou).toFixed(1)} | ${(100 * j2j).toFixed(2)} | ${(a.joints / a.n).toFixed(1)} |`);
+  if (!best || iou > best[1] + 1e-9 || (Math.abs(iou - best[1]) <= 1e-9 && j2j < best[2])) best = [key, iou, j2j];
+}
+const [h, threshold] = best![0].split(' ').map(Number);
+console.log(`chosen: h ${h || 'learnt'} threshold ${threshold} (IoU ${(100 * best![1]).toFixed(1)}%, CD-J2J ${(100 * best![2]).toFixed(2)}%) on ${entries.length} val models`);
+writeFileSync(fileURLToPath(new URL('../web/src/rig/clusteringDefaults.ts', import.meta.url)), `/**
+ * Default mean-shift settings, chosen on val.txt by scripts/choose-clustering.ts (best mean IoU over
+ * ${entries.length} models; do not edit by hand: re-run it after retraining the joint network).
+ * bandwidth null: the joint network's learnt h (${learnt.toFixed(4)} when chosen).
+ */
+export const DEFAULT_BANDWIDTH: number | null = ${h || null};
+export const DEFAULT_THRESHOLD = ${threshold};
+`);
