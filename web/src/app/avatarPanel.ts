@@ -22,6 +22,7 @@ import type { ExtractedMesh } from '../load/extractMesh.ts';
 import type { RigResult } from '../rig/types.ts';
 import type { Viewer } from '../view/viewer.ts';
 import type { StatusKind } from './statusLine.ts';
+import { offerDownload } from './offerDownload.ts';
 
 export interface AvatarSource {
   object: Object3D;
@@ -303,11 +304,3 @@ export class AvatarPanel {
   }
 }
 
-function offerDownload(blob: Blob, name: string): void {
-  const url = URL.createObjectURL(blob);
-  const a = Object.assign(document.createElement('a'), { href: url, download: name });
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 10_000);
-}

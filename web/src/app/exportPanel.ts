@@ -11,6 +11,7 @@ import type { RiggedObject } from '../export/buildSkinnedObject.ts';
 import { motionTestClip } from '../export/motionTest.ts';
 import { formatRigInfo } from '../export/rigInfo.ts';
 import type { RigResult } from '../rig/types.ts';
+import { offerDownload } from './offerDownload.ts';
 
 export interface ExportSource {
   rigged: RiggedObject;
@@ -109,12 +110,3 @@ export class ExportPanel {
   }
 }
 
-function offerDownload(blob: Blob, name: string): void {
-  const url = URL.createObjectURL(blob);
-  const a = Object.assign(document.createElement('a'), { href: url, download: name });
-  document.body.append(a);
-  a.click();
-  a.remove();
-  // The download has its own reference by now; free ours a little later.
-  setTimeout(() => URL.revokeObjectURL(url), 10_000);
-}
