@@ -28,25 +28,6 @@ const BENCH_MODULE = '/src/bench/browserBench.ts';
 const BLANK_PAGE = 'samples/humanoid_rig.txt';
 const SAMPLE = '/samples/humanoid.glb';
 
-/**
- * The onnxruntime files must carry Cross-Origin-Embedder-Policy like every other response: under
- * COEP a worker script without it is refused, and the threaded runtime's own workers then never
- * start (onnxruntime waits forever). vite.config.ts's middleware for them answers before vite adds
- * its headers, so this one, registered first (enforce: 'pre'), adds the header to those responses.
- */
-function isolateOrtRuntime(): import('vite').Plugin {
-  return {
-    name: 'rignet-bench-isolate-ort',
-    enforce: 'pre',
-    configureServer(server) {
-      server.middlewares.use((req, res, next) => {
-        if (req.url?.split('?')[0].includes('/ort/')) res.setHeader('Cross-Origin-Embedder-Policy', 'require-corp');
-        next();
-      });
-    },
-  };
-}
-
 /** Largest VmHWM (peak resident set) among the renderer processes of the Chromium using `profile`. */
 function rendererPeakBytes(profile: string): number {
   let peak = 0;
@@ -81,7 +62,6 @@ export async function runBrowserBenchmark(sizes: number[], runs: number, timeout
     logLevel: 'warn',
     clearScreen: false,
     server: { host: '127.0.0.1', port, strictPort: true, open: false, hmr: false },
-    plugins: [isolateOrtRuntime()],
   });
   await server.listen();
   const url = `http://127.0.0.1:${port}/`;
@@ -115,8 +95,7 @@ export async function runBrowserBenchmark(sizes: number[], runs: number, timeout
     await run(false).catch(() => run(false));
     const result = await run(true);
     if (!result) throw new Error('bench: the browser returned no result');
-    result.notes.unshift(`served by the vite dev server (unbundled modules, ${url}); modules transformed before the measured profile opened.`,
-      'the benchmark adds Cross-Origin-Embedder-Policy to the dev server\'s onnxruntime files (vite.config.ts serves them without it; a threaded onnxruntime in a worker then never starts).');
+    result.notes.unshift(`served by the vite dev server (unbundled modules, ${url}); modules transformed before the measured profile opened.`);
     return result;
   } finally {
     await server.close();
