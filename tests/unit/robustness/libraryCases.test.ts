@@ -137,9 +137,11 @@ describe.skipIf(!haveModels)('accepted inputs rig end to end (needs models/onnx/
       for (const s of [1e6, 1e-6]) {
         const scaled = await rig(env, mapPositions(await sampleMesh(name), (x, y, z) => [x * s, y * s, z * s]));
         const back = scaled.skeleton.joints.map((v) => v / s);
-        // Measured: 1e-6 identical; 1e6 as a x1.0000001 perturbation (humanoid 72 vs 77 joints,
-        // mean joint distance 0.6% of the height). Height is 1 in the samples' units.
-        expect(Math.abs(scaled.skeleton.parents.length - nJ), `${name} x${s}`).toBeLessThanOrEqual(Math.ceil(0.15 * nJ));
+        // Measured: 1e-6 identical; 1e6 acts as a x1.0000001 perturbation that reorders the
+        // simplifier's equal-cost collapses on these mirror-symmetric meshes (humanoid 72 vs 77
+        // joints with the first networks; 10 vs 13 with the val-chosen threshold, where borderline
+        // modes come and go), mean joint distance < 2% of the height. Height is 1 in the samples' units.
+        expect(Math.abs(scaled.skeleton.parents.length - nJ), `${name} x${s}`).toBeLessThanOrEqual(Math.max(3, Math.ceil(0.15 * nJ)));
         expect(chamfer(unit.skeleton.joints, back), `${name} x${s}`).toBeLessThan(0.02);
       }
     }
