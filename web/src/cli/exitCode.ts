@@ -8,7 +8,8 @@ import { UsageError } from './cliArgs.ts';
 
 export function exitCodeFor(error: unknown): 1 | 2 {
   if (error instanceof UsageError || error instanceof LoadError) return 2;
-  if (error instanceof RigError) return error.stage === 'validate' || error.code === 'RN_ERR_INTERNAL' || error.code === 'INTERNAL' ? 1 : 2;
+  // A failed internal check, a core bug or a broken installation (networks missing) is ours, not the input's.
+  if (error instanceof RigError) return ['validate'].includes(error.stage) || ['RN_ERR_INTERNAL', 'INTERNAL', 'MODEL_MISSING'].includes(error.code) ? 1 : 2;
   return 1;
 }
 

@@ -134,6 +134,7 @@ export async function runRig(args: ParsedCommand): Promise<number> {
   const extracted = extractMesh(model.object, { weld: 'all' });
   const env = await nodeEnvironment();
   const result = await rig(env, triangleMesh(extracted), options);
+  result.warnings.unshift(...model.warnings);
   return writeRig(out, args, model.object, extracted, result, started, model.fileName, avatar);
 }
 
