@@ -11,7 +11,7 @@
  * The input is never changed. New joints are appended, so existing joint indices stay valid
  * (except after removeJoint, which shifts later joints down by one).
  */
-import { deleteJoint, freeJointName, setParent, setRoot } from '../app/skeletonEdits.ts';
+import { addJoint, deleteJoint, setParent, setRoot } from '../app/skeletonEdits.ts';
 import type { RigResult, SkinInfluences } from '../rig/types.ts';
 import { childLists, type Point3 } from './skeletonTopology.ts';
 
@@ -80,15 +80,8 @@ export function insertJoint(rig: RigResult, child: number, at: Point3, name: str
   const s = rig.skeleton;
   const parent = s.parents[child]!;
   if (parent < 0) throw new Error(`insertJoint: ${s.names[child]} is the root; there is no bone above it`);
-  const n = s.parents.length;
-  const joints = new Float32Array(3 * (n + 1));
-  joints.set(s.joints);
-  joints.set(at, 3 * n);
-  const parents = new Int32Array(n + 1);
-  parents.set(s.parents);
-  parents[n] = parent;
-  parents[child] = n;
-  const skeleton = { joints, parents, names: [...s.names, freeJointName(s.names, name)], root: s.root };
+  const { skeleton, joint: n } = addJoint(s, at, parent, name);
+  skeleton.parents[child] = n;
 
   const t = along(at, 0, s.joints, 3 * parent, s.joints, 3 * child);
   const positions = rig.mesh.positions;
