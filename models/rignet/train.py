@@ -61,6 +61,8 @@ class TrainConfig:
     ms_iters: int = 15
     ms_step: float = 0.3
     ms_max_vertices: int = 2000      # the V x V kernel: larger meshes are subsampled for this loss
+    h_lr_scale: float = 10.0         # joint stage=meanshift: the bandwidth's lr = lr x this (a
+                                     # fine-tune lr alone would move log h by ~0.01 in a run)
     hard_fraction: float = 0.3       # bone: hard-example mining
     ckpt_every: int = 200            # Adam steps between latest.pt saves
     log_every: int = 25
@@ -275,6 +277,9 @@ def train(net: str, overrides=(), log=print):
     else:
         mcfg = model_config(net, **m_over)
     torch.set_num_threads(cfg.threads)
+    # Trained weights drive activations and gradients into subnormal floats, which x86 handles
+    # in microcode: measured 679 -> 102 ms per joint-net step with flush-to-zero (/tmp bench, 12 meshes).
+    torch.set_flush_denormal(True)
     torch.manual_seed(cfg.seed)
     logf = open(out_dir / "train.log", "a")
 
@@ -285,7 +290,12 @@ def train(net: str, overrides=(), log=print):
         log(line)
 
     model = build(mcfg)
-    opt = torch.optim.Adam(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    groups = [{"params": list(model.parameters())}]
+    if net == "joint" and cfg.stage == "meanshift":  # only here: pretrain checkpoints keep one group
+        h = model.log_bandwidth
+        groups = [{"params": [p for p in model.parameters() if p is not h]},
+                  {"params": [h], "lr_scale": cfg.h_lr_scale, "weight_decay": 0.0}]
+    opt = torch.optim.Adam(groups, lr=cfg.lr, weight_decay=cfg.weight_decay)
     step, epoch, pos, order, best = 0, 0, 0, None, float("inf")
     if state is not None:
         model.load_state_dict(state["model"])
@@ -325,7 +335,7 @@ def train(net: str, overrides=(), log=print):
         while pos < len(order):
             batch = order[pos: pos + cfg.batch]
             for g in opt.param_groups:
-                g["lr"] = lr_at(step, total, cfg)
+                g["lr"] = lr_at(step, total, cfg) * g.get("lr_scale", 1.0)
             opt.zero_grad(set_to_none=True)
             for mid in batch:
                 loss, parts = loss_fn(model, augment(train_split.samples[mid], cfg, rng), cfg)
