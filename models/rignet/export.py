@@ -2,7 +2,7 @@
 
     python -m models.rignet.export [--nets joint bone root skin] [--ckpt DIR] [--out models/onnx]
 
-Takes <ckpt>/<net>/best.pt (else latest.pt). Vertex and joint counts are dynamic; neighbour lists
+Takes <ckpt>/<net>/best.pt (else latest.pt; for joint, <ckpt>/joint-ms first). Vertex and joint counts are dynamic; neighbour lists
 are int32 (what the geometry core writes), so the app passes the core's arrays straight through.
 The ONNX metadata_props carry: config (the checkpoint's JSON config, which rebuilds the PyTorch
 model), git_commit, steps, epochs, val_loss, feature_config. The input/output names, dtypes and
@@ -161,7 +161,9 @@ def main(argv=None):
     out = Path(a.out)
     total = 0
     for net in a.nets:
-        d = Path(a.ckpt) / net
+        # The joint net's mean-shift fine-tune (run joint-ms) supersedes its pretraining when present.
+        runs = [Path(a.ckpt) / r for r in ((f"{net}-ms", net) if net == "joint" else (net,))]
+        d = next((r for r in runs if (r / "latest.pt").exists()), runs[-1])
         ckpt = d / "best.pt" if (d / "best.pt").exists() else d / "latest.pt"
         if not ckpt.exists():
             print(f"export: no checkpoint for {net} in {d}, skipped")

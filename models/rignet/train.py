@@ -358,15 +358,15 @@ def train(net: str, overrides=(), log=print):
             if cfg.max_steps and step >= cfg.max_steps:
                 done = True
                 break
-        if done and pos < len(order):
-            break
         val, parts = evaluate(model, val_split, cfg)
         say(f"val epoch {epoch} step {step} loss {val:.4f} "
             + " ".join(f"{k} {v:.4f}" for k, v in parts.items()))
-        epoch, order = epoch + 1, None
         if val < best:
             best = val
             checkpoint(out_dir / "best.pt", val)
+        if done and pos < len(order):  # stopped mid-epoch by max_steps: scored, but not a whole epoch
+            break
+        epoch, order = epoch + 1, None
         checkpoint(latest, val)
     checkpoint(latest)
     say(f"finished at step {step}, epoch {epoch}, best val {best:.4f}")
