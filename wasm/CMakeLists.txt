@@ -56,6 +56,52 @@ if(RIGNET_TESTS)
   target_link_libraries(rignet_core_tests rignet_core_static GTest::gtest GTest::gtest_main)
   include(GoogleTest)
   gtest_discover_tests(rignet_core_tests)
+
+  # Native vs WebAssembly: the digest tool (tools/rignet_core_digest.cpp, every function of the
+  # header on fixed cases) built with em++ too, with the flags of scripts/build-wasm, for Node;
+  # WasmDigestMatchesNative fails on any line the two builds print differently. Objects one per
+  # source, so a change rebuilds only its own. Skipped, saying why, without em++ or node.
+  find_program(RIGNET_EMXX em++)
+  find_program(RIGNET_NODE node)
+  if(RIGNET_EMXX AND RIGNET_NODE AND NOT RIGNET_SANITIZE AND NOT RIGNET_FUZZ)
+    set(dw ${CMAKE_CURRENT_BINARY_DIR}/digest-wasm)
+    file(MAKE_DIRECTORY ${dw})
+    file(WRITE ${dw}/package.json "{ \"type\": \"commonjs\" }\n")  # not the repo's ES modules
+    set(node_path "$ENV{NODE_PATH}")
+    if(NOT node_path)
+      set(node_path /usr/share/nodejs)  # Debian's em++ needs it (acorn)
+    endif()
+    set(emxx ${CMAKE_COMMAND} -E env NODE_PATH=${node_path} ${RIGNET_EMXX})
+    set(em_flags -std=c++17 -O3 -msimd128 -fwasm-exceptions -DNDEBUG -DEIGEN_DONT_PARALLELIZE)
+    set(em_includes -I${CMAKE_CURRENT_SOURCE_DIR}/include -I${CMAKE_CURRENT_SOURCE_DIR}/src
+                    -I${EIGEN3_INCLUDE_DIR})
+    file(GLOB RIGNET_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.h
+         ${CMAKE_CURRENT_SOURCE_DIR}/include/*.h ${CMAKE_CURRENT_SOURCE_DIR}/tests/fixtures.h)
+    set(em_objects)
+    foreach(source ${RIGNET_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/tools/rignet_core_digest.cpp)
+      get_filename_component(name ${source} NAME_WE)
+      add_custom_command(OUTPUT ${dw}/${name}.o
+                         COMMAND ${emxx} ${em_flags} ${em_includes} -c ${source} -o ${dw}/${name}.o
+                         DEPENDS ${source} ${RIGNET_HEADERS} VERBATIM)
+      list(APPEND em_objects ${dw}/${name}.o)
+    endforeach()
+    add_custom_command(OUTPUT ${dw}/rignet_core_digest.js
+                       COMMAND ${emxx} ${em_flags} -sENVIRONMENT=node -sSINGLE_FILE=1
+                               -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB -sINITIAL_MEMORY=32MB
+                               -sTOTAL_STACK=1MB ${em_objects} -o ${dw}/rignet_core_digest.js
+                       DEPENDS ${em_objects} VERBATIM)
+    add_custom_target(rignet_core_digest_wasm ALL DEPENDS ${dw}/rignet_core_digest.js)
+    add_test(NAME WasmDigestMatchesNative
+             COMMAND ${CMAKE_COMMAND} -DNATIVE=$<TARGET_FILE:rignet_core_digest> -DNODE=${RIGNET_NODE}
+                     -DWASM=${dw}/rignet_core_digest.js
+                     -DHEADER=${CMAKE_CURRENT_SOURCE_DIR}/include/rignet_core.h
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_digest.cmake)
+  else()
+    message(STATUS "WasmDigestMatchesNative will be skipped: em++ or node not found")
+    add_test(NAME WasmDigestMatchesNative
+             COMMAND sh -c "echo 'WasmDigestMatchesNative skipped: em++ or node not found (scripts/setup installs emscripten)'; exit 77")
+    set_tests_properties(WasmDigestMatchesNative PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
 endif()
 
 if(RIGNET_FUZZ)

@@ -85,13 +85,17 @@ export async function startStaticServer(dir: string, base: string): Promise<{ ur
   };
 }
 
-/** Headless Chromium with a fresh profile; close() also removes the profile. */
-export async function launchBrowser(viewport = { width: 1000, height: 700 }): Promise<{ context: BrowserContext; page: Page; close(): Promise<void> }> {
+/**
+ * Headless Chromium with a fresh profile; close() also removes the profile. hasTouch: a touch
+ * screen is emulated (touchscreen() then drives it; mouse and keyboard still work).
+ */
+export async function launchBrowser(viewport = { width: 1000, height: 700 }, options: { hasTouch?: boolean } = {}): Promise<{ context: BrowserContext; page: Page; close(): Promise<void> }> {
   const profile = await mkdtemp(join(tmpdir(), 'rignet-chromium-'));
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: CHROMIUM,
     args: CHROMIUM_ARGS,
     viewport,
+    hasTouch: options.hasTouch ?? false,
   });
   const page = context.pages()[0] ?? (await context.newPage());
   return {
@@ -102,6 +106,69 @@ export async function launchBrowser(viewport = { width: 1000, height: 700 }): Pr
       await rm(profile, { recursive: true, force: true });
     },
   };
+}
+
+export interface Point {
+  x: number;
+  y: number;
+}
+
+/** Fingers on an emulated touch screen (launchBrowser with hasTouch), page pixels. */
+export interface Touchscreen {
+  tap(at: Point): Promise<void>;
+  /**
+   * Puts one finger per path down at the path's first point, moves them all together through
+   * the path's points (each leg in `steps` moves), and lifts them.
+   */
+  gesture(paths: Point[][], steps?: number): Promise<void>;
+}
+
+/**
+ * Real touch input through the DevTools protocol (Input.dispatchTouchEvent): Chromium makes the
+ * pointer events itself (pointerType 'touch', implicit capture, touch-action honoured, pointercancel
+ * if the page lets the browser take the gesture), as a phone's screen would.
+ */
+export async function touchscreen(context: BrowserContext, page: Page): Promise<Touchscreen> {
+  const cdp = await context.newCDPSession(page);
+  const send = (type: 'touchStart' | 'touchMove' | 'touchEnd', points: Point[]) =>
+    cdp.send('Input.dispatchTouchEvent', {
+      type,
+      touchPoints: points.map((p, id) => ({ x: p.x, y: p.y, id, radiusX: 5, radiusY: 5, force: 1 })),
+    });
+  const gesture = async (paths: Point[][], steps = 5): Promise<void> => {
+    await send('touchStart', paths.map((path) => path[0]!));
+    const legs = Math.max(...paths.map((path) => path.length)) - 1;
+    for (let leg = 0; leg < legs; leg++) {
+      for (let s = 1; s <= steps; s++) {
+        const t = s / steps;
+        await send('touchMove', paths.map((path) => {
+          const a = path[Math.min(leg, path.length - 1)]!, b = path[Math.min(leg + 1, path.length - 1)]!;
+          return { x: a.x + (b.x - a.x) * t, y: a.y + (b.y - a.y) * t };
+        }));
+      }
+    }
+    // Hold still a moment before lifting, as a finger does: lifting at speed would be a fling.
+    if (legs > 0) {
+      await new Promise((resolve) => setTimeout(resolve, 120));
+      await send('touchMove', paths.map((path) => path.at(-1)!));
+    }
+    await send('touchEnd', []);
+  };
+  return { tap: (at) => gesture([[at]], 0), gesture };
+}
+
+/** A pen (stylus) drag through `path` (page pixels), as Chromium reports one: pointerType 'pen'. */
+export async function penDrag(context: BrowserContext, page: Page, path: Point[], steps = 5): Promise<void> {
+  const cdp = await context.newCDPSession(page);
+  const send = (type: 'mousePressed' | 'mouseMoved' | 'mouseReleased', p: Point, buttons: number) =>
+    cdp.send('Input.dispatchMouseEvent', { type, x: p.x, y: p.y, button: 'left', buttons, clickCount: 1, pointerType: 'pen' });
+  await send('mousePressed', path[0]!, 1);
+  for (let leg = 0; leg + 1 < path.length; leg++) {
+    const a = path[leg]!, b = path[leg + 1]!;
+    for (let s = 1; s <= steps; s++) await send('mouseMoved', { x: a.x + ((b.x - a.x) * s) / steps, y: a.y + ((b.y - a.y) * s) / steps }, 1);
+  }
+  await send('mouseReleased', path.at(-1)!, 0);
+  await cdp.detach();
 }
 
 export function decodePng(png: Buffer): PNG {

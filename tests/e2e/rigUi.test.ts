@@ -1,7 +1,7 @@
 // The rigging UI in headless Chromium: a skinned sample opened with the file picker, its own rig
-// shown as a skeleton overlay, a joint picked in the view, a bone posed with a slider (the arm moves,
-// nothing else does), the motion test, skeleton edits with undo / redo, weights and problems views,
-// a GLB exported, validated and opened again. Requests to the worker are tested with stand-in
+// shown as a skeleton overlay, a joint picked in the view, a bone posed with a slider and with the
+// rotate gizmo (the arm moves, nothing else does; undo puts it back), the motion test, skeleton
+// edits with undo / redo, weights and problems views, a GLB exported, validated and opened again. Requests to the worker are tested with stand-in
 // workers (progress, Cancel, errors, re-clustering, updates); with trained networks, a real rig too.
 import { existsSync } from 'node:fs';
 import { mkdir, readFile, writeFile } from 'node:fs/promises';
@@ -10,7 +10,10 @@ import type { Page } from 'playwright-core';
 import type { PNG } from 'pngjs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { validateGlb } from '../../web/src/export/validateGlb.ts';
-import { ISOLATION_HEADERS, REPO_ROOT, decodePng, launchBrowser, startDevServer, waitForState } from './harness.ts';
+import { ISOLATION_HEADERS, REPO_ROOT, launchBrowser, startDevServer, waitForState } from './harness.ts';
+import {
+  boneRotation, boxAround, changedInAndOut, dataset, gizmoRingPoint, jointOnPage, rotationDegrees, viewOrigin, viewShot,
+} from './rigPage.ts';
 import { stubWorkerSource, type StubWorkerKind } from './stubRigWorker.ts';
 
 const SAMPLE = join(REPO_ROOT, 'web/public/samples/humanoid.glb');
@@ -22,11 +25,6 @@ const JOINT_RGB: RGB = [0xff, 0xb0, 0x3a];
 const ROOT_RGB: RGB = [0xff, 0x5c, 0x8a];
 
 type RGB = [number, number, number];
-type Box = { x0: number; y0: number; x1: number; y1: number };
-
-async function viewShot(page: Page): Promise<PNG> {
-  return decodePng(await page.locator('#view').screenshot());
-}
 
 function countColor(image: PNG, rgb: RGB, tolerance = 45): number {
   let count = 0;
@@ -36,35 +34,6 @@ function countColor(image: PNG, rgb: RGB, tolerance = 45): number {
   }
   return count;
 }
-
-/** Pixels that changed between a and b, inside `box` (view pixels) and outside it. */
-function changedInAndOut(a: PNG, b: PNG, box: Box, tolerance = 60): { inside: number; outside: number } {
-  const out = { inside: 0, outside: 0 };
-  for (let y = 0; y < a.height; y++) {
-    for (let x = 0; x < a.width; x++) {
-      const i = (y * a.width + x) * 4;
-      const d = Math.abs(a.data[i]! - b.data[i]!) + Math.abs(a.data[i + 1]! - b.data[i + 1]!) + Math.abs(a.data[i + 2]! - b.data[i + 2]!);
-      if (d <= tolerance) continue;
-      if (x >= box.x0 && x <= box.x1 && y >= box.y0 && y <= box.y1) out.inside++;
-      else out.outside++;
-    }
-  }
-  return out;
-}
-
-/** Joint `name`'s centre in page pixels, from the page's own projection. */
-async function jointOnPage(page: Page, name: string): Promise<{ x: number; y: number }> {
-  const p = await page.evaluate((n) => (window as unknown as { rignetWorkspace: { jointOnPage(n: string): { x: number; y: number } | null } }).rignetWorkspace.jointOnPage(n), name);
-  if (!p) throw new Error(`joint ${name} is not drawn`);
-  return p;
-}
-
-async function viewOrigin(page: Page): Promise<{ x: number; y: number }> {
-  const box = (await page.locator('#view').boundingBox())!;
-  return { x: box.x, y: box.y };
-}
-
-const dataset = (page: Page, key: string) => page.evaluate((k) => document.body.dataset[k], key);
 
 async function openFile(page: Page, name: string, buffer: Buffer): Promise<string> {
   await page.evaluate(() => {
@@ -165,6 +134,61 @@ describe.skipIf(!existsSync(SAMPLE))('rigging UI on the sample character (dev se
     expect(outside).toBeLessThan(30);
     await mkdir(SCREENSHOTS, { recursive: true });
     await writeFile(join(SCREENSHOTS, 'rig-ui-posed.png'), await page.screenshot());
+  });
+
+  it('turns the selected bone by dragging the rotate gizmo: the forearm moves, nothing else; undo puts it back', async () => {
+    const { page } = browser;
+    await page.click('#pose-reset');
+    await page.waitForTimeout(200);
+    expect(rotationDegrees(await boneRotation(page, 'forearm_L'))).toBe(0);
+    const origin = await viewOrigin(page);
+    const limb = ['forearm_L', 'hand_L', 'hand_end_L'];
+    const before = await Promise.all(limb.map((n) => jointOnPage(page, n)));
+    const otherHand = await jointOnPage(page, 'hand_R');
+    const rest = await viewShot(page);
+
+    await page.check('#pose-gizmo');
+    await page.waitForTimeout(200);
+    // The outer ring (turns about the view direction), straight above the elbow; drag along it.
+    const elbow = before[0]!;
+    const { at, radius } = await gizmoRingPoint(page, elbow, 0, -1);
+    expect(radius).toBeGreaterThan(30);
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.down();
+    await page.mouse.move(at.x + 0.3 * radius, at.y, { steps: 4 });
+    await page.mouse.move(at.x + 0.6 * radius, at.y, { steps: 4 });
+    await page.mouse.up();
+    expect(await dataset(page, 'selected')).toBe('forearm_L'); // the press on the ring did not deselect
+    const turned = rotationDegrees(await boneRotation(page, 'forearm_L'));
+    expect(turned).toBeGreaterThan(15);
+    expect(turned).toBeLessThan(60);
+    expect(Math.abs(Number((await page.textContent('#pose-x-value'))!.replace('°', ''))) +
+      Math.abs(Number((await page.textContent('#pose-y-value'))!.replace('°', ''))) +
+      Math.abs(Number((await page.textContent('#pose-z-value'))!.replace('°', '')))).toBeGreaterThan(10);
+    expect(await page.getAttribute('#edit-undo', 'title')).toBe('Undo rotate bone (Ctrl+Z)');
+
+    // Without the gizmo drawn: the hand swung round the elbow, which stayed; the rest did not move.
+    await page.uncheck('#pose-gizmo');
+    await page.waitForTimeout(300);
+    const posed = await viewShot(page);
+    const after = await Promise.all(limb.map((n) => jointOnPage(page, n)));
+    expect(Math.hypot(after[1]!.x - before[1]!.x, after[1]!.y - before[1]!.y)).toBeGreaterThan(25);
+    expect(Math.hypot(after[0]!.x - before[0]!.x, after[0]!.y - before[0]!.y)).toBeLessThan(1);
+    expect(await jointOnPage(page, 'hand_R')).toEqual(otherHand);
+    const box = boxAround([...before, ...after, await jointOnPage(page, 'upper_arm_L')], origin, 45);
+    const { inside, outside } = changedInAndOut(rest, posed, box);
+    expect(inside).toBeGreaterThan(800);
+    expect(outside).toBeLessThan(30);
+
+    // Undo (Ctrl+Z): the rest pose again, the view as before the drag; redo turns it once more.
+    await page.keyboard.press('Control+z');
+    await page.waitForTimeout(300);
+    expect(rotationDegrees(await boneRotation(page, 'forearm_L'))).toBe(0);
+    const undone = changedInAndOut(rest, await viewShot(page), box);
+    expect(undone.inside + undone.outside).toBeLessThan(30);
+    await page.keyboard.press('Control+Shift+z');
+    expect(rotationDegrees(await boneRotation(page, 'forearm_L'))).toBeCloseTo(turned, 3);
+    await page.keyboard.press('Control+z');
   });
 
   it('plays the motion test in a loop and stops it', async () => {
@@ -270,8 +294,11 @@ describe.skipIf(!existsSync(SAMPLE))('rigging UI on the sample character (dev se
     await page.click('#joint-root');
     expect(await page.textContent('#skeleton-summary')).toBe('25 joints · root head');
 
-    // Undo everything: the file's rig again, nothing pending.
-    for (let i = 0; i < 10 && (await page.isEnabled('#edit-undo')); i++) await page.click('#edit-undo');
+    // Undo the edits, newest first: the file's rig again, nothing pending.
+    for (const label of ['make root', 'set parent', 'add joint']) {
+      expect(await page.getAttribute('#edit-undo', 'title')).toBe(`Undo ${label} (Ctrl+Z)`);
+      await page.click('#edit-undo');
+    }
     expect(await page.textContent('#skeleton-summary')).toBe('24 joints · root hips');
     expect(await page.isVisible('#edit-pending')).toBe(false);
     await page.click('#edit-redo');

@@ -3,7 +3,7 @@
 import { fileURLToPath } from 'node:url';
 import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { BENCH_SIZES, meshOfSize, midpointSubdivide } from '../../web/src/bench/benchMeshes';
+import { BENCH_SIZES, decodeMesh, encodeMesh, meshOfSize, midpointSubdivide } from '../../web/src/bench/benchMeshes';
 import { benchScenes } from '../../web/src/bench/benchScenes';
 import { timedCore } from '../../web/src/bench/timedCore';
 import { loadCore } from '../../web/src/core/loadCore';
@@ -43,6 +43,16 @@ describe('bench meshes', () => {
     expect(Math.abs(n - target)).toBeLessThanOrEqual(0.1 * target);
     if (target <= 5000) expect(meshOfSize(core, sample, target).positions).toEqual(mesh.positions);
   }, 60_000);
+
+  it('hands a mesh over as bytes and back unchanged, and refuses bytes that do not fit', () => {
+    const mesh = meshOfSize(core, sample, 1000);
+    const bytes = encodeMesh(mesh);
+    expect(bytes.byteLength).toBe(8 + 12 * (mesh.positions.length / 3 + mesh.faces.length / 3));
+    const back = decodeMesh(bytes.slice().buffer);
+    expect(back.positions).toEqual(mesh.positions);
+    expect(back.faces).toEqual(mesh.faces);
+    expect(() => decodeMesh(bytes.subarray(0, bytes.byteLength - 4))).toThrow(/do not hold/);
+  });
 
   it("rebuilds the native benchmark's scenes with its vertex counts", () => {
     expect(benchScenes().map((s) => [s.name, s.mesh.positions.length / 3, s.parents.length])).toEqual([

@@ -1,8 +1,8 @@
 // The rigged-output round trip: hand-built rig -> buildSkinnedObject -> exportGlb -> Khronos
 // validator -> GLTFLoader -> readSkeleton, and posed deformation before and after.
-import { Vector3, type Bone, type Object3D, type SkinnedMesh } from 'three';
+import { MeshPhongMaterial, Vector3, type Bone, type Object3D, type SkinnedMesh } from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { buildSkinnedObject } from '../../web/src/export/buildSkinnedObject.ts';
 import { exportGlb } from '../../web/src/export/exportGlb.ts';
 import { motionTestClip } from '../../web/src/export/motionTest.ts';
@@ -95,6 +95,29 @@ describe('exportGlb', () => {
       expect(worst).toBeLessThan(1e-3);
     });
   }
+
+  it("keeps GLTFExporter's notes off the console: what it does by itself is dropped, the rest become warnings", async () => {
+    const source = cylinderModel();
+    const built = buildSkinnedObject(source, chainRig(source, { joints: 3, k: 3 }));
+    const mesh = built.meshes[0]!;
+    const normal = mesh.geometry.getAttribute('normal');
+    for (let i = 0; i < normal.count; i++) normal.setXYZ(i, 3 * normal.getX(i), 3 * normal.getY(i), 3 * normal.getZ(i)); // it renormalises these
+    mesh.material = new MeshPhongMaterial(); // it writes this one as PBR (OBJ and FBX give Phong)
+    mesh.userData = { id: 1n }; // it cannot serialise this: data lost, worth a warning
+    const warn = vi.spyOn(console, 'warn'), error = vi.spyOn(console, 'error');
+    const warnings: string[] = [];
+    try {
+      await expectValid(await exportGlb(built.group, { warnings }));
+      expect(warn).not.toHaveBeenCalled();
+      expect(error).not.toHaveBeenCalled();
+    } finally {
+      warn.mockRestore();
+      error.mockRestore();
+    }
+    expect(warnings).toHaveLength(1);
+    expect(warnings[0]).toMatch(/^GLB export: userData of 'body' won't be serialized because of JSON.stringify error - .*BigInt/);
+    expect(console.warn).not.toBe(warn); // the console is given back
+  });
 
   it('deforms the re-imported mesh exactly as the original under the same pose', async () => {
     const source = cylinderModel();

@@ -101,9 +101,25 @@ int rn_apply_denormalization(const float* P, int nP, const float* transform, flo
 
 /* How mirror-symmetric the surface is about each axis plane through the bounding-box centre:
  * errors_out: float[3], for the planes x = cx, y = cy, z = cz, the mean distance from each mirrored
- * vertex to the nearest point of the surface, divided by the bounding-box diagonal (0 = perfect).
+ * vertex to the nearest point of the surface, divided by the bounding-box diagonal (0 = perfect);
+ * over at most 2,000 vertices, evenly spaced in index order (all of them below that).
  * RigNet assumes the smallest one is x (left/right symmetry) with y up. */
 int rn_mirror_symmetry_errors(const float* V, int nV, const int* F, int nF, float* errors_out);
+
+/* How the surface would rest on the ground with each axis direction as "down": for an upright
+ * character (y up) the flat, wide soles are at the bottom, which the mirror-symmetry errors cannot
+ * tell from a character upside down or lying on its back or front.
+ * measures_out: float[6 x 4], one row per down direction -x, +x, -y, +y, -z, +z (upright: -y):
+ *   [0] contact: area of the faces lying entirely within slab x L of the lowest point whose normal
+ *       is within 25.8 degrees (|cos| >= 0.9) of that direction, / L^2
+ *   [1] footprint: area of the bounding rectangle, across the direction, of the vertices within
+ *       slab x L of the lowest point, / L^2
+ *   [2] height: the bounding-box extent along the direction, / L
+ *   [3] centroid: height of the surface's area-weighted centroid above the lowest point, / the
+ *       extent along the direction (0 where the extent is 0)
+ * L is the longest bounding-box side; 0 <= slab <= 1. Errors: EMPTY_MESH, NON_FINITE,
+ * INDEX_OUT_OF_RANGE, TOO_LARGE, INVALID_ARGUMENT, DEGENERATE_MESH (zero-size box, no face area). */
+int rn_ground_contact(const float* V, int nV, const int* F, int nF, float slab, float* measures_out);
 
 /* ------------------------------------------------------------------------------------------ */
 /* 3. Simplification and transfer back                                                         */
@@ -218,11 +234,14 @@ int rn_local_shape_diameter(const float* V, int nV, const int* F, int nF, const 
  * than h); each mode reports its seed's share. symmetric != 0: the points are mirrored across
  * x = 0 before clustering, joints with |x| <= 0.02 are snapped onto x = 0 and the left side
  * (x > 0) is mirrored onto the right (each left joint followed by its mirror). Modes come densest
- * first. Grid-accelerated: fast when points collapse into clusters. Approximations: the data are
- * binned at h/8 (the kernel sees each bin's weighted centroid), the points of a bin start as one
- * seed, and seeds that meet within h/100 merge. h = 0 (or below 1e-9 x the points' extent) makes
- * every point a joint with share w / sum w (symmetric: a point off the plane gives a mirrored
- * pair).
+ * first. Grid-accelerated: fast when points collapse into clusters, and when they do not (40
+ * iterations of 10K spread seeds: about 0.1 s). Approximations: the data are binned at h/8 (the
+ * kernel sees each bin's weighted centroid), the points of a bin start as one seed, seeds that
+ * meet within h/100 merge, kernel sums are float32 (a shift within about 1e-6 h of the exact one)
+ * and, symmetric, a seed whose data are the mirror image of its twin's is placed at the twin's
+ * mirror image (the two then tie exactly: lower index first). h = 0 (or below 1e-9 x the
+ * points' extent) makes every point a joint with share w / sum w (symmetric: a point off the
+ * plane gives a mirrored pair).
  * 0 < step <= 1, 0 <= max_iters <= 100000, 0 <= density_threshold <= 1.
  * modes_out: capacity 2 x #P x 3 (joint positions), density_out: capacity 2 x #P (share of the
  * density, sums to <= 1), nModes_out: count written (0 on error). */

@@ -39,6 +39,7 @@ _SIGNATURES = {
     "rn_apply_normalization": [_f32p, _int, _f32p, _f32p],
     "rn_apply_denormalization": [_f32p, _int, _f32p, _f32p],
     "rn_mirror_symmetry_errors": [_f32p, _int, _i32p, _int, _f32p],
+    "rn_ground_contact": [_f32p, _int, _i32p, _int, _float, _f32p],
     "rn_simplify": [_f32p, _int, _i32p, _int, _int, _f32p, _i32p, _i32ref, _i32ref],
     "rn_closest_points": [_f32p, _int, _i32p, _int, _f32p, _int, _i32p, _f32p, _f32p],
     "rn_interpolate_attributes": [_i32p, _int, _f32p, _int, _int, _i32p, _f32p, _int, _f32p],
@@ -184,6 +185,14 @@ def mirror_symmetry_errors(V, F) -> np.ndarray:
     V, F = _points(V), _faces(F)
     out = np.zeros(3, np.float32)
     _call("rn_mirror_symmetry_errors", V, len(V), F, len(F), out)
+    return out
+
+
+def ground_contact(V, F, slab: float) -> np.ndarray:
+    """-> 6 x 4: per down direction (-x, +x, -y, +y, -z, +z) contact, footprint, height, centroid."""
+    V, F = _points(V), _faces(F)
+    out = np.zeros((6, 4), np.float32)
+    _call("rn_ground_contact", V, len(V), F, len(F), slab, out)
     return out
 
 

@@ -19,11 +19,17 @@
 // Speed: RigNet's dense version costs #P^2 per iteration (19-27 s for 2,780 points, TOOLCHAIN.md).
 // Here the data are binned into cells of h/8 (summed weight and weighted position; the kernel is
 // evaluated at each bin's centroid, an error below h/8 x sqrt 3 in distance) and the points of a
-// bin start as one seed at its centroid; kernel neighbourhoods come from a hashed grid of cell
-// h/2; seeds that have met (same cell of h/100) are merged and carry their multiplicity, so a
+// bin start as one seed at its centroid. Seeds are independent of each other (the data do not
+// move), so each cell of h/2 a seed enters gets, once, a list of the bins that can lie within h of
+// any point of the cell, copied out as float32 offsets from the cell centre in bandwidths, four to
+// a SIMD vector; a seed's kernel sums are one branch-free pass over its cell's list (about 2.5x
+// the bins within h, against 3.7x for the 5^3 cells of h/2 around it). The sums are float32: a
+// shift differs from the double-precision one by about 1e-6 h. Seeds that have met (same cell of
+// h/100; those cells tile the cells of h/2) are merged and carry their multiplicity, so a
 // collapsing cluster soon costs one seed. A merged seed near a basin boundary may pick the other
 // mode than some of its points would have: this moves shares between neighbouring modes, never
-// the modes themselves (fixed points of the data's mean-shift).
+// the modes themselves (fixed points of the data's mean-shift). Measured (bench core, wasm, 5K
+// raw vertices, 40 iterations): 4x to 6x faster than a loop over the bins of the 5^3 cells.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -38,7 +44,8 @@ constexpr double kPlaneTolerance = 0.02;     // RigNet's flip(): |x| <= 0.02 is 
 constexpr double kConvergedShift = 1e-3;     // RigNet: stop when the total shift is below this
 constexpr double kBinFraction = 1.0 / 8.0;   // data bin size, in bandwidths
 constexpr double kMergeFraction = 1e-2;      // seeds closer than this x h are one seed
-constexpr int kKernelReach = 2;              // kernel grid: cells of h / 2, 5^3 around a seed
+constexpr int kMergeCellsPerList = 50;       // kernel lists on cells of h/2: 50 merge cells wide
+constexpr size_t kListBudget = size_t(1) << 21;  // kernel-list vectors kept (32 MiB)
 constexpr double kTinyBandwidth = 1e-9;      // h below this x extent acts as h = 0
 
 // A seed standing for `count` original seeds with summed weight `weight`.
@@ -46,6 +53,10 @@ struct Seed {
   double p[3];
   double count;
   double weight;
+  int twin = -1;        // symmetric runs: its mirror image's index (see shift_seeds), or -1
+  int cell = -1;        // its kernel cell (KernelLists), set by locate()
+  int sub = 0;          // its merge cell within the kernel cell
+  rn::CellKey key{};    // the kernel cell's grid key
 };
 
 struct Mode {
@@ -74,41 +85,25 @@ void gather_data(const float* P, const float* w, int nP, bool mirror, bool skip_
     }
 }
 
-// Merges seeds lying in the same cell of size `cell`: the first keeps its position and takes the
-// others' count and weight. Order of the survivors is preserved.
-void merge_coincident(std::vector<Seed>& seeds, const double* origin, double cell) {
-  rn::CellIndex index(seeds.size());
-  std::vector<int> owner;  // cell id -> index in the merged list
-  std::vector<Seed> merged;
-  merged.reserve(seeds.size());
-  for (const Seed& s : seeds) {
-    const int id = index.insert(rn::cell_of(s.p, origin, cell));
-    if (id == static_cast<int>(owner.size())) {
-      owner.push_back(static_cast<int>(merged.size()));
-      merged.push_back(s);
-    } else {
-      Seed& m = merged[owner[id]];
-      m.count += s.count;
-      m.weight += s.weight;
-    }
-  }
-  seeds.swap(merged);
-}
-
 // The data binned into cells of size `cell`: centroids (#B x 3), summed weights (#B) and point
-// counts (#B).
+// counts (#B). twin (symmetric data, x from 0): per bin, the bin holding its mirror image across
+// x = 0 when that one is its exact image (same count and weight, mirrored centroid; not so where
+// points lie on a cell boundary, as on the plane itself), else -1.
 void bin_data(const std::vector<double>& X, const std::vector<double>& W, const double* origin,
               double cell, std::vector<double>& C, std::vector<double>& CW,
-              std::vector<double>& count) {
+              std::vector<double>& count, std::vector<int>* twin) {
   const int n = static_cast<int>(W.size());
   rn::CellIndex index(n);
   std::vector<double> sum;
+  std::vector<rn::CellKey> keys;
   for (int i = 0; i < n; ++i) {
-    const int id = index.insert(rn::cell_of(&X[3 * i], origin, cell));
+    const rn::CellKey k = rn::cell_of(&X[3 * i], origin, cell);
+    const int id = index.insert(k);
     if (id == static_cast<int>(CW.size())) {
       CW.push_back(0.0);
       count.push_back(0.0);
       sum.insert(sum.end(), {0.0, 0.0, 0.0});
+      keys.push_back(k);
     }
     CW[id] += W[i];
     count[id] += 1.0;
@@ -117,68 +112,259 @@ void bin_data(const std::vector<double>& X, const std::vector<double>& W, const 
   C.resize(sum.size());
   for (size_t b = 0; b < CW.size(); ++b)
     for (int c = 0; c < 3; ++c) C[3 * b + c] = sum[3 * b + c] / CW[b];
+  if (!twin) return;
+  twin->assign(CW.size(), -1);
+  const double tol = 1e-6 * cell;  // rounding of the sums is ~1e-16; cells differ by `cell`
+  for (size_t b = 0; b < CW.size(); ++b) {
+    const int m = index.find({-keys[b].x - 1, keys[b].y, keys[b].z});
+    if (m < 0 || count[m] != count[b] || std::fabs(CW[m] - CW[b]) > 1e-12 * CW[b]) continue;
+    if (std::fabs(C[3 * m] + C[3 * b]) <= tol && std::fabs(C[3 * m + 1] - C[3 * b + 1]) <= tol &&
+        std::fabs(C[3 * m + 2] - C[3 * b + 2]) <= tol)
+      (*twin)[b] = m;
+  }
 }
 
-// Mean-shift iterations on the seeds (merged as they meet) over the binned data.
-void shift_seeds(std::vector<Seed>& seeds, const std::vector<double>& C,
-                 const std::vector<double>& CW, const double* origin, double h, double step,
-                 int max_iters) {
-  const double h2 = h * h;
-  // Cells of h/2 searched 2 deep: 2.5 h wide instead of 3 h with cells of h, 42% fewer bins.
-  const double cell = h / kKernelReach;
-  const rn::CellGrid grid(C.data(), static_cast<int>(CW.size()), origin, cell);
-  // The bins stored cell by cell (x, y, z, weight), so a cell's bins are one contiguous run.
-  std::vector<double> B(4 * CW.size());
-  for (size_t t = 0; t < grid.items.size(); ++t) {
-    const int b = grid.items[t];
-    for (int c = 0; c < 3; ++c) B[4 * t + c] = C[3 * b + c];
-    B[4 * t + 3] = CW[b];
-  }
-  // For each cell a seed has visited, the runs of bins in the 5^3 cells around it, gathered
-  // once: one hash lookup per seed and iteration instead of 125.
-  rn::CellIndex visited(CW.size());
-  std::vector<int> runs_start = {0}, runs;  // runs: (first, end) pairs into B's rows
-  auto runs_around = [&](const double* p) {
-    const int id = visited.insert(rn::cell_of(p, origin, cell));
-    if (id + 1 == static_cast<int>(runs_start.size())) {
-      const rn::CellKey k = rn::cell_of(p, origin, cell);
-      for (int64_t dz = -kKernelReach; dz <= kKernelReach; ++dz)
-        for (int64_t dy = -kKernelReach; dy <= kKernelReach; ++dy)
-          for (int64_t dx = -kKernelReach; dx <= kKernelReach; ++dx) {
-            const int c = grid.index.find({k.x + dx, k.y + dy, k.z + dz});
-            if (c < 0) continue;
-            runs.push_back(grid.start[c]);
-            runs.push_back(grid.start[c + 1]);
-          }
-      runs_start.push_back(static_cast<int>(runs.size()));
+typedef float f32x4 __attribute__((vector_size(16)));
+typedef int32_t i32x4 __attribute__((vector_size(16)));
+
+double key_coordinate(const rn::CellKey& k, int axis) {
+  return static_cast<double>(axis == 0 ? k.x : (axis == 1 ? k.y : k.z));
+}
+
+// Kernel lists (see Speed above): for every cell of size `size` (h/2) a seed has entered, the
+// bins within h of the cell's box as offsets (x - centre) / h in float32, laid out as #n vectors
+// of x, then of y, z and weight (weights / the largest, padded with weight 0), and whether all of
+// them have twins (bin_data). Cells keep their id; their lists are dropped all at once when they
+// outgrow kListBudget and rebuilt on demand.
+class KernelLists {
+ public:
+  KernelLists(const std::vector<double>& C, const std::vector<double>& CW,
+              const std::vector<int>& twin, const double* origin, double h, double size)
+      : h_(h), size_(size), inv_size_(1.0 / size), coarse_(C.data(), static_cast<int>(CW.size()), origin, h),
+        index_(CW.size()), twin_(twin) {
+    for (int c = 0; c < 3; ++c) origin_[c] = origin[c];
+    double wmax = 0;
+    for (double x : CW) wmax = std::max(wmax, x);
+    B_.resize(4 * CW.size());
+    for (size_t b = 0; b < CW.size(); ++b) {
+      for (int c = 0; c < 3; ++c) B_[4 * b + c] = C[3 * b + c];
+      B_[4 * b + 3] = CW[b] / wmax;  // the kernel mean does not change with the weights' scale
     }
+  }
+  double inverse_size() const { return inv_size_; }
+  int cells() const { return index_.size(); }
+  // The id of the cell with grid key k (from the origin, in steps of 1 / inverse_size()).
+  int cell(const rn::CellKey& k) {
+    const int id = index_.insert(k);
+    if (id == static_cast<int>(centre_.size() / 3))
+      for (int a = 0; a < 3; ++a) centre_.push_back(origin_[a] + (key_coordinate(k, a) + 0.5) * size_);
     return id;
-  };
-  merge_coincident(seeds, origin, h * kMergeFraction);
+  }
+  const double* centre(int id) const { return &centre_[3 * id]; }
+  // Cell id's list: *n vectors each of x, y, z and weight; *mirrored: every bin of it has a twin.
+  const f32x4* list(int id, const rn::CellKey& k, int* n, bool* mirrored) {
+    if (static_cast<size_t>(id) >= start_.size()) start_.resize(index_.size(), -1);
+    if (start_[id] < 0) build(id, k);
+    *n = count_[id];
+    *mirrored = mirrored_[id];
+    return &arena_[start_[id]];
+  }
+
+ private:
+  void build(int id, const rn::CellKey& k) {
+    const double* c = centre(id);
+    double lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = origin_[a] + key_coordinate(k, a) * size_;
+      hi[a] = lo[a] + size_;
+    }
+    // The cell (size h/2) lies within one cell of coarse_ (size h) up to rounding, so everything
+    // within h of it is in the 27 coarse cells around its centre's.
+    picked_.clear();
+    const double h2 = h_ * h_;
+    coarse_.around(c, 1, [&](int t) {
+      const double* b = &B_[4 * t];
+      double g2 = 0;
+      for (int a = 0; a < 3; ++a) {  // distance to the box; at most one of the two is positive
+        const double below = lo[a] - b[a], above = b[a] - hi[a];
+        const double g = (below > 0.0 ? below : 0.0) + (above > 0.0 ? above : 0.0);
+        g2 += g * g;
+      }
+      if (g2 < h2) picked_.push_back(t);
+    });
+    const int n = static_cast<int>((picked_.size() + 3) / 4);
+    if (arena_.size() + 4 * size_t(n) > kListBudget && !arena_.empty()) {
+      arena_.clear();  // keep the memory bounded: every list is rebuilt when next needed
+      std::fill(start_.begin(), start_.end(), -1);
+    }
+    start_[id] = static_cast<int>(arena_.size());
+    if (count_.size() < start_.size()) {
+      count_.resize(start_.size(), 0);
+      mirrored_.resize(start_.size(), 0);
+    }
+    count_[id] = n;
+    mirrored_[id] = !twin_.empty();
+    for (int t : picked_) mirrored_[id] = mirrored_[id] && twin_[t] >= 0;
+    arena_.resize(arena_.size() + 4 * size_t(n), f32x4{0, 0, 0, 0});
+    float* L = reinterpret_cast<float*>(&arena_[start_[id]]);
+    const double inv_h = 1.0 / h_;
+    for (size_t i = 0; i < picked_.size(); ++i) {
+      const double* b = &B_[4 * picked_[i]];
+      for (int a = 0; a < 3; ++a) L[a * 4 * n + i] = static_cast<float>((b[a] - c[a]) * inv_h);
+      L[3 * 4 * n + i] = static_cast<float>(b[3]);
+    }
+  }
+
+  double origin_[3], h_, size_, inv_size_;
+  rn::CellGrid coarse_;
+  std::vector<double> B_;  // the bins: x, y, z, weight / the largest
+  rn::CellIndex index_;    // kernel cell key -> id
+  std::vector<double> centre_;
+  const std::vector<int>& twin_;  // per bin (bin_data); empty: not a symmetric run
+  std::vector<int> start_, count_, picked_;
+  std::vector<char> mirrored_;
+  std::vector<f32x4> arena_;
+};
+
+// Over a kernel list (n vectors each of x, y, z, weight): returns sum k with
+// k = w max(1 - |u - x|^2, 0), and adds sum k (u - x) to acc; u is the seed's offset from the
+// list's cell centre in bandwidths.
+double kernel_sums(const f32x4* L, int n, const float u[3], double acc[3]) {
+  const f32x4* X = L;
+  const f32x4* Y = L + n;
+  const f32x4* Z = L + 2 * n;
+  const f32x4* Wt = L + 3 * n;
+  const f32x4 ux = {u[0], u[0], u[0], u[0]}, uy = {u[1], u[1], u[1], u[1]};
+  const f32x4 uz = {u[2], u[2], u[2], u[2]}, one = {1, 1, 1, 1};
+  f32x4 den = {0, 0, 0, 0}, sx = den, sy = den, sz = den;
+  for (int t = 0; t < n; ++t) {
+    const f32x4 dx = ux - X[t], dy = uy - Y[t], dz = uz - Z[t];
+    const f32x4 r = one - (dx * dx + dy * dy + dz * dz);
+    const f32x4 k = Wt[t] * (f32x4)((i32x4)r & (r > 0));  // r where r > 0, else +0
+    den += k;
+    sx += k * dx;
+    sy += k * dy;
+    sz += k * dz;
+  }
+  double d = 0;
+  for (int l = 0; l < 4; ++l) {
+    d += den[l];
+    acc[0] += sx[l];
+    acc[1] += sy[l];
+    acc[2] += sz[l];
+  }
+  return d;
+}
+
+// The kernel cell of a seed and its merge cell: the kernel cell cut into kMergeCellsPerList^3
+// cells of h x kMergeFraction (so a merge cell never straddles two kernel cells).
+void locate(Seed& s, KernelLists& lists, const double* origin) {
+  int64_t key[3];
+  int sub = 0;
+  for (int a = 2; a >= 0; --a) {
+    const double t = (s.p[a] - origin[a]) * lists.inverse_size();
+    double f = std::floor(t);
+    f = std::min(std::max(f, -4503599627370496.0), 4503599627370496.0);  // 2^52: exact in int64
+    key[a] = static_cast<int64_t>(f);
+    const double m = std::floor((t - f) * kMergeCellsPerList);
+    sub = sub * kMergeCellsPerList + static_cast<int>(std::min(std::max(m, 0.0), kMergeCellsPerList - 1.0));
+  }
+  const rn::CellKey k = {key[0], key[1], key[2]};
+  if (s.cell < 0 || !(k == s.key)) {
+    s.key = k;
+    s.cell = lists.cell(k);
+  }
+  s.sub = sub;
+}
+
+// Merges located seeds in the same merge cell: the first keeps its position and takes the
+// others' count and weight; the survivors keep their order (and their twins, when both survive).
+// The seeds of a kernel cell are chained, so each is compared only with the few others of its
+// cell.
+void merge_coincident(std::vector<Seed>& seeds, const KernelLists& lists, std::vector<int>& head,
+                      std::vector<int>& next) {
+  head.assign(lists.cells(), -1);
+  next.resize(seeds.size());
+  bool merged = false;
+  for (int i = 0; i < static_cast<int>(seeds.size()); ++i) {
+    Seed& s = seeds[i];
+    int j = head[s.cell];
+    while (j >= 0 && seeds[j].sub != s.sub) j = next[j];
+    if (j >= 0) {  // the first seed of this merge cell
+      seeds[j].count += s.count;
+      seeds[j].weight += s.weight;
+      s.count = 0;
+      merged = true;
+      continue;
+    }
+    next[i] = head[s.cell];
+    head[s.cell] = i;
+  }
+  if (!merged) return;
+  int kept = 0;
+  for (size_t i = 0; i < seeds.size(); ++i) next[i] = seeds[i].count > 0 ? kept++ : -1;  // new index
+  for (size_t i = 0; i < seeds.size(); ++i) {
+    if (next[i] < 0) continue;
+    Seed s = seeds[i];
+    s.twin = s.twin >= 0 ? next[s.twin] : -1;
+    seeds[next[i]] = s;
+  }
+  seeds.resize(kept);
+}
+
+// Mean-shift iterations on the seeds (merged as they meet) over the binned data. Symmetric runs:
+// the data are their own mirror image, so the seeds of twin bins move as mirror images. Of each
+// pair of twin seeds the first is shifted and the second placed at its mirror image, as long as
+// every bin within reach of the first has its twin (else, and once either is merged away, both
+// go their own way): same positions up to rounding, half the work.
+void shift_seeds(std::vector<Seed>& seeds, const std::vector<double>& C,
+                 const std::vector<double>& CW, const std::vector<int>& twin,
+                 const double* origin, double h, double step, int max_iters) {
+  KernelLists lists(C, CW, twin, origin, h, h * kMergeFraction * kMergeCellsPerList);
+  const double inv_h = 1.0 / h;
+  std::vector<int> head, next;
+  for (Seed& s : seeds) locate(s, lists, origin);
+  merge_coincident(seeds, lists, head, next);
   for (int it = 0; it < max_iters; ++it) {
     double total_shift = 0.0;
-    for (Seed& s : seeds) {
-      double num[3] = {0, 0, 0}, den = 0.0;
-      const int near = runs_around(s.p);
-      for (int r = runs_start[near]; r < runs_start[near + 1]; r += 2)
-        for (int t = runs[r]; t < runs[r + 1]; ++t) {
-          const double* b = &B[4 * t];
-          const double d2 = squared_distance(s.p, b);
-          if (d2 >= h2) continue;
-          const double k = b[3] * (1.0 - d2 / h2);
-          den += k;
-          for (int c = 0; c < 3; ++c) num[c] += k * b[c];
+    for (int i = 0; i < static_cast<int>(seeds.size()); ++i) {
+      Seed& s = seeds[i];
+      if (s.twin >= 0 && s.twin < i) {  // the second of a pair: its twin has moved already
+        const Seed& t = seeds[s.twin];
+        const double q[3] = {-t.p[0], t.p[1], t.p[2]};
+        double len2 = 0.0;
+        for (int a = 0; a < 3; ++a) {
+          len2 += (q[a] - s.p[a]) * (q[a] - s.p[a]);
+          s.p[a] = q[a];
         }
+        total_shift += s.count * std::sqrt(len2);
+        locate(s, lists, origin);
+        continue;
+      }
+      const double* c = lists.centre(s.cell);
+      const float u[3] = {static_cast<float>((s.p[0] - c[0]) * inv_h),
+                          static_cast<float>((s.p[1] - c[1]) * inv_h),
+                          static_cast<float>((s.p[2] - c[2]) * inv_h)};
+      int n = 0;
+      bool mirrored = false;
+      const f32x4* L = lists.list(s.cell, s.key, &n, &mirrored);
+      if (s.twin >= 0 && !mirrored) {  // a bin within reach has no twin: both on their own now
+        seeds[s.twin].twin = -1;
+        s.twin = -1;
+      }
+      double acc[3] = {0, 0, 0};
+      const double den = kernel_sums(L, n, u, acc);
       if (!(den > 0.0)) continue;  // no data left within h: the seed stays
       double len2 = 0.0;
-      for (int c = 0; c < 3; ++c) {
-        const double d = step * (num[c] / den - s.p[c]);
-        s.p[c] += d;
+      for (int a = 0; a < 3; ++a) {
+        const double d = -step * h * (acc[a] / den);  // step x (kernel mean - seed)
+        s.p[a] += d;
         len2 += d * d;
       }
       total_shift += s.count * std::sqrt(len2);
+      locate(s, lists, origin);
     }
-    merge_coincident(seeds, origin, h * kMergeFraction);
+    merge_coincident(seeds, lists, head, next);
     if (total_shift < kConvergedShift) break;
   }
 }
@@ -194,11 +380,24 @@ std::vector<double> seed_shares(const std::vector<Seed>& seeds, const double* or
       for (int c = 0; c < 3; ++c) S[3 * i + c] = seeds[i].p[c];
     const rn::CellGrid grid(S.data(), n, origin, h);
     const double h2 = h * h;
-    for (int i = 0; i < n; ++i)
-      grid.around(&S[3 * i], 1, [&](int t) {
-        const double d2 = squared_distance(&S[3 * i], &S[3 * t]);
-        if (d2 < h2) density[i] += seeds[t].weight * (1.0 - d2 / h2);
+    // Per cell of the grid: the seeds of the 27 cells around it gathered once (x, y, z, weight),
+    // then a branch-free sum for each seed of the cell.
+    std::vector<double> near;
+    for (int c = 0; c < grid.index.size(); ++c) {
+      near.clear();
+      grid.around(&S[3 * grid.items[grid.start[c]]], 1, [&](int t) {
+        near.insert(near.end(), {S[3 * t], S[3 * t + 1], S[3 * t + 2], seeds[t].weight});
       });
+      for (int q = grid.start[c]; q < grid.start[c + 1]; ++q) {
+        const int i = grid.items[q];
+        double d = 0.0;
+        for (size_t r = 0; r < near.size(); r += 4) {
+          const double k = h2 - squared_distance(&S[3 * i], &near[r]);
+          d += near[r + 3] * (k > 0.0 ? k : 0.0);
+        }
+        density[i] = d / h2;
+      }
+    }
   } else {
     for (int i = 0; i < n; ++i) density[i] = seeds[i].weight;
   }
@@ -304,10 +503,13 @@ extern "C" int rn_mean_shift(const float* P, const float* w, int nP, float bandw
     if (h > 0.0) {
       // The points of one bin start as one seed at its centroid (they would move as one).
       std::vector<double> C, CW, count;
-      bin_data(X, W, origin, h * kBinFraction, C, CW, count);
-      for (size_t b = 0; b < CW.size(); ++b)
+      std::vector<int> twin;
+      bin_data(X, W, origin, h * kBinFraction, C, CW, count, symmetric ? &twin : nullptr);
+      for (size_t b = 0; b < CW.size(); ++b) {
         seeds.push_back({{C[3 * b], C[3 * b + 1], C[3 * b + 2]}, count[b], CW[b]});
-      shift_seeds(seeds, C, CW, origin, h, step, max_iters);
+        if (symmetric) seeds.back().twin = twin[b];
+      }
+      shift_seeds(seeds, C, CW, twin, origin, h, step, max_iters);
     } else {
       for (size_t i = 0; i < W.size(); ++i)
         seeds.push_back({{X[3 * i], X[3 * i + 1], X[3 * i + 2]}, 1.0, W[i]});

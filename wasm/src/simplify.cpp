@@ -16,10 +16,19 @@
 //   or vanish. Vertices on non-manifold edges or with several fans are never moved.
 // - Refused edges may become valid after their neighbourhood changed: when the queue runs dry
 //   above the target, all edges are queued again, until a pass collapses nothing.
-// Deterministic: ties in cost are broken by vertex indices, everything runs in index order.
+// Deterministic: everything runs in index order, and costs are compared rounded (cost_key): in
+// units of L^4 (L the longest bounding-box side), to 11 significant bits (0.05%), and below
+// 1e-13 as 0. Equal-cost collapses, such as mirror images on a symmetric mesh, then tie exactly
+// and go lowest vertex index first, instead of in the order of their last-bit differences: a
+// model scaled by 1e6 and back (coordinates 1 ulp apart) simplifies to the same mesh. A cost
+// within rounding noise of a rounding boundary can still come out on either side of it, so
+// this makes such changes rare, not impossible (measured on spheres, UV spheres and cylinders
+// scaled by 1e6, 1e-6 and 3 and back: 1 of 36 cases changed, against 26 before; the samples'
+// humanoid, 439 of whose coordinates move by 1 ulp at x1e6, now simplifies the same way).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <queue>
 #include <vector>
 #include "check.h"
@@ -29,6 +38,8 @@
 namespace {
 
 constexpr double kBoundaryWeight = 100.0;  // boundary planes vs. face planes, per unit area
+constexpr int kCostBitsDropped = 12;       // of float's 23 mantissa bits: 11 are compared
+constexpr double kCostFloor = 1e-13;       // costs below this x L^4 compare as 0
 
 // Symmetric 4x4 quadric of planes n.x + d = 0: a weighted sum of (n, d)(n, d)^T.
 struct Quadric {
@@ -104,7 +115,7 @@ double best_position(const Quadric& q, const double* p, const double* r, double*
 // one number tells a stale entry. The position is recomputed when the entry is used (same
 // stamps, same quadrics: the same point).
 struct Candidate {
-  float cost;
+  float cost;  // Simplifier::cost_key
   int u, v;  // u < v; u survives
   uint32_t stamps;
   bool operator>(const Candidate& o) const {
@@ -131,6 +142,9 @@ class Simplifier {
   void collapse(const Candidate& c, const double* p);
   bool face_keeps_orientation(int f, int moved, const double* p) const;
 
+  float cost_key(double cost) const;
+
+  double cost_unit_ = 1;     // L^4, L the longest bounding-box side
   int nV_;
   std::vector<double> pos_;  // #V x 3
   std::vector<int> tri_;     // #F x 3, rewritten as vertices merge
@@ -147,6 +161,14 @@ Simplifier::Simplifier(const float* V, int nV, const int* F, int nF)
     : nV_(nV), pos_(V, V + 3L * nV), face_alive_(nF, 0), vertex_alive_(nV, 0), locked_(nV, 0),
       boundary_(nV, 0), stamp_(nV, 0), quadric_(nV), vf_(nV) {
   tri_.assign(F, F + 3L * nF);
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  for (int v = 0; v < nV; ++v)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = v == 0 ? pos_[a] : std::min(lo[a], pos_[3 * v + a]);
+      hi[a] = v == 0 ? pos_[a] : std::max(hi[a], pos_[3 * v + a]);
+    }
+  const double L = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  if (L > 0) cost_unit_ = L * L * L * L;  // costs are area x squared distance
   for (int f = 0; f < nF; ++f) {
     const int a = tri_[3 * f], b = tri_[3 * f + 1], c = tri_[3 * f + 2];
     if (a == b || b == c || a == c) continue;  // a repeated vertex: no face at all
@@ -243,6 +265,18 @@ int Simplifier::faces_on_edge(int a, int b) {
   return n;
 }
 
+// The cost as compared (see the file comment); monotone in the cost.
+float Simplifier::cost_key(double cost) const {
+  const double c = cost / cost_unit_;
+  if (!(c >= kCostFloor)) return 0.0f;  // NaN too
+  float f = static_cast<float>(c);
+  uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  bits &= ~((uint32_t(1) << kCostBitsDropped) - 1);  // positive: truncation keeps the order
+  std::memcpy(&f, &bits, sizeof f);
+  return f;
+}
+
 Candidate Simplifier::candidate(int a, int b, double* p) const {
   Candidate c;
   c.u = std::min(a, b);
@@ -250,7 +284,7 @@ Candidate Simplifier::candidate(int a, int b, double* p) const {
   c.stamps = stamp_[c.u] + stamp_[c.v];
   Quadric q = quadric_[c.u];
   q.add(quadric_[c.v]);
-  c.cost = static_cast<float>(best_position(q, &pos_[3 * c.u], &pos_[3 * c.v], p));
+  c.cost = cost_key(best_position(q, &pos_[3 * c.u], &pos_[3 * c.v], p));
   return c;
 }
 

@@ -262,3 +262,36 @@ TEST(Simplify, RandomTriangleSoupsGiveValidMeshes) {
     for (int v = 0; v < nv; ++v) ASSERT_TRUE(used[v]) << "trial " << trial << " vertex " << v;
   }
 }
+
+TEST(Simplify, LastBitChangesOfASymmetricMeshGiveTheSameMesh) {
+  // An icosphere (mirror-symmetric many times over: many collapses of equal cost) moved off the
+  // origin and stretched, then the same scaled by s and back in float32, which moves a few
+  // hundred coordinates by 1 ulp, as a model scaled by 1e6 does after normalisation. Costs are
+  // compared rounded (simplify.cpp), so the collapse order and the connectivity do not change;
+  // positions are quadric optima of coordinates 1 ulp apart (measured: within 1.1e-6). Before
+  // the rounding, 9 of these 12 cases changed the mesh.
+  for (double stretch : {1.0, 1.3}) {
+    TestMesh m = icosphere(4);
+    for (int v = 0; v < m.nV(); ++v) {
+      m.V[3 * v] = float(0.37 + 0.5 * m.V[3 * v]);
+      m.V[3 * v + 1] = float(0.61 + stretch * m.V[3 * v + 1]);
+      m.V[3 * v + 2] = float(0.13 + 0.4 * m.V[3 * v + 2]);
+    }
+    for (double s : {1e6, 1e-6, 3.0}) {
+      TestMesh w = m;
+      int moved = 0;
+      for (size_t i = 0; i < w.V.size(); ++i) {
+        w.V[i] = float(float(m.V[i] * s) / s);
+        moved += w.V[i] != m.V[i];
+      }
+      ASSERT_GT(moved, 100);
+      for (int target : {1000, 300}) {
+        SCOPED_TRACE(testing::Message() << "stretch " << stretch << " scale " << s << " target " << target);
+        const TestMesh a = simplify(m, target), b = simplify(w, target);
+        EXPECT_EQ(a.F, b.F);
+        ASSERT_EQ(a.V.size(), b.V.size());
+        for (size_t i = 0; i < a.V.size(); ++i) EXPECT_NEAR(a.V[i], b.V[i], 1e-5) << i;  // 1e-6 seen
+      }
+    }
+  }
+}

@@ -6,9 +6,31 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
+import { buildSkinnedObject } from '../../../web/src/export/buildSkinnedObject';
+import { exportGlb } from '../../../web/src/export/exportGlb';
 import { validateGlb } from '../../../web/src/export/validateGlb';
+import { extractMesh } from '../../../web/src/load/extractMesh';
 import { parseModel } from '../../../web/src/load/loadModel';
 import { readSkeleton } from '../../../web/src/load/readSkeleton';
+import { box, meshObject, stlBinary, uvSphere } from '../../fixtures/badInputs';
+
+/** A sphere of `rings` x `segments` + 2 vertices rigged to nJ joints, all children of the root
+ * (a chain that deep overflows GLTFLoader's recursion), all weight on the root. */
+async function chainRiggedGlb(rings: number, segments: number, nJ: number): Promise<ArrayBuffer> {
+  const source = meshObject(uvSphere(rings, segments));
+  const e = extractMesh(source);
+  const nV = e.positions.length / 3;
+  const joints = new Float32Array(3 * nJ).map((_, i) => (i % 3 === 1 ? -0.9 + (1.8 * Math.floor(i / 3)) / nJ : 0));
+  const built = buildSkinnedObject(source, {
+    mesh: { positions: e.positions, faces: Int32Array.from(e.indices) },
+    vertexMap: Int32Array.from({ length: nV }, (_, v) => v),
+    skeleton: { joints, parents: Int32Array.from({ length: nJ }, (_, j) => (j === 0 ? -1 : 0)), names: Array.from({ length: nJ }, (_, j) => `j${j}`), root: 0 },
+    influences: { k: 1, joints: new Uint16Array(nV), weights: new Float32Array(nV).fill(1) },
+    seconds: { preprocess: 0, joints: 0, connectivity: 0, skinning: 0 },
+    warnings: [],
+  });
+  return exportGlb(built.group);
+}
 
 const BIN = fileURLToPath(new URL('../../../bin/rignet.mjs', import.meta.url));
 const MODELS = ['joint', 'bone', 'root', 'skin'].map((n) => fileURLToPath(new URL(`../../../models/onnx/${n}.onnx`, import.meta.url)));
@@ -25,8 +47,8 @@ describe.skipIf(!haveModels)('rignet rig / skin (needs models/onnx/*.onnx)', () 
   it('rigs the built-in sample when no input is given: a valid rigged GLB and a JSON summary', async () => {
     const out = join(dir, 'sample.glb'), summary = join(dir, 'sample.json');
     const r = rignet('rig', '-o', out, '--json', summary);
-    expect(r.stderr.split('\n').filter((l) => l.startsWith('error'))).toEqual([]);
-    expect(r.code).toBe(0);
+    expect(r.code, r.stderr).toBe(0);
+    expect(r.stderr).toBe(''); // the upright sample: no warning, and nothing from the libraries
     const bytes = readFileSync(out);
     const validation = await validateGlb(bytes);
     expect(validation.errors).toBe(0);
@@ -56,6 +78,25 @@ describe.skipIf(!haveModels)('rignet rig / skin (needs models/onnx/*.onnx)', () 
     expect(a.skeleton.names).toEqual(b.skeleton.names);
     for (let i = 0; i < a.skeleton.joints.length; i++) expect(a.skeleton.joints[i]).toBeCloseTo(b.skeleton.joints[i], 4);
   }, 180_000);
+
+  it("writes only warning lines on stderr: no GLTFExporter note for an STL's zero facet normals", () => {
+    const input = join(dir, 'box.stl'), out = join(dir, 'box.glb');
+    writeFileSync(input, new Uint8Array(stlBinary(box())));
+    const r = rignet('rig', input, '-o', out);
+    expect(r.code, r.stderr).toBe(0);
+    expect(r.stderr).not.toMatch(/GLTFExporter|normalized normal/);
+    for (const line of r.stderr.split('\n').filter((l) => l !== '')) expect(line).toMatch(/^warning: /);
+    expect(existsSync(out)).toBe(true);
+  }, 120_000);
+
+  it('skin refuses a skeleton whose weights would pass the memory budget, with one error line saying why', async () => {
+    const input = join(dir, 'many-joints.glb'), out = join(dir, 'many-joints-out.glb');
+    writeFileSync(input, new Uint8Array(await chainRiggedGlb(200, 200, 4000))); // 40,002 vertices x 4,000 joints
+    const r = rignet('skin', input, '-o', out);
+    expect(r.stderr).toBe('error: 4000 joints for 40,002 vertices: the skinning weights would need 611 MiB per copy (at most 512 MiB); decimate the mesh, or use a skeleton with fewer joints\n');
+    expect(r.code).toBe(2);
+    expect(existsSync(out)).toBe(false);
+  }, 120_000);
 
   it.each([
     ['empty.obj', ''],

@@ -14,6 +14,8 @@ import type { RignetCore } from '../../../web/src/core/rignetCore.ts';
 import { DEFAULT_FEATURES } from '../../../web/src/nets/netSession.ts';
 import { MAX_INPUT_VERTICES, preprocess } from '../../../web/src/rig/preprocess.ts';
 import { clusterJoints, MAX_WEIGHT_ENTRIES } from '../../../web/src/rig/clusterJoints.ts';
+import type { Nets } from '../../../web/src/nets/netSession.ts';
+import { skin } from '../../../web/src/rig/rig.ts';
 import { box, glbOf, sampleMesh, subdivide, uvSphere } from '../../fixtures/badInputs.ts';
 
 const BIN = fileURLToPath(new URL('../../../bin/rignet.mjs', import.meta.url));
@@ -85,6 +87,25 @@ describe('the skinning memory budget (no networks)', () => {
     expect(() => clusterJoints(core, net, field, { symmetry: false })).toThrow(
       '70 joints for 2,000,000 vertices: the skinning weights would need 535 MiB per copy (at most 512 MiB); raise the bandwidth for fewer joints, or decimate the mesh');
   });
+
+  it('skin refuses a given skeleton past the same budget, before any network runs', async () => {
+    const mesh = uvSphere(200, 200); // 40,002 vertices
+    const nJ = 4000; // x 40,002 = 160M entries: 611 MiB a copy
+    const joints = new Float32Array(3 * nJ).map((_, i) => (i % 3 === 1 ? -0.9 + (1.8 * Math.floor(i / 3)) / nJ : 0));
+    const skeleton = { joints, parents: Int32Array.from({ length: nJ }, (_, j) => j - 1), names: Array.from({ length: nJ }, (_, j) => `j${j}`), root: 0 };
+    // No networks: the refusal must come before any is needed (a network call would throw a TypeError).
+    const env = { core, nets: { features: DEFAULT_FEATURES } as unknown as Nets };
+    const error = await skin(env, mesh, skeleton).catch((e: unknown) => e);
+    expect(error).toBeInstanceOf(RigError);
+    expect((error as RigError).stage).toBe('skinning');
+    expect((error as RigError).code).toBe('TOO_LARGE');
+    expect((error as RigError).message).toBe(
+      '4000 joints for 40,002 vertices: the skinning weights would need 611 MiB per copy (at most 512 MiB); decimate the mesh, or use a skeleton with fewer joints');
+    // Within the budget the same skeleton passes the check (and needs the networks next).
+    const small = { ...skeleton, joints: joints.slice(0, 300), parents: skeleton.parents.slice(0, 100), names: skeleton.names.slice(0, 100) };
+    const next = await skin(env, mesh, small).catch((e: unknown) => e);
+    expect(next).not.toBeInstanceOf(RigError);
+  }, 60_000);
 });
 
 // About 3 minutes on 2 cores, so only on request: RIGNET_LARGE=1 npx vitest run tests/unit/robustness

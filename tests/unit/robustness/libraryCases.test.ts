@@ -75,7 +75,7 @@ describe('accepted inputs: preprocessing gives a finite network mesh and the rig
     expectFinite(p.net.positions, 'net.positions');
     expect(p.net.faces.length).toBeGreaterThan(0);
     if (c.warns) expect(p.warnings.some((w) => c.warns!.test(w)), p.warnings.join('; ')).toBe(true);
-    else expect(p.warnings.filter((w) => /symmetric|pieces|non-manifold|degenerate/.test(w))).toEqual([]);
+    else expect(p.warnings.filter((w) => /symmetric|upside down|lying|pieces|non-manifold|degenerate/.test(w))).toEqual([]);
   });
 
   it('quads and n-gons are fanned into triangles: 6 quads + a pentagon = 15 triangles', async () => {

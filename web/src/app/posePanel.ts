@@ -1,13 +1,15 @@
 /**
  * The "Pose" section of the side panel: three rotation sliders (degrees, XYZ, local to the bone's
- * rest frame) for the selected bone, the "rotate with the mouse" switch (three's rotate gizmo on
- * the bone), the motion test (one click plays export's motionTestClip in a loop; the button then
- * stops it) and Reset pose. It drives a PosePreview; posing needs an up-to-date rig (not an edited
- * skeleton whose bones no longer match the weights).
+ * rest frame) for the selected bone, the "rotate by dragging" switch (three's rotate gizmo on the
+ * bone, for mouse, pen and touch), the motion test (one click plays export's motionTestClip in a
+ * loop; the button then stops it) and Reset pose. It drives a PosePreview; posing needs an
+ * up-to-date rig (not an edited skeleton whose bones no longer match the weights). A slider
+ * gesture (from the first move to its release) and Reset pose are reported through onPoseEdit
+ * with the pose before them, so the app can undo them.
  */
 import { motionTestClip } from '../export/motionTest.ts';
 import type { Skeleton } from '../rig/types.ts';
-import type { Angles, PosePreview } from '../view/posePreview.ts';
+import { samePose, type Angles, type PosePreview } from '../view/posePreview.ts';
 
 function byId<T extends HTMLElement>(id: string): T {
   const found = document.getElementById(id);
@@ -27,15 +29,23 @@ export class PosePanel {
   private joint: number | null = null;
   private skeleton: Skeleton | null = null;
   private enabled = false;
+  /** The pose when the slider gesture going on began (undefined: none going on). */
+  private sliderStart: Float32Array | null | undefined;
 
-  /** onMouseMode: the gizmo was switched on or off (the joint editor then stops / starts dragging joints). */
-  constructor(private readonly pose: PosePreview, onMouseMode: (rotate: boolean) => void) {
+  /**
+   * onMouseMode: the gizmo was switched on or off (the joint editor then stops / starts dragging joints);
+   * onPoseEdit: a slider gesture or Reset pose changed the pose, `before` is the pose before it.
+   */
+  constructor(private readonly pose: PosePreview, onMouseMode: (rotate: boolean) => void,
+    private readonly onPoseEdit: (before: Float32Array | null, label: string) => void = () => {}) {
     for (const { input } of this.sliders) {
       input.addEventListener('input', () => {
         if (this.joint === null) return;
+        if (this.sliderStart === undefined) this.sliderStart = this.pose.rotations();
         this.pose.setAngles(this.joint, this.sliders.map((s) => Number(s.input.value)) as Angles);
         this.refresh();
       });
+      input.addEventListener('change', () => this.endSliderGesture());
     }
     this.gizmo.addEventListener('change', () => {
       this.pose.setGizmo(this.gizmo.checked);
@@ -47,12 +57,22 @@ export class PosePanel {
       this.refresh();
     });
     this.reset.addEventListener('click', () => {
+      this.endSliderGesture();
+      const before = this.pose.rotations();
       this.pose.resetPose();
+      if (before) this.onPoseEdit(before, 'reset pose');
       this.refresh();
     });
   }
 
+  private endSliderGesture(): void {
+    const before = this.sliderStart;
+    this.sliderStart = undefined;
+    if (before !== undefined && !samePose(before, this.pose.rotations())) this.onPoseEdit(before, 'rotate bone');
+  }
+
   hide(): void {
+    this.sliderStart = undefined;
     this.pose.stopMotion();
     this.section.hidden = true;
   }
@@ -88,7 +108,8 @@ export class PosePanel {
     this.reset.disabled = !this.enabled;
   }
 
-  get mouseRotates(): boolean {
+  /** Drags in the view turn the selected bone (the gizmo is on), rather than move joints. */
+  get dragRotates(): boolean {
     return this.gizmo.checked && this.enabled;
   }
 }

@@ -8,7 +8,9 @@
  * skeleton and weights: to inspect a rig, and the path the tests take before networks exist), or
  * from an update after edits. Edits change only the edited skeleton; the shown rig (its weights,
  * the posable mesh, the exports) changes when an update comes back. Every edit and update is
- * undoable. document.body.dataset.rig is 'none' | 'running' | 'ready' | 'error' for tests.
+ * undoable, and so is posing (a gizmo drag, a slider gesture, Reset pose): the undo stack keeps
+ * the skeleton and the pose together. document.body.dataset.rig is 'none' | 'running' | 'ready' |
+ * 'error' for tests.
  */
 import type { Vector3 } from 'three';
 import { RigError } from '../core/rigError.ts';
@@ -19,7 +21,7 @@ import { readSkeleton } from '../load/readSkeleton.ts';
 import type { ClusterOptions } from '../rig/clusterJoints.ts';
 import type { RigResult, Skeleton, StageName, TriangleMesh } from '../rig/types.ts';
 import { JointEditor } from '../view/jointEditor.ts';
-import { PosePreview } from '../view/posePreview.ts';
+import { PosePreview, samePose } from '../view/posePreview.ts';
 import { SkeletonOverlay } from '../view/skeletonOverlay.ts';
 import type { Viewer } from '../view/viewer.ts';
 import { WeightHeatmap, rigVertexMaps, type HeatmapMode } from '../view/weightHeatmap.ts';
@@ -39,6 +41,11 @@ import type { StatusLine } from './statusLine.ts';
 import { UndoStack } from './undoStack.ts';
 
 type WorkerResult = RigResult & { learntBandwidth?: number };
+/** What undo brings back: the skeleton as edited and the pose of the shown rig (null: at rest). */
+interface Snapshot {
+  skeleton: Skeleton;
+  pose: Float32Array | null;
+}
 type Progress = (stage: StageName, fraction: number) => void;
 
 interface ShownRig {
@@ -67,7 +74,7 @@ export class RigWorkspace {
   private readonly avatarPanel: AvatarPanel;
   /** The avatar panel is playing a clip on its own object: the rig and its overlay step aside. */
   private avatarPreview = false;
-  private readonly undo = new UndoStack<Skeleton>();
+  private readonly undo = new UndoStack<Snapshot>();
   private client: RigClient | null = null;
 
   private model: LoadedModel | null = null;
@@ -95,7 +102,8 @@ export class RigWorkspace {
       dragEnd: () => this.refresh(),
       addAt: (at) => this.addJointAt(at),
     });
-    this.editor.gizmoActive = () => this.pose.gizmoHovered;
+    this.editor.gizmoActive = (e) => this.pose.gizmoHit(e);
+    this.pose.onEdit = (before) => this.posed(before, 'rotate bone');
     this.rigPanel = new RigPanel({
       rig: (options) => this.rigWithNetworks(options),
       cancel: () => this.client?.cancel(),
@@ -114,7 +122,7 @@ export class RigWorkspace {
       updateWeights: () => this.updateWeights(),
       reconnect: () => this.reconnect(),
     });
-    this.posePanel = new PosePanel(this.pose, () => this.refresh());
+    this.posePanel = new PosePanel(this.pose, () => this.refresh(), (before, label) => this.posed(before, label));
     this.exportPanel = new ExportPanel(() => this.exportSource(), (message) => this.status.show(message, 'error'));
     this.avatarPanel = new AvatarPanel(viewer, {
       source: () => (this.rig && this.model && this.extracted
@@ -150,7 +158,9 @@ export class RigWorkspace {
     this.clearRig();
     this.model = model;
     this.extracted = model ? extractMesh(model.object, { weld: 'all' }) : null;
-    this.mesh = this.extracted ? { positions: this.extracted.positions, faces: Int32Array.from(this.extracted.indices) } : null;
+    // The faces as Int32: the same memory as the merge's indices (all far below 2^31), not a copy.
+    const indices = this.extracted?.indices;
+    this.mesh = this.extracted && indices ? { positions: this.extracted.positions, faces: new Int32Array(indices.buffer, indices.byteOffset, indices.length) } : null;
     this.skeleton = null;
     this.selected = null;
     this.pickingParent = false;
@@ -160,6 +170,18 @@ export class RigWorkspace {
     this.rigPanel.setBusy(false);
     document.body.dataset.rig = 'none';
     this.refresh();
+  }
+
+  /** For tests and tools: the rotate gizmo's handle a press at page pixel (x, y) would take ('X', 'Y', 'Z', 'E', 'XYZE'), or null. */
+  gizmoAxisAt(x: number, y: number): string | null {
+    return this.pose.gizmoAxisAt(x, y);
+  }
+
+  /** For tests and tools: the local rotation of joint `name`'s bone (x y z w), or null. */
+  boneRotation(name: string): number[] | null {
+    const j = this.rig?.result.skeleton.names.indexOf(name) ?? -1;
+    const bone = j >= 0 ? this.rig?.rigged.bones[j] : undefined;
+    return bone ? bone.quaternion.toArray() : null;
   }
 
   /** For tests and tools: joint `name`'s centre in page pixels, or null. */
@@ -325,7 +347,8 @@ export class RigWorkspace {
       radius: boundingRadius(result.mesh.positions),
     };
     if (undoLabel === null) this.undo.clear();
-    else if (before && !sameSkeleton(before, result.skeleton)) this.undo.push(before, undoLabel);
+    // The pose belonged to the bones replaced here: undo brings the skeleton back at rest.
+    else if (before && !sameSkeleton(before, result.skeleton)) this.undo.push({ skeleton: before, pose: null }, undoLabel);
     this.skeleton = cloneSkeleton(result.skeleton);
     if (this.selected !== null && this.selected >= this.skeleton.parents.length) this.selected = null;
     this.pose.setRig(rigged);
@@ -385,7 +408,7 @@ export class RigWorkspace {
     this.exportPanel.show(!this.busy, edited);
     this.avatarPanel.show(rig.result, !this.busy && !edited);
     this.editor.enabled = !this.busy;
-    this.editor.mode = this.posePanel.mouseRotates ? 'pose' : 'edit';
+    this.editor.mode = this.posePanel.dragRotates ? 'pose' : 'edit';
     if (this.pickingParent && this.selected !== null) this.hint.textContent = `Click the joint to hang ${skeleton.names[this.selected]} from · Esc cancels`;
     document.body.dataset.joints = String(skeleton.parents.length);
     this.viewer.requestRender();
@@ -440,7 +463,7 @@ export class RigWorkspace {
   private startDrag(): void {
     if (!this.skeleton) return;
     // The drag moves the joint in place; the stack keeps the skeleton as it was before.
-    this.undo.push(cloneSkeleton(this.skeleton), 'move joint');
+    this.undo.push({ skeleton: cloneSkeleton(this.skeleton), pose: this.pose.rotations() }, 'move joint');
     this.pose.resetPose();
   }
 
@@ -476,7 +499,7 @@ export class RigWorkspace {
     if (!s || this.busy) return;
     try {
       const { skeleton, joint } = change(s);
-      this.undo.push(s, label);
+      this.undo.push({ skeleton: s, pose: this.pose.rotations() }, label);
       this.skeleton = skeleton;
       this.selected = joint;
       this.pose.resetPose();
@@ -488,11 +511,22 @@ export class RigWorkspace {
     this.refresh();
   }
 
+  /** The pose was changed by the user (gizmo, slider, reset): undoable, `before` is the pose before. */
+  private posed(before: Float32Array | null, label: string): void {
+    if (!this.skeleton || samePose(before, this.pose.rotations())) return;
+    this.undo.push({ skeleton: cloneSkeleton(this.skeleton), pose: before }, label);
+    this.refresh();
+  }
+
   private undoOrRedo(which: 'undo' | 'redo'): void {
     if (!this.skeleton || this.busy) return;
-    const entry = which === 'undo' ? this.undo.undo(this.skeleton) : this.undo.redo(this.skeleton);
+    const current: Snapshot = { skeleton: this.skeleton, pose: this.pose.rotations() };
+    const entry = which === 'undo' ? this.undo.undo(current) : this.undo.redo(current);
     if (!entry) return;
-    this.skeleton = entry.value;
+    this.skeleton = entry.value.skeleton;
+    // A pose fits only the bones of the rig shown, which an edited skeleton no longer matches.
+    const posable = this.rig !== null && sameSkeleton(this.skeleton, this.rig.result.skeleton);
+    this.pose.setRotations(posable ? entry.value.pose : null);
     if (this.selected !== null && this.selected >= this.skeleton.parents.length) this.selected = null;
     this.pickingParent = false;
     this.status.show(`${which === 'undo' ? 'Undid' : 'Redid'} ${entry.label}.`);

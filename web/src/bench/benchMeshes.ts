@@ -3,6 +3,11 @@
  * external data: quadric simplification (rn_simplify) to go down; midpoint subdivision (every
  * triangle into four, one new vertex per edge) until the count passes the target, then
  * simplification to the target, to go up. The same input gives the same mesh on every machine.
+ *
+ * Making the 100K input means simplifying a 320K-vertex subdivision: that alone grows the wasm
+ * core's heap (which never shrinks) by ~120 MiB, more than rigging the result needs. So the bench
+ * builds its inputs in a process it does not measure and hands them over as bytes (encodeMesh /
+ * decodeMesh): the measured process holds only what the pipeline itself uses.
  */
 import type { RignetCore } from '../core/rignetCore';
 import type { TriangleMesh } from '../rig/types';
@@ -46,4 +51,29 @@ export function meshOfSize(core: RignetCore, sample: TriangleMesh, target: numbe
   while (count(mesh) < target * (1 - CLOSE_ENOUGH)) mesh = midpointSubdivide(mesh);
   if (Math.abs(count(mesh) - target) <= CLOSE_ENOUGH * target) return mesh;
   return core.simplify(mesh.positions, mesh.faces, target);
+}
+
+/** Bytes of a mesh: #V and #F (int32), then the positions (float32) and faces (int32), little-endian. */
+export function encodeMesh(mesh: TriangleMesh): Uint8Array {
+  const nV = mesh.positions.length / 3, nF = mesh.faces.length / 3;
+  const bytes = new Uint8Array(8 + 12 * nV + 12 * nF);
+  const view = new DataView(bytes.buffer);
+  view.setInt32(0, nV, true);
+  view.setInt32(4, nF, true);
+  for (let i = 0; i < 3 * nV; i++) view.setFloat32(8 + 4 * i, mesh.positions[i]!, true);
+  for (let i = 0; i < 3 * nF; i++) view.setInt32(8 + 12 * nV + 4 * i, mesh.faces[i]!, true);
+  return bytes;
+}
+
+/** encodeMesh's bytes back to a mesh (fresh arrays). */
+export function decodeMesh(bytes: ArrayBuffer | Uint8Array): TriangleMesh {
+  const u8 = bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes);
+  const view = new DataView(u8.buffer, u8.byteOffset, u8.byteLength);
+  if (u8.byteLength < 8) throw new Error('decodeMesh: too short');
+  const nV = view.getInt32(0, true), nF = view.getInt32(4, true);
+  if (nV < 0 || nF < 0 || u8.byteLength !== 8 + 12 * nV + 12 * nF) throw new Error(`decodeMesh: ${u8.byteLength} bytes do not hold ${nV} vertices and ${nF} faces`);
+  const positions = new Float32Array(3 * nV), faces = new Int32Array(3 * nF);
+  for (let i = 0; i < 3 * nV; i++) positions[i] = view.getFloat32(8 + 4 * i, true);
+  for (let i = 0; i < 3 * nF; i++) faces[i] = view.getInt32(8 + 12 * nV + 4 * i, true);
+  return { positions, faces };
 }

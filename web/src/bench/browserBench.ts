@@ -1,12 +1,22 @@
 /**
  * The page side of `rignet bench --browser`, loaded into a headless Chromium page from the vite
- * dev server (web/src/cli/browserBenchRunner.ts drives it): starts browserBenchWorker.ts, relays
- * its progress to the console, reports memory when the worker asks, and resolves to
- * the worker's measurements.
+ * dev server (web/src/cli/browserBenchRunner.ts drives it): fetches the inputs the runner made
+ * (`meshUrl`: each size's encodeMesh bytes at meshUrl + size), starts browserBenchWorker.ts and
+ * hands them over (transferred, not copied), relays its progress to the console, reports memory
+ * when the worker asks, and resolves to the worker's measurements. Without meshUrl the worker
+ * makes the inputs itself (and the memory figures then include that).
  */
 import type { BrowserBench } from './benchReport';
 
-export function runBrowserBench(sizes: number[], runs: number, sampleUrl: string): Promise<BrowserBench> {
+export async function runBrowserBench(sizes: number[], runs: number, sampleUrl: string, meshUrl?: string): Promise<BrowserBench> {
+  const meshes: Record<number, ArrayBuffer> = {};
+  if (meshUrl) {
+    for (const size of sizes) {
+      const response = await fetch(`${meshUrl}${size}`);
+      if (!response.ok) throw new Error(`bench: ${meshUrl}${size}: HTTP ${response.status}`);
+      meshes[size] = await response.arrayBuffer();
+    }
+  }
   const worker = new Worker(new URL('./browserBenchWorker.ts', import.meta.url), { type: 'module' });
   return new Promise<BrowserBench>((resolve, reject) => {
     worker.onerror = (e) => reject(new Error(`bench worker: ${e.message}`));
@@ -20,10 +30,13 @@ export function runBrowserBench(sizes: number[], runs: number, sampleUrl: string
         result.notes.push(result.sizes.some((s) => s.memoryNote)
           ? 'memory: performance.memory.usedJSHeapSize of the page (its JS heap only: the peak of the renderer process was not available).'
           : 'memory: peak resident memory (VmHWM) of the renderer process running the page and its worker, read after each size; a peak so far, so it covers every size up to that row.');
+        result.notes.push(meshUrl
+          ? 'inputs made outside the measured browser (in Node, by the same benchMeshes.ts on the same core) and handed to the worker as bytes: the memory is the pipeline\'s, not that of making the inputs.'
+          : 'inputs made in the measured worker: the memory includes making them (for 100K, simplifying a 320K-vertex subdivision).');
         resolve(result);
       }
     };
-    worker.postMessage({ type: 'start', sizes, runs, sampleUrl, pageOrigin: performance.timeOrigin });
+    worker.postMessage({ type: 'start', sizes, runs, sampleUrl, pageOrigin: performance.timeOrigin, meshes }, Object.values(meshes));
   }).finally(() => worker.terminate());
 }
 

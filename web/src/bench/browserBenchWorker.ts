@@ -5,7 +5,10 @@
  * rigs the built-in sample once (the first rig after page load), then times each size, asking the
  * page to measure memory after each (only the page can).
  *
- * Messages: in {type: 'start', sizes, runs, sampleUrl} and {type: 'measured', bytes, note};
+ * The inputs come with 'start' (encodeMesh bytes per size, made outside the measured browser), or
+ * else are made here from the sample (benchMeshes.ts).
+ *
+ * Messages: in {type: 'start', sizes, runs, sampleUrl, meshes?} and {type: 'measured', bytes, note};
  * out {type: 'progress', text}, {type: 'measure'}, {type: 'result', result}, {type: 'error', message}.
  */
 import * as ort from 'onnxruntime-web/wasm';
@@ -15,11 +18,13 @@ import { parseModel } from '../load/loadModel';
 import { loadNets } from '../nets/loadNets';
 import { rig, type RigEnvironment } from '../rig/rig';
 import type { TriangleMesh } from '../rig/types';
-import { meshOfSize } from './benchMeshes';
+import { decodeMesh, meshOfSize } from './benchMeshes';
 import type { BrowserBench, SizedTimings } from './benchReport';
 import { benchPipeline } from './pipelineBench';
 
-type Incoming = { type: 'start'; sizes: number[]; runs: number; sampleUrl: string } | { type: 'measured'; bytes: number; note?: string };
+type Incoming =
+  | { type: 'start'; sizes: number[]; runs: number; sampleUrl: string; meshes?: Record<number, ArrayBuffer> }
+  | { type: 'measured'; bytes: number; note?: string };
 
 const scope = self as unknown as Worker;
 const post = (m: unknown) => scope.postMessage(m);
@@ -28,7 +33,7 @@ let measured: ((m: { bytes: number; note?: string }) => void) | undefined;
 /** Milliseconds since the page's navigation start (the worker's own clock starts later). */
 const sinceNavigation = (pageOrigin: number) => performance.timeOrigin + performance.now() - pageOrigin;
 
-async function bench(sizes: number[], runs: number, sampleUrl: string, pageOrigin: number): Promise<BrowserBench> {
+async function bench(sizes: number[], runs: number, sampleUrl: string, pageOrigin: number, given: Record<number, ArrayBuffer> = {}): Promise<BrowserBench> {
   const threads = self.crossOriginIsolated ? Math.min(4, navigator.hardwareConcurrency || 1) : 1;
   ort.env.wasm.numThreads = threads;
   ort.env.wasm.wasmPaths = new URL('/ort/', self.location.href).href;
@@ -49,7 +54,9 @@ async function bench(sizes: number[], runs: number, sampleUrl: string, pageOrigi
   const timed: SizedTimings[] = [];
   for (const target of sizes) {
     post({ type: 'progress', text: `${target} vertices, ${runs} runs` });
-    const mesh = meshOfSize(core, sample, target);
+    const encoded = given[target];
+    delete given[target];
+    const mesh = encoded ? decodeMesh(encoded) : meshOfSize(core, sample, target);
     const t = await benchPipeline(env, mesh, runs);
     const memory = await new Promise<{ bytes: number; note?: string }>((resolve) => {
       measured = resolve;
@@ -69,7 +76,7 @@ scope.onmessage = (event: MessageEvent<Incoming & { pageOrigin?: number }>) => {
     measured?.(m);
     return;
   }
-  bench(m.sizes, m.runs, m.sampleUrl, m.pageOrigin ?? performance.timeOrigin)
+  bench(m.sizes, m.runs, m.sampleUrl, m.pageOrigin ?? performance.timeOrigin, m.meshes)
     .then((result) => post({ type: 'result', result }))
     .catch((e: unknown) => post({ type: 'error', message: e instanceof Error ? e.message : String(e) }));
 };

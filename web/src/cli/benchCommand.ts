@@ -5,14 +5,17 @@
  * Node beside the native binary when it is built). Medians of --runs runs.
  *
  * Each size runs in its own child process (`rignet bench --size N`), so its peak resident memory is
- * that size's alone and one size's garbage never slows the next.
+ * that size's alone and one size's garbage never slows the next. The parent makes each input and
+ * hands it over as a file (`--mesh FILE`): making the 100K one (simplifying a 320K-vertex
+ * subdivision) would otherwise dominate the child's peak.
  */
 import { execFileSync, spawnSync } from 'node:child_process';
-import { existsSync, readdirSync, statSync } from 'node:fs';
+import { existsSync, mkdtempSync, readdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { benchCoreSteps, type CoreStepTiming } from '../bench/coreStepsBench.ts';
-import { BENCH_SIZES, meshOfSize } from '../bench/benchMeshes.ts';
+import { BENCH_SIZES, decodeMesh, encodeMesh, meshOfSize } from '../bench/benchMeshes.ts';
 import { formatBenchMarkdown, type BenchReport, type SizedTimings } from '../bench/benchReport.ts';
 import { benchScenes } from '../bench/benchScenes.ts';
 import { benchPipeline } from '../bench/pipelineBench.ts';
@@ -40,11 +43,12 @@ export const BENCH_DETAILS = [
   '  --json FILE        write the measurements as JSON',
   '  --md FILE          write the markdown report (docs/BENCHMARKS.md)',
   '  --size N           time one size in this process and print one JSON line (what each size\'s child runs)',
+  '  --mesh FILE        with --size: the input, as the parent made it (bench/benchMeshes.ts encodeMesh)',
 ];
 
 export const BENCH_OPTIONS = {
   runs: { type: 'string' }, sizes: { type: 'string' }, browser: { type: 'boolean' }, 'no-core': { type: 'boolean' },
-  json: { type: 'string' }, md: { type: 'string' }, size: { type: 'string' },
+  json: { type: 'string' }, md: { type: 'string' }, size: { type: 'string' }, mesh: { type: 'string' },
 } as const;
 
 export async function runBench(args: ParsedCommand): Promise<number> {
@@ -52,18 +56,18 @@ export async function runBench(args: ParsedCommand): Promise<number> {
   const sub = args.positionals[0];
   if (args.positionals.length > 1 || (sub !== undefined && sub !== 'core')) throw new UsageError(`bench: unexpected argument ${args.positionals.at(-1)} (only "core")`);
   const runs = Math.floor(numberOption('bench', 'runs', v.runs, 3, 1, 1000));
-  if (v.size !== undefined) return childSize(Math.floor(numberOption('bench', 'size', v.size, 0, 0, 2_000_000)), runs);
+  if (v.size !== undefined) return childSize(Math.floor(numberOption('bench', 'size', v.size, 0, 0, 2_000_000)), runs, typeof v.mesh === 'string' ? v.mesh : undefined);
   const sizes = typeof v.sizes === 'string' ? v.sizes.split(',').map((s) => Math.floor(numberOption('bench', 'sizes', s.trim(), 0, 100, 2_000_000))) : BENCH_SIZES;
 
   const info = runInfo();
   const report: BenchReport = { header: formatRunHeader(sub === 'core' ? 'Benchmarks: core steps' : 'Benchmarks', info), artefacts: artefacts(), notes: [] };
   if (sub !== 'core') {
-    report.node = nodePipeline(sizes, runs);
+    report.node = await nodePipeline(sizes, runs);
     if (v.browser) {
       process.stderr.write('bench: headless Chromium...\n');
       report.browser = await runBrowserBenchmark(sizes, runs);
     }
-    report.notes.push('Inputs: the built-in humanoid sample (web/public/samples/humanoid.glb) simplified (rn_simplify) or midpoint-subdivided then simplified to each size (web/src/bench/benchMeshes.ts); deterministic.',
+    report.notes.push('Inputs: the built-in humanoid sample (web/public/samples/humanoid.glb) simplified (rn_simplify) or midpoint-subdivided then simplified to each size (web/src/bench/benchMeshes.ts); deterministic. Made by the bench\'s own process and handed to the measured ones (the Node child of each size, the browser\'s worker) as bytes, so the memory figures are the pipeline\'s, not those of making the inputs.',
       'Stages as RigSession times them; core calls by a timing proxy around the core (web/src/bench/timedCore.ts); "not core" is the networks (onnxruntime-web, wasm) and the TypeScript around them.',
       `Machine shared with other jobs while measured; medians of ${runs} runs.`);
   }
@@ -77,13 +81,13 @@ export async function runBench(args: ParsedCommand): Promise<number> {
 }
 
 /** One size in this process: one JSON line on stdout (size 0: only load the environment). */
-async function childSize(size: number, runs: number): Promise<number> {
+async function childSize(size: number, runs: number, meshFile?: string): Promise<number> {
   const t0 = performance.now();
   const env = await nodeEnvironment();
   const environmentMs = performance.now() - t0;
   let timings: SizedTimings | undefined;
   if (size > 0) {
-    const mesh = meshOfSize(env.core, await sampleMesh(), size);
+    const mesh = meshFile ? decodeMesh(readFileSync(meshFile)) : meshOfSize(env.core, await sampleMesh(), size);
     timings = { ...(await benchPipeline(env, mesh, runs)), target: size };
   }
   const peakRssMiB = process.resourceUsage().maxRSS / 1024;
@@ -91,9 +95,9 @@ async function childSize(size: number, runs: number): Promise<number> {
   return 0;
 }
 
-function child(size: number, runs: number): { environmentMs: number; peakRssMiB: number; timings?: SizedTimings } {
+function child(size: number, runs: number, meshFile?: string): { environmentMs: number; peakRssMiB: number; timings?: SizedTimings } {
   process.stderr.write(`bench: ${size ? `${size.toLocaleString('en')} vertices` : 'environment only'} (${runs} runs)...\n`);
-  const r = spawnSync(process.execPath, [BIN, 'bench', '--size', String(size), '--runs', String(runs)], {
+  const r = spawnSync(process.execPath, [BIN, 'bench', '--size', String(size), '--runs', String(runs), ...(meshFile ? ['--mesh', meshFile] : [])], {
     encoding: 'utf8', timeout: CHILD_TIMEOUT_MS, stdio: ['ignore', 'pipe', 'inherit'], maxBuffer: 1 << 26,
   });
   const line = r.stdout?.trim().split('\n').at(-1);
@@ -101,12 +105,21 @@ function child(size: number, runs: number): { environmentMs: number; peakRssMiB:
   return JSON.parse(line);
 }
 
-function nodePipeline(sizes: number[], runs: number): NonNullable<BenchReport['node']> {
+async function nodePipeline(sizes: number[], runs: number): Promise<NonNullable<BenchReport['node']>> {
   const baseline = child(0, runs);
   const rows: SizedTimings[] = [];
-  for (const size of sizes) {
-    const c = child(size, runs);
-    rows.push({ ...c.timings!, peakRssMiB: c.peakRssMiB });
+  const core = await loadCore();
+  const sample = await sampleMesh();
+  const dir = mkdtempSync(join(tmpdir(), 'rignet-bench-'));
+  try {
+    for (const size of sizes) {
+      const file = join(dir, `mesh-${size}.bin`);
+      writeFileSync(file, encodeMesh(meshOfSize(core, sample, size)));
+      const c = child(size, runs, file);
+      rows.push({ ...c.timings!, peakRssMiB: c.peakRssMiB });
+    }
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
   }
   return { environmentMs: baseline.environmentMs, baselineRssMiB: baseline.peakRssMiB, sizes: rows };
 }

@@ -8,6 +8,10 @@
  * optimised its dependencies; the measured run then uses a fresh profile (empty HTTP and Cache API
  * caches), so its first rig pays the downloads and compiles a first visit pays, but not vite's
  * one-off transforms.
+ *
+ * The inputs of each size are made here, in Node (benchMeshes.ts on the same wasm core, so the
+ * same meshes), and served to the page: making the 100K one would otherwise grow the measured
+ * renderer by more than rigging it does.
  */
 import { readdirSync, readFileSync } from 'node:fs';
 import { mkdtemp, rm } from 'node:fs/promises';
@@ -15,7 +19,12 @@ import { createServer as createNetServer, type AddressInfo } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { encodeMesh, meshOfSize } from '../bench/benchMeshes.ts';
 import type { BrowserBench } from '../bench/benchReport.ts';
+import { loadCore } from '../core/loadCore.ts';
+import { extractMesh } from '../load/extractMesh.ts';
+import { readModel } from './modelFiles.ts';
+import { SAMPLE_PATH } from './rigCommand.ts';
 
 const REPO_ROOT = fileURLToPath(new URL('../../..', import.meta.url));
 const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
@@ -27,6 +36,8 @@ const BENCH_MODULE = '/src/bench/browserBench.ts';
 // A small file of the site to open: the app itself would render (and compete for the cores).
 const BLANK_PAGE = 'samples/humanoid_rig.txt';
 const SAMPLE = '/samples/humanoid.glb';
+/** Where the page fetches each size's input (+ the size); answered by this process, not vite. */
+const MESH_URL = '/__rignet-bench/mesh-';
 
 /** Largest VmHWM (peak resident set) among the renderer processes of the Chromium using `profile`. */
 function rendererPeakBytes(profile: string): number {
@@ -52,7 +63,16 @@ async function freePort(): Promise<number> {
   return port;
 }
 
+/** The bench inputs as encodeMesh bytes, made from the built-in sample as the page would make them. */
+async function benchInputs(sizes: number[]): Promise<Map<number, Buffer>> {
+  const core = await loadCore();
+  const e = extractMesh((await readModel([SAMPLE_PATH])).object, { weld: 'all' });
+  const sample = { positions: e.positions, faces: Int32Array.from(e.indices) };
+  return new Map(sizes.map((size) => [size, Buffer.from(encodeMesh(meshOfSize(core, sample, size)))]));
+}
+
 export async function runBrowserBenchmark(sizes: number[], runs: number, timeoutMs = 1_800_000): Promise<BrowserBench> {
+  const inputs = await benchInputs(sizes);
   const { createServer } = await import('vite');
   const { chromium } = await import('playwright-core');
   const port = await freePort();
@@ -77,14 +97,18 @@ export async function runBrowserBenchmark(sizes: number[], runs: number, timeout
       });
       page.on('pageerror', (e) => process.stderr.write(`browser: ${e.message}\n`));
       await page.exposeFunction('rignetRendererPeakBytes', () => rendererPeakBytes(profile));
+      await context.route(`**${MESH_URL}*`, (route) => {
+        const bytes = inputs.get(Number(new URL(route.request().url()).pathname.slice(MESH_URL.length)));
+        return bytes ? route.fulfill({ body: bytes, contentType: 'application/octet-stream' }) : route.fulfill({ status: 404 });
+      });
       page.on('response', (r) => {
         if (r.status() >= 400) process.stderr.write(`browser: HTTP ${r.status()} ${r.url()}\n`);
       });
       await page.goto(url + BLANK_PAGE);
-      return await page.evaluate(async ({ module, sizes, runs, sample, measure }) => {
+      return await page.evaluate(async ({ module, sizes, runs, sample, meshUrl, measure }) => {
         const m = await import(/* @vite-ignore */ module);
-        return measure ? m.runBrowserBench(sizes, runs, sample) : undefined;
-      }, { module: BENCH_MODULE, sizes, runs, sample: SAMPLE, measure });
+        return measure ? m.runBrowserBench(sizes, runs, sample, meshUrl) : undefined;
+      }, { module: BENCH_MODULE, sizes, runs, sample: SAMPLE, meshUrl: MESH_URL, measure });
     } finally {
       await context.close();
       await rm(profile, { recursive: true, force: true });

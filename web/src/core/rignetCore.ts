@@ -180,6 +180,16 @@ export class RignetCore {
     });
   }
 
+  /** How the surface would rest with each axis direction as down (-x, +x, -y, +y, -z, +z): per
+   * direction [contact, footprint, height, centroid] (rignet_core.h, rn_ground_contact). */
+  groundContact(positions: ArrayLike<number>, faces: ArrayLike<number>, slab: number): Float32Array {
+    return this.meshCall('rn_ground_contact', positions, faces, (h, call, mesh) => {
+      const out = h.alloc(24 * 4);
+      call('rn_ground_contact', ...mesh, slab, out);
+      return h.read(Float32Array, out, 24);
+    });
+  }
+
   // ---- 3. simplification and transfer --------------------------------------------------------
 
   simplify(positions: ArrayLike<number>, faces: ArrayLike<number>, targetVertices: number): { positions: Float32Array; faces: Int32Array } {
@@ -357,6 +367,36 @@ export class RignetCore {
     return this.run((h, call) => {
       const pj = h.alloc(nV * k * 4), pw = h.alloc(nV * k * 4);
       call('rn_top_influences', h.input(weights), nV, nJ, k, pj, pw);
+      return { joints: h.read(Int32Array, pj, nV * k), weights: h.read(Float32Array, pw, nV * k) };
+    });
+  }
+
+  /**
+   * Weights of the network-resolution mesh (#Vnet x #J, on netFaces) -> the k largest influences
+   * of each of the nV full-resolution vertices, in one trip through the core's heap: carried to
+   * every vertex at transfer's face + barycentric point (rn_interpolate_attributes; taken as they
+   * are when transfer is null, the two meshes then being one), thresholded and renormalised on the
+   * full mesh (rn_skin_postprocess over `faces`, no smoothing, in place), cut to k
+   * (rn_top_influences). The same as those three calls one after the other, without copying the
+   * #V x #J matrix out and back in twice (and without the heap holding it twice).
+   */
+  transferInfluences(netFaces: ArrayLike<number>, weights: Float32Array, nJ: number, transfer: { face: Int32Array; bary: Float32Array } | null,
+    faces: ArrayLike<number>, nV: number, relativeThreshold: number, k: number): { joints: Int32Array; weights: Float32Array } {
+    const nNetF = checkTriples('transferInfluences', netFaces, 'netFaces');
+    const nF = checkTriples('transferInfluences', faces, 'faces');
+    const nNet = weights.length / nJ;
+    if (transfer ? transfer.face.length !== nV || transfer.bary.length !== 3 * nV : nNet !== nV) {
+      throw new RigError(this.stage, 'RN_ERR_INVALID_ARGUMENT', `transferInfluences: ${nV} vertices, but ${transfer ? `${transfer.face.length} transfer points` : `weights for ${nNet}`}`);
+    }
+    return this.run((h, call) => {
+      let full: number;
+      if (transfer) {
+        full = h.alloc(nV * nJ * 4);
+        call('rn_interpolate_attributes', h.input(i32(netFaces)), nNetF, h.input(weights), nNet, nJ, h.input(transfer.face), h.input(transfer.bary), nV, full);
+      } else full = h.input(weights);
+      call('rn_skin_postprocess', h.input(i32(faces)), nF, nV, full, nJ, relativeThreshold, 0, full);
+      const pj = h.alloc(nV * k * 4), pw = h.alloc(nV * k * 4);
+      call('rn_top_influences', full, nV, nJ, k, pj, pw);
       return { joints: h.read(Int32Array, pj, nV * k), weights: h.read(Float32Array, pw, nV * k) };
     });
   }

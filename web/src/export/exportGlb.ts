@@ -49,11 +49,11 @@ export async function exportGlb(object: Object3D, options: ExportGlbOptions = {}
       });
       exporter.register(((writer: GLTFWriterLike) => embedOriginalImages(writer)) as unknown as ExporterPlugin);
     }
-    const result = await exporter.parseAsync(asScene(object), {
+    const result = await withExporterNotes(warnings, () => exporter.parseAsync(asScene(object), {
       binary: true,
       trs: true,
       animations: options.animation ? [options.animation] : [],
-    });
+    }));
     if (!(result instanceof ArrayBuffer)) throw new Error('the exporter returned no binary');
     return result;
   } catch (cause) {
@@ -62,6 +62,43 @@ export async function exportGlb(object: Object3D, options: ExportGlbOptions = {}
     throw new RigError('export', 'GLB_EXPORT_FAILED', `Could not write the GLB: ${message.replace(/^THREE\.GLTFExporter:\s*/, '')}`);
   } finally {
     for (const restore of undo.reverse()) restore();
+  }
+}
+
+/** Notes GLTFExporter writes about what it did by itself to write a right file, nothing for the
+ * user to act on: non-unit normals renormalised (an STL's zero facet normals), an index type
+ * widened, a Phong or Lambert material (OBJ, FBX) written as glTF's PBR one, as every exporter must. */
+const NOTHING_TO_ACT_ON = [
+  /^Creating normalized normal attribute/, /^Attribute ".*" converted to type/, /^Use MeshStandardMaterial or MeshBasicMaterial/,
+];
+const EXPORTER_NOTE = /^(?:THREE\.)?GLTFExporter:\s*/;
+
+/**
+ * GLTFExporter writes to the console as it goes (non-unit normals from an STL, userData it cannot
+ * serialise, a track it cannot write). While it runs, its messages (only those: anything else goes
+ * through) are taken off the console: those of NOTHING_TO_ACT_ON are dropped, the rest become
+ * `warnings` ("GLB export: ..."), once each, so the app shows them and the CLI prints them as
+ * warning lines instead of stray stderr lines.
+ */
+async function withExporterNotes<T>(warnings: string[], run: () => Promise<T>): Promise<T> {
+  const saved = { warn: console.warn, error: console.error };
+  const hold = (original: (...args: unknown[]) => void) => (...args: unknown[]) => {
+    const first = String(args[0]);
+    if (!EXPORTER_NOTE.test(first)) return original.apply(console, args);
+    const rest = args.slice(1);
+    const text = first.replace(EXPORTER_NOTE, '').replace(/%[sdo]/g, (m) => (rest.length ? String(rest.shift()) : m));
+    // Objects passed along (a light, an image) do not fit on a line: the text says what it is about.
+    const message = [text, ...rest.filter((a) => a === null || typeof a !== 'object')].join(' ').split('\n')[0]!.trim();
+    if (NOTHING_TO_ACT_ON.some((r) => r.test(message))) return;
+    const warning = `GLB export: ${message}`;
+    if (!warnings.includes(warning)) warnings.push(warning);
+  };
+  console.warn = hold(saved.warn);
+  console.error = hold(saved.error);
+  try {
+    return await run();
+  } finally {
+    Object.assign(console, saved);
   }
 }
 

@@ -27,6 +27,14 @@ export const MAX_JOINTS = 200;
  * to 134 joints, 670K with up to 200. */
 export const MAX_WEIGHT_ENTRIES = 128 * 2 ** 20;
 
+/** Why #J joints on #V full-resolution vertices pass MAX_WEIGHT_ENTRIES, or null when they do not
+ * (rig checks its joints here, skin the skeleton it is given). */
+export function weightBudgetExceeded(nJ: number, nV: number): string | null {
+  if (nJ * nV <= MAX_WEIGHT_ENTRIES) return null;
+  const mb = Math.ceil((nJ * nV * 4) / 2 ** 20);
+  return `${nJ} joints for ${nV.toLocaleString('en')} vertices: the skinning weights would need ${mb} MiB per copy (at most ${MAX_WEIGHT_ENTRIES * 4 / 2 ** 20} MiB)`;
+}
+
 /** -> joints #J x 3, normalised frame, densest first. */
 export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField, o: ClusterOptions = {}): Float32Array {
   const c = core.forStage('joints');
@@ -52,9 +60,7 @@ export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField,
   if (nJ > MAX_JOINTS) {
     throw new RigError('joints', 'TOO_MANY_JOINTS', `${nJ} joints found (at most ${MAX_JOINTS}): raise the bandwidth or the density threshold`);
   }
-  if (nJ * net.fullVertices > MAX_WEIGHT_ENTRIES) {
-    const mb = Math.ceil((nJ * net.fullVertices * 4) / 2 ** 20);
-    throw new RigError('joints', 'TOO_LARGE', `${nJ} joints for ${net.fullVertices.toLocaleString('en')} vertices: the skinning weights would need ${mb} MiB per copy (at most ${MAX_WEIGHT_ENTRIES * 4 / 2 ** 20} MiB); raise the bandwidth for fewer joints, or decimate the mesh`);
-  }
+  const tooLarge = weightBudgetExceeded(nJ, net.fullVertices);
+  if (tooLarge) throw new RigError('joints', 'TOO_LARGE', `${tooLarge}; raise the bandwidth for fewer joints, or decimate the mesh`);
   return joints;
 }

@@ -27,9 +27,8 @@ export async function predictSkin(core: RignetCore, nets: Nets, p: Prepared, joi
   for (let v = 0; v < nNet; v++) for (let s = 0; s < k; s++) dense[v * nJ + bones[v * k + s]] += probs[v * k + s];
   const smooth = c.skinPostprocess(net.faces, nNet, dense, nJ, 0, 1);
   const nV = p.normalized.length / 3;
-  const full = p.transfer ? c.interpolateAttributes(net.faces, smooth, nJ, p.transfer.face, p.transfer.bary) : smooth;
-  const final = c.skinPostprocess(p.mesh.faces, nV, full, nJ, o.relativeThreshold ?? 0.35, 0);
   const kOut = Math.min(INFLUENCES_PER_VERTEX, nJ);
-  const top = c.topInfluences(final, nV, nJ, kOut);
+  // Carried to the full mesh, thresholded, cut to kOut: inside the core (the #V x #J matrix stays there).
+  const top = c.transferInfluences(net.faces, smooth, nJ, p.transfer, p.mesh.faces, nV, o.relativeThreshold ?? 0.35, kOut);
   return { k: kOut, joints: Uint16Array.from(top.joints), weights: top.weights };
 }

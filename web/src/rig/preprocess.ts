@@ -7,6 +7,7 @@
 import type { RignetCore, Normalization, RepairReport } from '../core/rignetCore';
 import { RigError } from '../core/rigError';
 import type { FeatureConfig } from '../nets/netSession';
+import { orientationWarnings } from './orientation';
 import type { TriangleMesh } from './types';
 
 /** The network-resolution mesh, normalised, with its neighbour lists. */
@@ -60,7 +61,7 @@ export function preprocess(core: RignetCore, input: TriangleMesh, features: Feat
   }
   // On the network-resolution mesh: the same verdict as on the full mesh, without three closest-point
   // queries per input vertex (7 s of a 1M-vertex input's preprocessing).
-  warnings.push(...orientationWarnings(c.mirrorSymmetryErrors(netPositions, netFaces)));
+  warnings.push(...orientationWarnings(c, netPositions, netFaces));
   const nNet = netPositions.length / 3;
   const net: NetMesh = {
     positions: netPositions,
@@ -81,14 +82,4 @@ function repairWarnings(r: RepairReport): string[] {
   if (r.nonManifoldEdges) w.push(`${r.nonManifoldEdges} non-manifold edges`);
   if (r.components > 50) w.push(`the mesh has ${r.components} separate pieces; joints follow the largest parts`);
   return w;
-}
-
-/** RigNet assumes left/right symmetry about x with y up: say so when the mesh is clearly more
- * symmetric about another plane (lying on its side, or facing sideways). */
-function orientationWarnings(errors: Float32Array): string[] {
-  const [ex, ey, ez] = errors;
-  const best = Math.min(ex, ey, ez);
-  if (ex <= best * 1.5 + 1e-3) return [];
-  const axis = ey === best ? 'y' : 'z';
-  return [`the mesh looks mirror-symmetric about ${axis}, not x: it may be lying on its side or facing sideways (RigNet expects Y up, facing +Z)`];
 }

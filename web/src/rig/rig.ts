@@ -9,7 +9,7 @@ import type { RignetCore } from '../core/rignetCore';
 import { RigError } from '../core/rigError';
 import { runJointNet, type JointField } from '../nets/jointNet';
 import type { Nets } from '../nets/netSession';
-import { clusterJoints, type ClusterOptions } from './clusterJoints';
+import { clusterJoints, weightBudgetExceeded, type ClusterOptions } from './clusterJoints';
 import { DEFAULT_BANDWIDTH } from './clusteringDefaults';
 import { connectJoints } from './connectJoints';
 import { predictSkin } from './predictSkin';
@@ -88,6 +88,9 @@ export class RigSession {
   /** Skinning weights for a skeleton (input units) on the repaired full-resolution mesh. */
   async skin(skeleton: Skeleton): Promise<SkinInfluences> {
     validateSkeleton(skeleton);
+    // The same memory budget rig's joints meet (clusterJoints), for a skeleton from a file or edits.
+    const tooLarge = weightBudgetExceeded(skeleton.parents.length, this.prepared.net.fullVertices);
+    if (tooLarge) throw new RigError('skinning', 'TOO_LARGE', `${tooLarge}; decimate the mesh, or use a skeleton with fewer joints`);
     this.onProgress('skinning', STAGE_SHARE.skinning[0]);
     const t = now();
     const normalized = this.env.core.applyNormalization(skeleton.joints, this.prepared.transform);

@@ -1,15 +1,20 @@
 /**
- * Mouse work on the skeleton in the 3D view: click a joint (or a bone) to select it, drag a joint
- * to move it, Shift- or Alt-click the surface to add a joint inside the body there. Orbiting stays
- * on the plain drag of empty space.
+ * Pointer work on the skeleton in the 3D view, for a mouse, a pen or a finger alike (Pointer
+ * Events only): press a joint (or a bone) to select it, drag a joint to move it, Shift- or
+ * Alt-click the surface to add a joint inside the body there. Orbiting (one finger or the plain
+ * drag of empty space) and pinch or wheel zoom stay with the orbit controls.
  *
  * A dragged joint moves in the plane facing the camera through where it started, so it stays
  * under the pointer. A joint added from the surface goes halfway between where the pointer's ray
  * enters the mesh and where it leaves it again: inside the limb, where joints belong. The editor
  * changes nothing itself; it reports what the user did (the app turns it into undoable edits).
  *
- * Listens on the view's container in the capture phase, so a press on a joint never reaches the
- * orbit controls (or the rotate gizmo: `gizmoActive` lets presses on its handles through).
+ * Touch gets a wider reach for picking and a larger slop before a press counts as a drag (a
+ * fingertip covers many pixels and wobbles); a second finger turns the press into a camera
+ * gesture, never a click. Listens on the view's container in the capture phase, so a press on a
+ * joint never reaches the orbit controls, or the rotate gizmo: `gizmoActive` tells whether a
+ * press lands on one of its handles, and those presses are let through (there is no hover
+ * before a touch, so this is asked at the press itself).
  */
 import {
   BufferAttribute, BufferGeometry, DoubleSide, Mesh, MeshBasicMaterial, Plane, Raycaster, Vector2, Vector3,
@@ -32,8 +37,26 @@ export interface JointEditorEvents {
   addAt(at: Vector3): void;
 }
 
-/** Pointer travel (CSS px) below which a press counts as a click. */
+/** Pointer travel (CSS px) below which a press counts as a click, by pointer type. */
 const CLICK_SLOP_PX = 4;
+const TOUCH_SLOP_PX = 10;
+/** How much farther than a mouse a finger (or a pen) reaches when picking joints and bones. */
+const TOUCH_REACH = 2;
+const PEN_REACH = 1.25;
+
+interface Press {
+  x: number;
+  y: number;
+  joint: number | null;
+  modifier: boolean;
+  dragging: boolean;
+  pointerId: number;
+  slop: number;
+  /** Another pointer went down meanwhile (a pinch or a two-finger pan): not a click. */
+  multi: boolean;
+  /** The press took a gizmo handle: the gizmo's, never a click (a still press must not deselect). */
+  gizmo: boolean;
+}
 
 const _ndc = new Vector2();
 const _hit = new Vector3();
@@ -41,15 +64,15 @@ const _normal = new Vector3();
 
 export class JointEditor {
   mode: EditorMode = 'edit';
-  /** False hides nothing but ignores the mouse (no rig shown, a request running). */
+  /** False hides nothing but ignores the pointer (no rig shown, a request running). */
   enabled = false;
-  /** True while the pointer is over a handle of the rotate gizmo: presses go to it. */
-  gizmoActive: () => boolean = () => false;
+  /** True when a press at this event lands on a handle of the rotate gizmo: it goes to the gizmo. */
+  gizmoActive: (e: PointerEvent) => boolean = () => false;
 
   private readonly raycaster = new Raycaster();
   private readonly plane = new Plane();
   private surface: Mesh | null = null;
-  private press: { x: number; y: number; joint: number | null; modifier: boolean; dragging: boolean; pointerId: number } | null = null;
+  private press: Press | null = null;
 
   constructor(
     private readonly element: HTMLElement,
@@ -71,7 +94,8 @@ export class JointEditor {
     if (!mesh) return;
     const geometry = new BufferGeometry();
     geometry.setAttribute('position', new BufferAttribute(mesh.positions, 3));
-    geometry.setIndex(new BufferAttribute(Uint32Array.from(mesh.faces), 1));
+    // Never drawn, only ray-cast: the faces' own memory read as unsigned, not a copy.
+    geometry.setIndex(new BufferAttribute(new Uint32Array(mesh.faces.buffer, mesh.faces.byteOffset, mesh.faces.length), 1));
     geometry.computeBoundingSphere();
     this.surface = new Mesh(geometry, new MeshBasicMaterial({ side: DoubleSide }));
   }
@@ -97,13 +121,28 @@ export class JointEditor {
   }
 
   private readonly onDown = (e: PointerEvent): void => {
-    if (!this.enabled || e.button !== 0 || this.press) return;
+    if (!this.enabled) return;
+    const press = this.press;
+    if (press) {
+      // A second finger: while a joint is held it is kept from the camera; otherwise the camera
+      // gesture (pinch, two-finger pan) goes on and the first press is no click any more.
+      press.multi = true;
+      if (this.owns(press)) {
+        e.stopPropagation();
+        e.preventDefault();
+      }
+      return;
+    }
+    if (e.button !== 0) return;
     const { x, y } = this.local(e);
     const modifier = e.shiftKey || e.altKey;
-    const hit = this.gizmoActive() ? null : this.overlay.pick(x, y, this.camera, this.width, this.height);
-    this.press = { x, y, joint: hit?.joint ?? null, modifier, dragging: false, pointerId: e.pointerId };
+    const reach = e.pointerType === 'touch' ? TOUCH_REACH : e.pointerType === 'pen' ? PEN_REACH : 1;
+    const gizmo = this.gizmoActive(e);
+    const hit = gizmo ? null : this.overlay.pick(x, y, this.camera, this.width, this.height, reach);
+    const slop = e.pointerType === 'touch' ? TOUCH_SLOP_PX : CLICK_SLOP_PX;
+    this.press = { x, y, joint: hit?.joint ?? null, modifier, dragging: false, pointerId: e.pointerId, slop, multi: false, gizmo };
     // Presses on the skeleton, and modifier-clicks in edit mode, are ours; the rest orbit.
-    if (hit || (modifier && this.mode === 'edit')) {
+    if (this.owns(this.press)) {
       e.stopPropagation();
       e.preventDefault();
       this.element.setPointerCapture(e.pointerId);
@@ -116,7 +155,7 @@ export class JointEditor {
     e.stopPropagation();
     const { x, y } = this.local(e);
     if (!press.dragging) {
-      if (Math.hypot(x - press.x, y - press.y) < CLICK_SLOP_PX) return;
+      if (Math.hypot(x - press.x, y - press.y) < press.slop) return;
       press.dragging = true;
       this.controls.enabled = false;
       const start = this.overlay.jointPosition(press.joint, _hit);
@@ -134,7 +173,7 @@ export class JointEditor {
     this.press = null;
     if (this.element.hasPointerCapture(e.pointerId)) this.element.releasePointerCapture(e.pointerId);
     const { x, y } = this.local(e);
-    const click = Math.hypot(x - press.x, y - press.y) < CLICK_SLOP_PX;
+    const click = !press.multi && !press.gizmo && Math.hypot(x - press.x, y - press.y) < press.slop;
     if (press.dragging) {
       this.controls.enabled = true;
       this.events.dragEnd(press.joint!);
@@ -157,6 +196,11 @@ export class JointEditor {
     }
     this.press = null;
   };
+
+  /** Presses on the skeleton, and modifier-clicks in edit mode, are the editor's. */
+  private owns(press: Press): boolean {
+    return press.joint !== null || (press.modifier && this.mode === 'edit');
+  }
 
   private get width(): number {
     return this.element.clientWidth;

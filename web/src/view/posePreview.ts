@@ -1,13 +1,16 @@
 /**
- * Posing the rigged model to judge its weights: rotate one bone by angles or with the mouse (three's
- * TransformControls in rotate mode, on the bone itself), or play the motion test clip in a loop
- * through an AnimationMixer. The rest pose is the identity rotation on every bone (as
- * buildSkinnedObject makes them), so "reset" and "rotation" are just the bones' local rotations.
+ * Posing the rigged model to judge its weights: rotate one bone by angles or by dragging its rings
+ * with a mouse, pen or finger (three's TransformControls in rotate mode, on the bone itself), or
+ * play the motion test clip in a loop through an AnimationMixer. The rest pose is the identity
+ * rotation on every bone (as buildSkinnedObject makes them), so "reset" and "rotation" are just
+ * the bones' local rotations, and a pose is all of them (rotations(), setRotations(): what the
+ * app's undo keeps). A finished gizmo drag that turned the bone is reported through `onEdit`
+ * with the pose before it.
  *
  * The view renders on demand: while the clip plays, this drives frames itself; every change is
  * reported through onChange (the app moves the skeleton overlay and asks for a frame).
  */
-import { AnimationMixer, Euler, MathUtils, Vector3, type AnimationAction, type AnimationClip, type Bone } from 'three';
+import { AnimationMixer, Euler, MathUtils, Vector2, Vector3, type AnimationAction, type AnimationClip, type Bone } from 'three';
 import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
 import type { RiggedObject } from '../export/buildSkinnedObject.ts';
 import type { Viewer } from './viewer.ts';
@@ -16,6 +19,7 @@ export type Angles = [number, number, number];
 
 const _euler = new Euler();
 const _p = new Vector3();
+const _ndc = new Vector2();
 
 export class PosePreview {
   private rigged: RiggedObject | null = null;
@@ -26,6 +30,10 @@ export class PosePreview {
   private readonly gizmo: TransformControls;
   private attached: number | null = null;
   private gizmoOn = false;
+  /** The pose when the current gizmo drag started (null: at rest; undefined: no drag). */
+  private dragStart: Float32Array | null | undefined;
+  /** A gizmo drag turned a bone: `before` is the pose it started from (rotations(); null: rest). */
+  onEdit: (before: Float32Array | null) => void = () => {};
 
   constructor(private readonly viewer: Viewer, private readonly onChange: () => void) {
     this.gizmo = new TransformControls(viewer.camera, viewer.renderer.domElement);
@@ -37,6 +45,14 @@ export class PosePreview {
     });
     this.gizmo.addEventListener('change', () => viewer.requestRender());
     this.gizmo.addEventListener('objectChange', () => this.onChange());
+    this.gizmo.addEventListener('mouseDown', () => {
+      this.dragStart = this.rotations();
+    });
+    this.gizmo.addEventListener('mouseUp', () => {
+      const before = this.dragStart;
+      this.dragStart = undefined;
+      if (before !== undefined && !samePose(before, this.rotations())) this.onEdit(before);
+    });
     viewer.overlay.add(this.gizmo.getHelper());
   }
 
@@ -54,9 +70,25 @@ export class PosePreview {
     return this.action !== null;
   }
 
-  /** True while the mouse is over a gizmo handle (a press there rotates, not selects). */
-  get gizmoHovered(): boolean {
-    return this.gizmoOn && this.attached !== null && this.gizmo.axis !== null;
+  /**
+   * True when a press at this pointer event lands on a gizmo handle (it rotates then, not
+   * selects). Asked at the press: a finger has no hover to go by.
+   */
+  gizmoHit(e: { clientX: number; clientY: number }): boolean {
+    if (!this.gizmoOn || this.attached === null || !this.gizmo.object || this.gizmo.dragging) return false;
+    const rect = this.viewer.renderer.domElement.getBoundingClientRect();
+    if (!(rect.width > 0 && rect.height > 0)) return false;
+    _ndc.set(((e.clientX - rect.left) / rect.width) * 2 - 1, 1 - ((e.clientY - rect.top) / rect.height) * 2);
+    // The handles are placed (and sized to the view) when drawn: bring them up to date first.
+    this.gizmo.getHelper().updateMatrixWorld(true);
+    // pointerHover takes three's own pointer record (normalised device coordinates), typed as an event.
+    this.gizmo.pointerHover({ x: _ndc.x, y: _ndc.y, button: 0 } as unknown as PointerEvent);
+    return this.gizmo.axis !== null;
+  }
+
+  /** Which handle (three's axis name: 'X', 'Y', 'Z', 'E', 'XYZE') a press at client (x, y) would take, or null. For tests. */
+  gizmoAxisAt(clientX: number, clientY: number): string | null {
+    return this.gizmoHit({ clientX, clientY }) ? this.gizmo.axis : null;
   }
 
   /** Shows the rotate gizmo on the selected bone (when on and a bone is selected). */
@@ -94,6 +126,24 @@ export class PosePreview {
   resetPose(): void {
     this.stopMotion();
     for (const bone of this.rigged?.bones ?? []) bone.quaternion.identity();
+    this.changed();
+  }
+
+  /** Every bone's local rotation (#J x 4 quaternions, x y z w), or null at rest. */
+  rotations(): Float32Array | null {
+    if (!this.posed) return null;
+    const bones = this.rigged?.bones ?? [];
+    const out = new Float32Array(bones.length * 4);
+    bones.forEach((bone, j) => bone.quaternion.toArray(out, 4 * j));
+    return out;
+  }
+
+  /** Puts a pose from rotations() back (null or one of another rig: the rest pose). */
+  setRotations(rotations: Float32Array | null): void {
+    const bones = this.rigged?.bones ?? [];
+    this.stopMotion();
+    if (!rotations || rotations.length !== bones.length * 4) for (const bone of bones) bone.quaternion.identity();
+    else bones.forEach((bone, j) => bone.quaternion.fromArray(rotations, 4 * j));
     this.changed();
   }
 
@@ -170,4 +220,10 @@ export class PosePreview {
     this.onChange();
     this.viewer.requestRender();
   }
+}
+
+/** Two poses (rotations()) alike: both at rest, or every rotation the same. */
+export function samePose(a: Float32Array | null, b: Float32Array | null): boolean {
+  if (!a || !b) return a === b;
+  return a.length === b.length && a.every((v, i) => v === b[i]);
 }

@@ -137,17 +137,20 @@ export class SkeletonOverlay extends Group {
     return toScreen(this.jointPosition(j, _a), camera, width, height, target);
   }
 
-  /** The joint or bone under a pointer at (x, y) CSS pixels in a canvas of width x height. */
-  pick(x: number, y: number, camera: Camera, width: number, height: number): OverlayPick | null {
+  /**
+   * The joint or bone under a pointer at (x, y) CSS pixels in a canvas of width x height.
+   * `reach` scales the pixel tolerances (a fingertip is less precise than a mouse).
+   */
+  pick(x: number, y: number, camera: Camera, width: number, height: number, reach = 1): OverlayPick | null {
     _pointer.set(x, y);
     let best: OverlayPick | null = null;
     let bestDistance = Infinity;
     for (let j = 0; j < this.jointCount; j++) {
       this.jointPosition(j, _a);
       if (behindCamera(_a, camera)) continue;
-      const reach = JOINT_PICK_PX * (j === this.root ? 1.3 : 1);
+      const within = JOINT_PICK_PX * reach * (j === this.root ? 1.3 : 1);
       const d = toScreen(_a, camera, width, height, _screenA).distanceTo(_pointer);
-      if (d < reach && d < bestDistance) [best, bestDistance] = [{ joint: j, kind: 'joint' }, d];
+      if (d < within && d < bestDistance) [best, bestDistance] = [{ joint: j, kind: 'joint' }, d];
     }
     if (best) return best;
     for (let j = 0; j < this.jointCount; j++) {
@@ -157,7 +160,7 @@ export class SkeletonOverlay extends Group {
       toScreen(_a, camera, width, height, _screenA);
       toScreen(_b, camera, width, height, _screenB);
       const d = distanceToScreenSegment(_pointer, _screenA, _screenB);
-      if (d < BONE_PICK_PX && d < bestDistance) [best, bestDistance] = [{ joint: p, kind: 'bone' }, d];
+      if (d < BONE_PICK_PX * reach && d < bestDistance) [best, bestDistance] = [{ joint: p, kind: 'bone' }, d];
     }
     return best;
   }

@@ -35,7 +35,8 @@ interface Painted {
   painted: Material | Material[];
   /** The geometry's own colour attribute, if it had one. */
   ownColor: BufferAttribute | undefined;
-  color: BufferAttribute;
+  /** The heat map's colours, made at the first paint (a rig looked at only shaded never needs them). */
+  color: BufferAttribute | null;
   rigVertex: Int32Array;
 }
 
@@ -46,13 +47,12 @@ export class WeightHeatmap {
   constructor(meshes: Mesh[], rigVertex: Int32Array[]) {
     this.painted = meshes.map((mesh, m) => {
       const geometry = mesh.geometry as BufferGeometry;
-      const count = geometry.getAttribute('position').count;
       return {
         mesh,
         original: mesh.material,
         painted: Array.isArray(mesh.material) ? mesh.material.map(paintable) : paintable(mesh.material),
         ownColor: geometry.getAttribute('color') as BufferAttribute | undefined,
-        color: new BufferAttribute(new Float32Array(count * 3), 3),
+        color: null,
         rigVertex: rigVertex[m]!,
       };
     });
@@ -121,6 +121,7 @@ export class WeightHeatmap {
 
   private paint(colorOf: (rigVertex: number, out: Float32Array, offset: number) => void): void {
     for (const p of this.painted) {
+      p.color ??= new BufferAttribute(new Float32Array((p.mesh.geometry as BufferGeometry).getAttribute('position').count * 3), 3);
       const out = p.color.array as Float32Array;
       for (let v = 0; v < p.rigVertex.length; v++) colorOf(p.rigVertex[v]!, out, 3 * v);
       p.color.needsUpdate = true;

@@ -43,13 +43,15 @@ export function findWeightProblems(positions: Float32Array, influences: SkinInfl
   const boneDistance = new Float64Array(jointTotal);
   const flags = new Uint8Array(vertexCount);
   const counts = { unweighted: 0, spread: 0, far: 0, total: 0 };
+  // One list for every vertex (emptied each time): 100K vertices make no 100K small arrays.
+  const significant: number[] = [];
 
   for (let v = 0; v < vertexCount; v++) {
     const x = positions[3 * v]!, y = positions[3 * v + 1]!, z = positions[3 * v + 2]!;
     let sum = 0;
     let dominant = -1;
     let dominantWeight = 0;
-    const significant: number[] = [];
+    significant.length = 0;
     for (let s = 0; s < k; s++) {
       const w = influences.weights[v * k + s]!;
       const j = influences.joints[v * k + s]!;

@@ -1,0 +1,86 @@
+/**
+ * Is the mesh the way up RigNet expects (Y up, facing +Z, left/right symmetric about x)? Two cues
+ * from the core, on the network-resolution mesh:
+ * - mirror symmetry (rn_mirror_symmetry_errors): a mesh more symmetric about y or z than about x
+ *   is lying on its side or facing sideways;
+ * - ground contact (rn_ground_contact): with x the symmetry plane, which of +y, -y, +z, -z is up.
+ *   An upright character stands on flat, wide soles at its lowest point, is tallest along its up
+ *   direction, and so on; a linear score of those measures per candidate (weights fitted on the
+ *   data set's train.txt by scripts/orientation-check.ts --fit) ranks the four. When another
+ *   candidate beats +y by UPRIGHT_MARGIN the mesh is upside down (-y) or lying on its back or
+ *   front (+z or -z).
+ * Warnings only, no automatic rotation: the false alarms (docs/ROBUSTNESS.md) would turn correct
+ * inputs over.
+ */
+import type { RignetCore } from '../core/rignetCore';
+
+/** Candidate up directions across the symmetry plane x. */
+export const UP_CANDIDATES = ['+y', '-y', '+z', '-z'] as const;
+export type UpDirection = (typeof UP_CANDIDATES)[number];
+
+/** Row of rn_ground_contact's output (down directions -x, +x, -y, +y, -z, +z) for each up. */
+const DOWN_ROW: Record<UpDirection, number> = { '+y': 2, '-y': 3, '+z': 4, '-z': 5 };
+
+/** Slabs (fractions of the longest side) for the contact and footprint measures. */
+export const NARROW_SLAB = 0.005;
+export const WIDE_SLAB = 0.02;
+
+export const FEATURE_NAMES = [
+  'log contact at the bottom', 'log contact at the top', 'log footprint (narrow slab)',
+  'log footprint (wide slab)', 'height', 'area centroid height',
+] as const;
+
+/** Fitted by `npx tsx scripts/orientation-check.ts --fit` on train.txt (softmax over the four
+ * candidates, the upright one the answer); only differences between candidates matter. */
+export const UPRIGHT_WEIGHTS = [0.390, -0.144, 0.258, 0.254, 1.943, 3.585];
+/** How much a candidate must outscore +y to warn (chosen for <= 5% false alarms on train.txt). */
+export const UPRIGHT_MARGIN = 2;
+
+const FLOOR = 1e-4;  // of L^2: below it a contact or footprint counts as none
+
+/** The two core measures, once per mesh. */
+export interface GroundMeasures { narrow: Float32Array; wide: Float32Array }
+
+export function groundMeasures(core: RignetCore, positions: ArrayLike<number>, faces: ArrayLike<number>): GroundMeasures {
+  return { narrow: core.groundContact(positions, faces, NARROW_SLAB), wide: core.groundContact(positions, faces, WIDE_SLAB) };
+}
+
+/** The features of FEATURE_NAMES with `up` as the up direction. */
+export function uprightFeatures(g: GroundMeasures, up: UpDirection): number[] {
+  const d = DOWN_ROW[up], top = d ^ 1;
+  const log = (x: number) => Math.log(x + FLOOR);
+  return [log(g.narrow[4 * d]!), log(g.narrow[4 * top]!), log(g.narrow[4 * d + 1]!), log(g.wide[4 * d + 1]!), g.narrow[4 * d + 2]!, g.narrow[4 * d + 3]!];
+}
+
+export function uprightScores(g: GroundMeasures): Record<UpDirection, number> {
+  const score = (up: UpDirection) => uprightFeatures(g, up).reduce((s, x, i) => s + x * UPRIGHT_WEIGHTS[i]!, 0);
+  return { '+y': score('+y'), '-y': score('-y'), '+z': score('+z'), '-z': score('-z') };
+}
+
+/** The candidate that beats +y by more than the margin, or null when +y stands. */
+export function detectedUp(g: GroundMeasures, margin = UPRIGHT_MARGIN): UpDirection | null {
+  const s = uprightScores(g);
+  let best: UpDirection = '-y';
+  for (const u of ['+z', '-z'] as const) if (s[u] > s[best]) best = u;
+  return s[best] - s['+y'] > margin ? best : null;
+}
+
+const EXPECTED = 'RigNet expects Y up, facing +Z';
+
+/** The symmetry plane when it is clearly not x (y or z), else null. */
+export function symmetryPlane(errors: Float32Array): 'y' | 'z' | null {
+  const [ex, ey, ez] = errors as unknown as [number, number, number];
+  const best = Math.min(ex, ey, ez);
+  if (ex <= best * 1.5 + 1e-3) return null;
+  return ey === best ? 'y' : 'z';
+}
+
+export function orientationWarnings(core: RignetCore, positions: ArrayLike<number>, faces: ArrayLike<number>): string[] {
+  const plane = symmetryPlane(core.mirrorSymmetryErrors(positions, faces));
+  if (plane) return [`the mesh looks mirror-symmetric about ${plane}, not x: it may be lying on its side or facing sideways (${EXPECTED})`];
+  // x is the symmetry plane: which way along y and z is up?
+  const up = detectedUp(groundMeasures(core, positions, faces));
+  if (up === '-y') return [`the mesh looks upside down (its up looks like -y: the flat, wide base it would stand on is at the top) (${EXPECTED})`];
+  if (up) return [`the mesh looks like it is lying on its back or front (its up looks like ${up}, its base at ${up === '+z' ? '-z' : '+z'}) (${EXPECTED})`];
+  return [];
+}
