@@ -6,6 +6,7 @@ import type { OptionSpec, ParsedCommand } from './cliArgs.ts';
 import { BENCH_DETAILS, BENCH_OPTIONS, runBench } from './benchCommand.ts';
 import { EVAL_DETAILS, EVAL_OPTIONS, runEval } from './evalCommand.ts';
 import { runRig, runSkin } from './rigCommand.ts';
+import { DEFAULT_BANDWIDTH, DEFAULT_THRESHOLD } from '../rig/clusteringDefaults.ts';
 
 export interface Command {
   name: string;
@@ -48,8 +49,8 @@ export const COMMANDS: Command[] = [
     usage: '[MODEL [MODEL_RESOURCES...]] --out OUT.glb   (no MODEL: the built-in sample)',
     details: [
       '  -o, --out FILE        the rigged GLB to write',
-      '  --bandwidth H         mean-shift bandwidth (level of detail; default: the learnt one, about 0.04)',
-      '  --threshold T         joint density threshold (default 1e-5)',
+      `  --bandwidth H         mean-shift bandwidth (level of detail; default ${DEFAULT_BANDWIDTH ?? 'the learnt one'}, chosen on val)`,
+      `  --threshold T         joint density threshold (default ${DEFAULT_THRESHOLD}, chosen on val)`,
       '  --no-symmetry         do not mirror joints and bones across x = 0',
       '  --json FILE           write a summary: vertex and joint counts, seconds per stage',
       ...PROFILE_DETAILS,
