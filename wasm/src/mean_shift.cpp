@@ -22,16 +22,19 @@
 // bin start as one seed at its centroid. Seeds are independent of each other (the data do not
 // move), so each cell of h/2 a seed enters gets, once, a list of the bins that can lie within h of
 // any point of the cell, copied out as float32 offsets from the cell centre in bandwidths, four to
-// a SIMD vector; a seed's kernel sums are one branch-free pass over its cell's list (about 2.5x
-// the bins within h, against 3.7x for the 5^3 cells of h/2 around it). The sums are float32: a
-// shift differs from the double-precision one by about 1e-6 h. Seeds that have met (same cell of
-// h/100; those cells tile the cells of h/2) are merged and carry their multiplicity, so a
-// collapsing cluster soon costs one seed. A merged seed near a basin boundary may pick the other
-// mode than some of its points would have: this moves shares between neighbouring modes, never
-// the modes themselves (fixed points of the data's mean-shift). Measured (bench core, wasm, 5K
-// raw vertices, 40 iterations): 4x to 6x faster than a loop over the bins of the 5^3 cells.
+// a SIMD vector (lists kept within kListBudget); a seed's kernel sums are one branch-free pass over
+// its cell's list (about 2.5x the bins within h, against 3.7x for the 5^3 cells of h/2 around it).
+// The sums are float32: a shift differs from the double-precision one by about 1e-6 h. Symmetric
+// runs shift one seed of each mirror-image pair and mirror it (shift_seeds). Seeds that have met
+// (same cell of h/100; those cells tile the cells of h/2) are merged and carry their
+// multiplicity, so a collapsing cluster soon costs one seed. A merged seed near a basin boundary
+// may pick the other mode than some of its points would have: this moves shares between
+// neighbouring modes, never the modes themselves (fixed points of the data's mean-shift).
+// Measured (rignet bench core, wasm in Node, 40 iterations on ~5K raw vertices, mirrored; shared
+// 2-core machine): sphere 84 -> 38 ms, limbs 648 -> 111 ms against the loop over the 5^3 cells.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 #include "cell_grid.h"
 #include "check.h"
@@ -43,8 +46,7 @@ namespace {
 constexpr double kPlaneTolerance = 0.02;     // RigNet's flip(): |x| <= 0.02 is on the plane
 constexpr double kConvergedShift = 1e-3;     // RigNet: stop when the total shift is below this
 constexpr double kBinFraction = 1.0 / 8.0;   // data bin size, in bandwidths
-constexpr double kMergeFraction = 1e-2;      // seeds closer than this x h are one seed
-constexpr int kMergeCellsPerList = 50;       // kernel lists on cells of h/2: 50 merge cells wide
+constexpr int kMergeCellsPerList = 50;       // seeds in one cell of h/100 (kernel cell / 50) merge
 constexpr size_t kListBudget = size_t(1) << 21;  // kernel-list vectors kept (32 MiB)
 constexpr double kTinyBandwidth = 1e-9;      // h below this x extent acts as h = 0
 
@@ -140,8 +142,9 @@ class KernelLists {
  public:
   KernelLists(const std::vector<double>& C, const std::vector<double>& CW,
               const std::vector<int>& twin, const double* origin, double h, double size)
-      : h_(h), size_(size), inv_size_(1.0 / size), coarse_(C.data(), static_cast<int>(CW.size()), origin, h),
-        index_(CW.size()), twin_(twin) {
+      : h_(h), size_(size), inv_size_(1.0 / size),
+        coarse_(C.data(), static_cast<int>(CW.size()), origin, h), index_(CW.size()),
+        twin_(twin) {
     for (int c = 0; c < 3; ++c) origin_[c] = origin[c];
     double wmax = 0;
     for (double x : CW) wmax = std::max(wmax, x);
@@ -157,7 +160,8 @@ class KernelLists {
   int cell(const rn::CellKey& k) {
     const int id = index_.insert(k);
     if (id == static_cast<int>(centre_.size() / 3))
-      for (int a = 0; a < 3; ++a) centre_.push_back(origin_[a] + (key_coordinate(k, a) + 0.5) * size_);
+      for (int a = 0; a < 3; ++a)
+        centre_.push_back(origin_[a] + (key_coordinate(k, a) + 0.5) * size_);
     return id;
   }
   const double* centre(int id) const { return &centre_[3 * id]; }
@@ -257,7 +261,7 @@ double kernel_sums(const f32x4* L, int n, const float u[3], double acc[3]) {
 }
 
 // The kernel cell of a seed and its merge cell: the kernel cell cut into kMergeCellsPerList^3
-// cells of h x kMergeFraction (so a merge cell never straddles two kernel cells).
+// cells of h/100 (so a merge cell never straddles two kernel cells).
 void locate(Seed& s, KernelLists& lists, const double* origin) {
   int64_t key[3];
   int sub = 0;
@@ -267,7 +271,8 @@ void locate(Seed& s, KernelLists& lists, const double* origin) {
     f = std::min(std::max(f, -4503599627370496.0), 4503599627370496.0);  // 2^52: exact in int64
     key[a] = static_cast<int64_t>(f);
     const double m = std::floor((t - f) * kMergeCellsPerList);
-    sub = sub * kMergeCellsPerList + static_cast<int>(std::min(std::max(m, 0.0), kMergeCellsPerList - 1.0));
+    const double clamped = std::min(std::max(m, 0.0), kMergeCellsPerList - 1.0);
+    sub = sub * kMergeCellsPerList + static_cast<int>(clamped);
   }
   const rn::CellKey k = {key[0], key[1], key[2]};
   if (s.cell < 0 || !(k == s.key)) {
@@ -302,7 +307,8 @@ void merge_coincident(std::vector<Seed>& seeds, const KernelLists& lists, std::v
   }
   if (!merged) return;
   int kept = 0;
-  for (size_t i = 0; i < seeds.size(); ++i) next[i] = seeds[i].count > 0 ? kept++ : -1;  // new index
+  for (size_t i = 0; i < seeds.size(); ++i)  // next: now the new index, -1 for a merged seed
+    next[i] = seeds[i].count > 0 ? kept++ : -1;
   for (size_t i = 0; i < seeds.size(); ++i) {
     if (next[i] < 0) continue;
     Seed s = seeds[i];
@@ -320,7 +326,7 @@ void merge_coincident(std::vector<Seed>& seeds, const KernelLists& lists, std::v
 void shift_seeds(std::vector<Seed>& seeds, const std::vector<double>& C,
                  const std::vector<double>& CW, const std::vector<int>& twin,
                  const double* origin, double h, double step, int max_iters) {
-  KernelLists lists(C, CW, twin, origin, h, h * kMergeFraction * kMergeCellsPerList);
+  KernelLists lists(C, CW, twin, origin, h, h / 2);  // h/2 exactly: nested in the cells of h
   const double inv_h = 1.0 / h;
   std::vector<int> head, next;
   for (Seed& s : seeds) locate(s, lists, origin);

@@ -17,18 +17,20 @@
 // - Refused edges may become valid after their neighbourhood changed: when the queue runs dry
 //   above the target, all edges are queued again, until a pass collapses nothing.
 // Deterministic: everything runs in index order, and costs are compared rounded (cost_key): in
-// units of L^4 (L the longest bounding-box side), to 11 significant bits (0.05%), and below
-// 1e-13 as 0. Equal-cost collapses, such as mirror images on a symmetric mesh, then tie exactly
-// and go lowest vertex index first, instead of in the order of their last-bit differences: a
-// model scaled by 1e6 and back (coordinates 1 ulp apart) simplifies to the same mesh. A cost
-// within rounding noise of a rounding boundary can still come out on either side of it, so
-// this makes such changes rare, not impossible (measured on spheres, UV spheres and cylinders
-// scaled by 1e6, 1e-6 and 3 and back: 1 of 36 cases changed, against 26 before; the samples'
-// humanoid, 439 of whose coordinates move by 1 ulp at x1e6, now simplifies the same way).
+// units of L^4 (L the longest bounding-box side), to 11 significant bits (0.05%), and as 0 where
+// the mean squared distance they stand for is below 1e-13 L^2 (rounding noise). Equal-cost
+// collapses, such as mirror images on a symmetric mesh, then tie exactly and go lowest vertex
+// index first, instead of in the order of their last-bit differences: a model scaled by 1e6 and
+// back (coordinates 1 ulp apart) simplifies to the same mesh. A cost within rounding noise of a
+// rounding boundary can still come out on either side of it, so this makes such changes rare,
+// not impossible (measured on spheres, UV spheres and cylinders scaled by 1e6, 1e-6 and 3 and
+// back: 4 of 36 cases changed, against 26 before; the samples' humanoid, 439 of whose
+// coordinates move by 1 ulp at x1e6, now simplifies the same way).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <queue>
 #include <vector>
 #include "check.h"
@@ -39,20 +41,23 @@ namespace {
 
 constexpr double kBoundaryWeight = 100.0;  // boundary planes vs. face planes, per unit area
 constexpr int kCostBitsDropped = 12;       // of float's 23 mantissa bits: 11 are compared
-constexpr double kCostFloor = 1e-13;       // costs below this x L^4 compare as 0
+constexpr double kCostFloor = 1e-13;       // mean squared distances below this x L^2 compare as 0
 
 // Symmetric 4x4 quadric of planes n.x + d = 0: a weighted sum of (n, d)(n, d)^T.
 struct Quadric {
   double a2 = 0, ab = 0, ac = 0, ad = 0, b2 = 0, bc = 0, bd = 0, c2 = 0, cd = 0, d2 = 0;
+  double w = 0;  // the summed weights: error() / w is a mean squared distance
 
   void add_plane(double a, double b, double c, double d, double weight) {
     a2 += weight * a * a; ab += weight * a * b; ac += weight * a * c; ad += weight * a * d;
     b2 += weight * b * b; bc += weight * b * c; bd += weight * b * d;
     c2 += weight * c * c; cd += weight * c * d; d2 += weight * d * d;
+    w += weight;
   }
   void add(const Quadric& q) {
     a2 += q.a2; ab += q.ab; ac += q.ac; ad += q.ad; b2 += q.b2;
     bc += q.bc; bd += q.bd; c2 += q.c2; cd += q.cd; d2 += q.d2;
+    w += q.w;
   }
   double error(const double* p) const {
     const double x = p[0], y = p[1], z = p[2];
@@ -142,9 +147,10 @@ class Simplifier {
   void collapse(const Candidate& c, const double* p);
   bool face_keeps_orientation(int f, int moved, const double* p) const;
 
-  float cost_key(double cost) const;
+  float cost_key(double cost, double weight) const;
 
-  double cost_unit_ = 1;     // L^4, L the longest bounding-box side
+  double length2_ = 1;       // L^2, L the longest bounding-box side
+  double cost_unit_ = 1;     // L^4
   int nV_;
   std::vector<double> pos_;  // #V x 3
   std::vector<int> tri_;     // #F x 3, rewritten as vertices merge
@@ -168,7 +174,10 @@ Simplifier::Simplifier(const float* V, int nV, const int* F, int nF)
       hi[a] = v == 0 ? pos_[a] : std::max(hi[a], pos_[3 * v + a]);
     }
   const double L = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-  if (L > 0) cost_unit_ = L * L * L * L;  // costs are area x squared distance
+  if (L > 0) {
+    length2_ = L * L;
+    cost_unit_ = length2_ * length2_;  // costs are area x squared distance
+  }
   for (int f = 0; f < nF; ++f) {
     const int a = tri_[3 * f], b = tri_[3 * f + 1], c = tri_[3 * f + 2];
     if (a == b || b == c || a == c) continue;  // a repeated vertex: no face at all
@@ -265,10 +274,13 @@ int Simplifier::faces_on_edge(int a, int b) {
   return n;
 }
 
-// The cost as compared (see the file comment); monotone in the cost.
-float Simplifier::cost_key(double cost) const {
+// The cost as compared (see the file comment): 0 when the mean squared distance it stands for
+// (cost / quadric weight) is below kCostFloor x L^2, rounding noise of the quadric's own terms;
+// else monotone in the cost.
+float Simplifier::cost_key(double cost, double weight) const {
   const double c = cost / cost_unit_;
-  if (!(c >= kCostFloor)) return 0.0f;  // NaN too
+  if (!(cost >= kCostFloor * weight * length2_)) return 0.0f;  // NaN too
+  if (!(c < 3.0e38)) return std::numeric_limits<float>::infinity();  // beyond float's range
   float f = static_cast<float>(c);
   uint32_t bits;
   std::memcpy(&bits, &f, sizeof bits);
@@ -284,7 +296,7 @@ Candidate Simplifier::candidate(int a, int b, double* p) const {
   c.stamps = stamp_[c.u] + stamp_[c.v];
   Quadric q = quadric_[c.u];
   q.add(quadric_[c.v]);
-  c.cost = cost_key(best_position(q, &pos_[3 * c.u], &pos_[3 * c.v], p));
+  c.cost = cost_key(best_position(q, &pos_[3 * c.u], &pos_[3 * c.v], p), q.w);
   return c;
 }
 
