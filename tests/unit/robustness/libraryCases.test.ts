@@ -99,9 +99,9 @@ describe('accepted inputs: preprocessing gives a finite network mesh and the rig
       let worst = 0;
       for (let i = 0; i < unit.normalized.length; i++) worst = Math.max(worst, Math.abs(scaled.normalized[i]! - unit.normalized[i]!));
       expect(worst, `scale ${s}`).toBeLessThanOrEqual(2 ** -23);
-      // The simplifier breaks the exact cost ties of a mirror-symmetric mesh by index, so a 1-ulp
-      // change may pick other collapses (ROBUSTNESS.md): the same budget and surface, not the same list.
-      expect(scaled.net.positions.length).toBe(unit.net.positions.length);
+      // The simplifier compares costs rounded relative to the mesh scale and breaks ties by vertex
+      // index, so a 1-ulp change of the input picks the same collapses (it used not to: ROBUSTNESS.md).
+      expect(scaled.net.faces, `scale ${s}`).toEqual(unit.net.faces);
       const { dist } = core.closestPoints(unit.net.positions, unit.net.faces, scaled.net.positions);
       expect(dist.reduce((a, b) => a + b, 0) / dist.length, `scale ${s}`).toBeLessThan(2e-3);
       expect(scaled.warnings).toEqual(unit.warnings);
@@ -130,19 +130,17 @@ describe.skipIf(!haveModels)('accepted inputs rig end to end (needs models/onnx/
     if (c.warns) expect(r.warnings.some((w) => c.warns!.test(w)), r.warnings.join('; ')).toBe(true);
   }, 120_000);
 
-  it('a rig at 1e6 or 1e-6 scale is the unit-scale rig, scaled (within the simplifier\'s 1-ulp jitter)', async () => {
+  it('a rig at 1e6 or 1e-6 scale is the unit-scale rig, scaled', async () => {
     for (const name of ['humanoid', 'quadruped'] as const) {
       const unit = await rig(env, await sampleMesh(name));
       const nJ = unit.skeleton.parents.length;
       for (const s of [1e6, 1e-6]) {
         const scaled = await rig(env, mapPositions(await sampleMesh(name), (x, y, z) => [x * s, y * s, z * s]));
         const back = scaled.skeleton.joints.map((v) => v / s);
-        // Measured: 1e-6 identical; 1e6 acts as a x1.0000001 perturbation that reorders the
-        // simplifier's equal-cost collapses on these mirror-symmetric meshes (humanoid 72 vs 77
-        // joints with the first networks; 10 vs 13 with the val-chosen threshold, where borderline
-        // modes come and go), mean joint distance < 2% of the height. Height is 1 in the samples' units.
-        expect(Math.abs(scaled.skeleton.parents.length - nJ), `${name} x${s}`).toBeLessThanOrEqual(Math.max(3, Math.ceil(0.15 * nJ)));
-        expect(chamfer(unit.skeleton.joints, back), `${name} x${s}`).toBeLessThan(0.02);
+        // x1e6 acts as a x1.0000001 perturbation; before the simplifier's ties were made stable it
+        // changed the humanoid from 10 to 13 joints. Height is 1 in the samples' units.
+        expect(scaled.skeleton.parents, `${name} x${s}`).toEqual(unit.skeleton.parents);
+        expect(chamfer(unit.skeleton.joints, back), `${name} x${s}`).toBeLessThan(1e-4);
       }
     }
   }, 300_000);
