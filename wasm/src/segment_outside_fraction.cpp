@@ -1,7 +1,8 @@
 // Fraction of a straight segment outside the surface (rignet_core.h,
 // rn_segment_outside_fraction): BoneNet's fourth edge feature and the penalty for a candidate
 // bone that leaves the mesh (RigNet section 5). Evenly spaced samples, ends included, each
-// classified by the parity vote of rn_inside (inside.h); the BVH is built once for all segments.
+// classified by the parity vote of rn_inside (inside.h); the BVH and the inside test's grid are
+// built once for all segments.
 #include <cmath>
 
 #include "bvh.h"
@@ -21,13 +22,14 @@ int rn_segment_outside_fraction(const float* V, int nV, const int* F, int nF, co
     if ((s = rn::check_points(A, nS)) != RN_OK) return s;
     if ((s = rn::check_points(B, nS)) != RN_OK) return s;
     const rn::Bvh bvh(V, nV, F, nF);
+    rn::InsideTest inside(bvh, V, nV, F, nF);
     for (int i = 0; i < nS; ++i) {
       const rn::Vec3 a = rn::load_vec3(A + 3 * size_t(i)), b = rn::load_vec3(B + 3 * size_t(i));
       int outside = 0;
       for (int k = 0; k < samples; ++k) {
         float p[3];
         rn::store_vec3(a + (b - a) * (double(k) / (samples - 1)), p);
-        outside += !rn::point_inside(bvh, p);
+        outside += !inside(p);
       }
       frac_out[i] = static_cast<float>(double(outside) / samples);
     }
