@@ -3,7 +3,7 @@
 import { fileURLToPath } from 'node:url';
 import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { BENCH_SIZES, decodeMesh, encodeMesh, meshOfSize, midpointSubdivide } from '../../web/src/bench/benchMeshes';
+import { BENCH_SIZES, decodeMesh, encodeMesh, meshGlb, meshOfSize, midpointSubdivide } from '../../web/src/bench/benchMeshes';
 import { benchScenes } from '../../web/src/bench/benchScenes';
 import { timedCore } from '../../web/src/bench/timedCore';
 import { loadCore } from '../../web/src/core/loadCore';
@@ -52,6 +52,20 @@ describe('bench meshes', () => {
     expect(back.positions).toEqual(mesh.positions);
     expect(back.faces).toEqual(mesh.faces);
     expect(() => decodeMesh(bytes.subarray(0, bytes.byteLength - 4))).toThrow(/do not hold/);
+  });
+
+  it('writes a mesh as a .glb the app opens to the same mesh, with unit normals', async () => {
+    const mesh = meshOfSize(core, sample, 1000);
+    const glb = meshGlb(mesh, 'bench-1000');
+    const model = await parseModel([{ name: 'bench-1000.glb', data: glb.slice().buffer }]);
+    expect(model.stats).toMatchObject({ meshes: 1, vertices: mesh.positions.length / 3, triangles: mesh.faces.length / 3 });
+    expect(model.warnings).toEqual([]);
+    const e = extractMesh(model.object);
+    expect(e.positions).toEqual(mesh.positions);
+    expect(Int32Array.from(e.indices)).toEqual(mesh.faces);
+    const normal = e.parts[0]!.mesh.geometry.getAttribute('normal');
+    expect(normal.count).toBe(mesh.positions.length / 3);
+    for (let v = 0; v < normal.count; v += 97) expect(Math.hypot(normal.getX(v), normal.getY(v), normal.getZ(v))).toBeCloseTo(1, 5);
   });
 
   it("rebuilds the native benchmark's scenes with its vertex counts", () => {

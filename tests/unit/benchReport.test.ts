@@ -40,4 +40,25 @@ describe('bench report', () => {
     expect(md).toContain('| repair_mesh | 22.2 / 3.56 |');
     expect(md).toContain('- shared machine');
   });
+
+  it("states the app path's peak: the app opened, the file shown, the rig drawn", () => {
+    const browser = {
+      userAgent: 'HeadlessChrome', crossOriginIsolated: true, ortThreads: 2, environmentReadyMs: 3900, firstRigMs: 6400, firstRigVertices: 4968,
+      sizes: [{ ...size(100000, 100000), memoryMiB: 370.2 }], notes: ['served by vite'],
+      app: {
+        fileName: 'bench-100000.glb', fileBytes: 4800956, viewport: '1280 x 800', vertices: 100000, triangles: 199996, joints: 39,
+        openMs: 742.4, rigMs: 8953.1, startedMiB: 197.4, openedMiB: 219.6, peakMiB: 450.7, gpuPeakMiB: 185.9,
+      },
+    };
+    const out = formatBenchMarkdown({ header: ['# Benchmarks'], artefacts: [], browser, notes: [] });
+    expect(out).toContain('### The app on a dropped 100,000-vertex file');
+    expect(out).toContain('opens the app (index.html, viewport 1280 x 800: it shows the built-in sample)');
+    expect(out).toContain('bench-100000.glb (100,000 vertices, 199,996 triangles, 4.58 MiB;');
+    expect(out).toContain('| app opened, sample shown | – | 197 |');
+    expect(out).toContain('| file read, parsed, shown | 742 | 220 |');
+    expect(out).toContain('| rigged, rig built and drawn | 8953 | **451** |');
+    expect(out).toContain("Besides the page: Chromium's GPU process (WebGL drawn in software, SwiftShader, as --disable-gpu makes it) peaked at 186 MiB.");
+    // The stage rows stay, the app section after them.
+    expect(out.indexOf('| 100,000 | 100,000 |')).toBeLessThan(out.indexOf('### The app on'));
+  });
 });

@@ -133,7 +133,6 @@ describe.skipIf(!haveModels)('accepted inputs rig end to end (needs models/onnx/
   it('a rig at 1e6 or 1e-6 scale is the unit-scale rig, scaled', async () => {
     for (const name of ['humanoid', 'quadruped'] as const) {
       const unit = await rig(env, await sampleMesh(name));
-      const nJ = unit.skeleton.parents.length;
       for (const s of [1e6, 1e-6]) {
         const scaled = await rig(env, mapPositions(await sampleMesh(name), (x, y, z) => [x * s, y * s, z * s]));
         const back = scaled.skeleton.joints.map((v) => v / s);

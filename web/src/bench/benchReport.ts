@@ -27,6 +27,30 @@ export interface BrowserBench {
   firstRigVertices: number;
   sizes: SizedTimings[];
   notes: string[];
+  /** The app itself on the largest input, given as a file (browserBenchRunner.ts runApp). */
+  app?: AppBench;
+}
+
+/** The app path: a fresh profile opens the app (built-in sample shown), the file is given to its
+ * picker, rigged by the networks in the app's worker, and the rigged model drawn. */
+export interface AppBench {
+  fileName: string;
+  fileBytes: number;
+  /** CSS pixels of the page (the canvas's backing store is part of the renderer's memory). */
+  viewport: string;
+  vertices: number;
+  triangles: number;
+  joints: number;
+  /** Wall clock from handing over the file to the model shown, and from "Rig the model" to the rig drawn. */
+  openMs: number;
+  rigMs: number;
+  /** Peak resident memory (VmHWM) of the page's renderer process (page + worker), MiB: after the
+   * app opened its sample, after the file was shown, and after the rig was drawn (the peak of it all). */
+  startedMiB: number;
+  openedMiB: number;
+  peakMiB: number;
+  /** Chromium's GPU process (software WebGL here), where it was found. */
+  gpuPeakMiB?: number;
 }
 
 export interface BenchReport {
@@ -61,6 +85,7 @@ export function formatBenchMarkdown(r: BenchReport): string {
     out.push(`- **first rig after page load: ${(b.firstRigMs / 1000).toFixed(2)} s** from navigation start to the end of the first rig of the built-in sample (${b.firstRigVertices} vertices), fresh browser profile: page, modules, wasm core and the four networks downloaded and compiled (${(b.environmentReadyMs / 1000).toFixed(2)} s of it), then preprocess, joints, connectivity and skinning.`);
     for (const n of b.notes) out.push(`- ${n}`);
     out.push('', ...stageTable(b.sizes, 'memory MiB', (s) => (s.memoryMiB === undefined ? '–' : `${s.memoryMiB.toFixed(0)}${s.memoryNote ? ` (${s.memoryNote})` : ''}`)), '');
+    if (b.app) out.push(...appSection(b.app), '');
     out.push('### Core calls inside each stage (ms, median)', '', ...coreCallTable(b.sizes), '');
   }
   if (r.core) {
@@ -70,6 +95,20 @@ export function formatBenchMarkdown(r: BenchReport): string {
   }
   if (r.notes.length) out.push('## Notes', '', ...r.notes.map((n) => `- ${n}`), '');
   return out.join('\n');
+}
+
+function appSection(a: AppBench): string[] {
+  const n = (x: number) => (Number.isFinite(x) ? x.toLocaleString('en') : '–');
+  return [
+    `### The app on a dropped ${n(a.vertices)}-vertex file`, '',
+    `A fresh profile opens the app (index.html, viewport ${a.viewport}: it shows the built-in sample), ${a.fileName} (${n(a.vertices)} vertices, ${n(a.triangles)} triangles, ${mib(a.fileBytes)} MiB; the largest input above with vertex normals) goes to its file picker from disk, as a drop gives it (the same open()), "Rig the model" runs the networks in the app's worker (${n(a.joints)} joints), and the rigged model is built and drawn. Memory: peak resident memory of the page's renderer process (the page and its worker; its VmHWM sampled every 100 ms), MiB, the peak up to the end of each step.`, '',
+    '| step | wall ms | renderer peak MiB |',
+    '|---|---|---|',
+    `| app opened, sample shown | – | ${a.startedMiB.toFixed(0)} |`,
+    `| file read, parsed, shown | ${ms(a.openMs)} | ${a.openedMiB.toFixed(0)} |`,
+    `| rigged, rig built and drawn | ${ms(a.rigMs)} | **${a.peakMiB.toFixed(0)}** |`,
+    ...(a.gpuPeakMiB === undefined ? [] : ['', `Besides the page: Chromium's GPU process (WebGL drawn in software, SwiftShader, as --disable-gpu makes it) peaked at ${a.gpuPeakMiB.toFixed(0)} MiB.`]),
+  ];
 }
 
 function stageTable(sizes: SizedTimings[], memoryTitle: string, memory: (s: SizedTimings) => string): string[] {

@@ -29,7 +29,7 @@ export async function runBrowserBench(sizes: number[], runs: number, sampleUrl: 
         const result = m.result as BrowserBench;
         result.notes.push(result.sizes.some((s) => s.memoryNote)
           ? 'memory: performance.memory.usedJSHeapSize of the page (its JS heap only: the peak of the renderer process was not available).'
-          : 'memory: peak resident memory (VmHWM) of the renderer process running the page and its worker, read after each size; a peak so far, so it covers every size up to that row.');
+          : 'memory: peak resident memory of the renderer process running the page and its worker (its VmHWM, sampled every 100 ms from Node: Chromium resets it now and then), up to the end of each size; a peak so far, so it covers every size up to that row.');
         result.notes.push(meshUrl
           ? 'inputs made outside the measured browser (in Node, by the same benchMeshes.ts on the same core) and handed to the worker as bytes: the memory is the pipeline\'s, not that of making the inputs.'
           : 'inputs made in the measured worker: the memory includes making them (for 100K, simplifying a 320K-vertex subdivision).');

@@ -12,15 +12,21 @@
  * The inputs of each size are made here, in Node (benchMeshes.ts on the same wasm core, so the
  * same meshes), and served to the page: making the 100K one would otherwise grow the measured
  * renderer by more than rigging it does.
+ *
+ * Then the app path, in another fresh profile: the app itself (index.html, which opens the
+ * built-in sample), the largest input written as a .glb and given to its file picker (the code a
+ * dropped file takes: read, parse, show, merge), "Rig the model" clicked (the app's worker), the
+ * rigged model built and drawn. Memory is the renderer's peak resident set, sampled from /proc
+ * throughout (PeakSampler) and read at the end of each step.
  */
 import { readdirSync, readFileSync } from 'node:fs';
-import { mkdtemp, rm } from 'node:fs/promises';
+import { mkdtemp, rm, writeFile } from 'node:fs/promises';
 import { createServer as createNetServer, type AddressInfo } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { encodeMesh, meshOfSize } from '../bench/benchMeshes.ts';
-import type { BrowserBench } from '../bench/benchReport.ts';
+import { encodeMesh, meshGlb, meshOfSize } from '../bench/benchMeshes.ts';
+import type { AppBench, BrowserBench } from '../bench/benchReport.ts';
 import { loadCore } from '../core/loadCore.ts';
 import { extractMesh } from '../load/extractMesh.ts';
 import { readModel } from './modelFiles.ts';
@@ -39,20 +45,62 @@ const SAMPLE = '/samples/humanoid.glb';
 /** Where the page fetches each size's input (+ the size); answered by this process, not vite. */
 const MESH_URL = '/__rignet-bench/mesh-';
 
-/** Largest VmHWM (peak resident set) among the renderer processes of the Chromium using `profile`. */
-function rendererPeakBytes(profile: string): number {
-  let peak = 0;
-  for (const pid of readdirSync('/proc').filter((d) => /^\d+$/.test(d))) {
-    try {
-      const cmdline = readFileSync(`/proc/${pid}/cmdline`, 'utf8');
-      if (!cmdline.includes('--type=renderer') || !cmdline.includes(profile)) continue;
-      const kb = /VmHWM:\s+(\d+) kB/.exec(readFileSync(`/proc/${pid}/status`, 'utf8'));
-      if (kb) peak = Math.max(peak, Number(kb[1]) * 1024);
-    } catch {
-      // the process ended meanwhile
+type ChromiumPeaks = { renderer: number; gpu: number };
+
+/**
+ * Peak resident sets of the Chromium using `profile`, sampled from /proc every `intervalMs`: the
+ * largest renderer (the page; its dedicated workers run in the same process) and the GPU process.
+ * Sampled, not read once at the end, because Chromium itself resets a process's VmHWM now and then
+ * (its memory instrumentation), which would lose a peak reached before the reset. Between samples
+ * VmHWM still catches what a sample would miss.
+ */
+class PeakSampler {
+  private readonly peaks: ChromiumPeaks = { renderer: 0, gpu: 0 };
+  private readonly pids = new Map<string, keyof ChromiumPeaks>();
+  private lastScan = 0;
+  private readonly timer: ReturnType<typeof setInterval>;
+
+  constructor(private readonly profile: string, intervalMs = 100) {
+    this.timer = setInterval(() => this.sample(), intervalMs);
+  }
+
+  /** The peaks so far, in bytes (0 where no such process was seen). */
+  read(): ChromiumPeaks {
+    this.sample();
+    return { ...this.peaks };
+  }
+
+  stop(): void {
+    clearInterval(this.timer);
+  }
+
+  private sample(): void {
+    // New processes (a worker's renderer is the page's, but the GPU process starts late) every second.
+    if (performance.now() - this.lastScan > 1000) this.scan();
+    for (const [pid, kind] of this.pids) {
+      try {
+        const kb = /VmHWM:\s+(\d+) kB/.exec(readFileSync(`/proc/${pid}/status`, 'utf8'));
+        if (kb) this.peaks[kind] = Math.max(this.peaks[kind], Number(kb[1]) * 1024);
+      } catch {
+        this.pids.delete(pid); // the process ended
+      }
     }
   }
-  return peak;
+
+  private scan(): void {
+    this.lastScan = performance.now();
+    for (const pid of readdirSync('/proc').filter((d) => /^\d+$/.test(d))) {
+      if (this.pids.has(pid)) continue;
+      try {
+        const cmdline = readFileSync(`/proc/${pid}/cmdline`, 'utf8');
+        if (!cmdline.includes(this.profile)) continue;
+        if (cmdline.includes('--type=renderer')) this.pids.set(pid, 'renderer');
+        else if (cmdline.includes('--type=gpu-process')) this.pids.set(pid, 'gpu');
+      } catch {
+        // the process ended meanwhile
+      }
+    }
+  }
 }
 
 async function freePort(): Promise<number> {
@@ -63,16 +111,25 @@ async function freePort(): Promise<number> {
   return port;
 }
 
-/** The bench inputs as encodeMesh bytes, made from the built-in sample as the page would make them. */
-async function benchInputs(sizes: number[]): Promise<Map<number, Buffer>> {
+/** The bench inputs as encodeMesh bytes, made from the built-in sample as the page would make
+ * them, and the largest as a .glb for the app path. */
+async function benchInputs(sizes: number[]): Promise<{ meshes: Map<number, Buffer>; glb: { size: number; bytes: Buffer } }> {
   const core = await loadCore();
   const e = extractMesh((await readModel([SAMPLE_PATH])).object, { weld: 'all' });
   const sample = { positions: e.positions, faces: Int32Array.from(e.indices) };
-  return new Map(sizes.map((size) => [size, Buffer.from(encodeMesh(meshOfSize(core, sample, size)))]));
+  const meshes = new Map<number, Buffer>();
+  const largest = Math.max(...sizes);
+  let glb: Buffer | undefined;
+  for (const size of sizes) {
+    const mesh = meshOfSize(core, sample, size);
+    meshes.set(size, Buffer.from(encodeMesh(mesh)));
+    if (size === largest) glb = Buffer.from(meshGlb(mesh, `bench-${size}`));
+  }
+  return { meshes, glb: { size: largest, bytes: glb! } };
 }
 
 export async function runBrowserBenchmark(sizes: number[], runs: number, timeoutMs = 1_800_000): Promise<BrowserBench> {
-  const inputs = await benchInputs(sizes);
+  const { meshes: inputs, glb } = await benchInputs(sizes);
   const { createServer } = await import('vite');
   const { chromium } = await import('playwright-core');
   const port = await freePort();
@@ -88,6 +145,7 @@ export async function runBrowserBenchmark(sizes: number[], runs: number, timeout
   const run = async (measure: boolean): Promise<BrowserBench | undefined> => {
     const profile = await mkdtemp(join(tmpdir(), 'rignet-bench-chromium-'));
     const context = await chromium.launchPersistentContext(profile, { executablePath: CHROMIUM, args: CHROMIUM_ARGS });
+    const sampler = new PeakSampler(profile);
     try {
       const page = context.pages()[0] ?? (await context.newPage());
       page.setDefaultTimeout(timeoutMs);
@@ -96,7 +154,7 @@ export async function runBrowserBenchmark(sizes: number[], runs: number, timeout
         if (m.text().startsWith('bench:') || m.type() === 'error') process.stderr.write(`browser: ${m.text()}\n`);
       });
       page.on('pageerror', (e) => process.stderr.write(`browser: ${e.message}\n`));
-      await page.exposeFunction('rignetRendererPeakBytes', () => rendererPeakBytes(profile));
+      await page.exposeFunction('rignetRendererPeakBytes', () => sampler.read().renderer);
       await context.route(`**${MESH_URL}*`, (route) => {
         const bytes = inputs.get(Number(new URL(route.request().url()).pathname.slice(MESH_URL.length)));
         return bytes ? route.fulfill({ body: bytes, contentType: 'application/octet-stream' }) : route.fulfill({ status: 404 });
@@ -110,6 +168,7 @@ export async function runBrowserBenchmark(sizes: number[], runs: number, timeout
         return measure ? m.runBrowserBench(sizes, runs, sample, meshUrl) : undefined;
       }, { module: BENCH_MODULE, sizes, runs, sample: SAMPLE, meshUrl: MESH_URL, measure });
     } finally {
+      sampler.stop();
       await context.close();
       await rm(profile, { recursive: true, force: true });
     }
@@ -120,8 +179,83 @@ export async function runBrowserBenchmark(sizes: number[], runs: number, timeout
     const result = await run(true);
     if (!result) throw new Error('bench: the browser returned no result');
     result.notes.unshift(`served by the vite dev server (unbundled modules, ${url}); modules transformed before the measured profile opened.`);
+    process.stderr.write(`bench: the app on a dropped ${glb.size.toLocaleString('en')}-vertex .glb...\n`);
+    try {
+      result.app = await runApp(url, `bench-${glb.size}.glb`, glb.bytes, timeoutMs);
+    } catch (error) {
+      // The rows above stand; the report says the app path failed instead of leaving it out silently.
+      result.notes.push(`the app path (bench-${glb.size}.glb dropped on the app, rigged, shown) FAILED: ${(error as Error).message}`);
+    }
     return result;
   } finally {
     await server.close();
+  }
+}
+
+/**
+ * The app path in a fresh profile: the app page (it opens the built-in sample), then `bytes` given
+ * to its file picker as `name` (what a drop does too: both call the same open()), "Rig the model",
+ * and the rigged model drawn. The sampled peak is read at the end of each step; the last is the peak
+ * of the whole visit. Times are wall clock from Node, so they include the page's waits.
+ */
+export async function runApp(url: string, name: string, bytes: Buffer, timeoutMs = 1_800_000): Promise<AppBench> {
+  const { chromium } = await import('playwright-core');
+  const profile = await mkdtemp(join(tmpdir(), 'rignet-bench-app-'));
+  // A file on disk, as a user's drop gives the page: handed over by path, not as bytes through the
+  // DevTools protocol (which would put a base64 copy into the measured page).
+  const file = join(profile, name);
+  await writeFile(file, bytes);
+  const viewport = { width: 1280, height: 800 };
+  const context = await chromium.launchPersistentContext(profile, { executablePath: CHROMIUM, args: CHROMIUM_ARGS, viewport });
+  const sampler = new PeakSampler(profile);
+  const mib = (b: number) => b / 2 ** 20;
+  try {
+    const page = context.pages()[0] ?? (await context.newPage());
+    page.setDefaultTimeout(timeoutMs);
+    page.on('console', (m) => {
+      if (m.type() === 'error') process.stderr.write(`browser: ${m.text()}\n`);
+    });
+    page.on('pageerror', (e) => process.stderr.write(`browser: ${e.message}\n`));
+    const body = (key: string) => page.evaluate((k) => document.body.dataset[k], key);
+    const frames = () => page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))));
+    await page.goto(url);
+    await page.waitForFunction(() => document.body.dataset.state === 'ready' && document.body.dataset.model === 'humanoid.glb');
+    const started = sampler.read();
+
+    const t0 = performance.now();
+    await page.setInputFiles('#file-input', file);
+    await page.waitForFunction((n) => document.body.dataset.model === n || document.body.dataset.state === 'error', name);
+    if ((await body('state')) !== 'ready') throw new Error(`bench app: ${name} did not open: ${await page.textContent('#status')}`);
+    const openMs = performance.now() - t0;
+    const opened = sampler.read();
+    const stats = (await page.textContent('#status')) ?? '';
+
+    const t1 = performance.now();
+    await page.click('#rig-run');
+    await page.waitForFunction(() => document.body.dataset.rig === 'ready' || document.body.dataset.rig === 'error');
+    if ((await body('rig')) !== 'ready') throw new Error(`bench app: rigging ${name} failed: ${await page.textContent('#status')}`);
+    await frames();
+    const rigMs = performance.now() - t1;
+    const rigged = sampler.read();
+    // The status line after opening: "name · 1 mesh · 100,000 vertices · 199,996 triangles".
+    const count = (label: string) => Number(new RegExp(`([\\d,]+) ${label}`).exec(stats)?.[1]?.replace(/,/g, '') ?? Number.NaN);
+    return {
+      fileName: name,
+      fileBytes: bytes.byteLength,
+      viewport: `${viewport.width} x ${viewport.height}`,
+      vertices: count('vertices'),
+      triangles: count('triangles'),
+      joints: Number(await body('joints')),
+      openMs,
+      rigMs,
+      startedMiB: mib(started.renderer),
+      openedMiB: mib(opened.renderer),
+      peakMiB: mib(rigged.renderer),
+      gpuPeakMiB: rigged.gpu > 0 ? mib(rigged.gpu) : undefined,
+    };
+  } finally {
+    sampler.stop();
+    await context.close();
+    await rm(profile, { recursive: true, force: true });
   }
 }

@@ -42,28 +42,49 @@ export function extractMesh(object: Object3D, options: ExtractOptions = {}): Ext
   object.updateWorldMatrix(true, true);
   const meshes = visibleTriangleMeshes(object);
 
-  const positions: number[] = [];
-  const indices: number[] = [];
+  // Typed arrays sized for the most the merge can hold (no welding, no triangle dropped), trimmed
+  // at the end: a 100K-vertex model makes no million-entry JS arrays.
+  let vertexCapacity = 0, cornerCapacity = 0;
+  for (const mesh of meshes) {
+    const count = mesh.geometry.getAttribute('position').count;
+    vertexCapacity += count;
+    cornerCapacity += cornerCount(mesh.geometry);
+  }
+  const out: Merged = { positions: new Float32Array(3 * vertexCapacity), vertices: 0, indices: new Uint32Array(cornerCapacity), corners: 0 };
   const parts: MeshPart[] = [];
   for (const mesh of meshes) {
     const geometry = mesh.geometry as BufferGeometry;
     const weld = options.weld === 'all' || geometry.getIndex() === null;
-    const vertexOffset = positions.length / 3;
-    const triangleOffset = indices.length / 3;
-    const vertexMap = appendVertices(geometry, mesh.matrixWorld, weld, positions);
-    for (let i = 0; i < vertexMap.length; i++) vertexMap[i]! += vertexOffset;
+    const vertexOffset = out.vertices;
+    const triangleOffset = out.corners / 3;
+    const vertexMap = appendVertices(geometry, mesh.matrixWorld, weld, out);
     // A mirroring transform (negative determinant) flips winding; swap back to keep outward faces.
-    appendTriangles(geometry, vertexMap, mesh.matrixWorld.determinant() < 0, indices);
+    appendTriangles(geometry, vertexMap, mesh.matrixWorld.determinant() < 0, out);
     parts.push({
       mesh,
       vertexOffset,
-      vertexCount: positions.length / 3 - vertexOffset,
+      vertexCount: out.vertices - vertexOffset,
       triangleOffset,
-      triangleCount: indices.length / 3 - triangleOffset,
+      triangleCount: out.corners / 3 - triangleOffset,
       vertexMap,
     });
   }
-  return { positions: new Float32Array(positions), indices: new Uint32Array(indices), parts };
+  const positions = out.vertices === vertexCapacity ? out.positions : out.positions.slice(0, 3 * out.vertices);
+  const indices = out.corners === cornerCapacity ? out.indices : out.indices.slice(0, out.corners);
+  return { positions, indices, parts };
+}
+
+/** The merge being built: positions[0, 3 vertices) and indices[0, corners) are filled. */
+interface Merged {
+  positions: Float32Array;
+  vertices: number;
+  indices: Uint32Array;
+  corners: number;
+}
+
+function cornerCount(geometry: BufferGeometry): number {
+  const count = geometry.getIndex()?.count ?? geometry.getAttribute('position').count;
+  return count - (count % 3);
 }
 
 function visibleTriangleMeshes(root: Object3D): Mesh[] {
@@ -82,43 +103,93 @@ function visibleTriangleMeshes(root: Object3D): Mesh[] {
   return found;
 }
 
-/** Appends world-space vertices; returns source vertex -> local merged index. */
-function appendVertices(geometry: BufferGeometry, matrixWorld: Matrix4, weld: boolean, out: number[]): Uint32Array {
+const _bits = new Float64Array(3);
+const _words = new Uint32Array(_bits.buffer);
+
+/** Same number, NaN equal to NaN (what comparing the numbers' strings did before). */
+const same = (a: number, b: number) => a === b || (a !== a && b !== b);
+
+/**
+ * Appends world-space vertices to `out`; returns source vertex -> merged index. Welding merges
+ * vertices whose stored coordinates are exactly equal (-0 as 0), the first one kept: an
+ * open-addressing hash table over the coordinates' bits, typed arrays only.
+ */
+function appendVertices(geometry: BufferGeometry, matrixWorld: Matrix4, weld: boolean, out: Merged): Uint32Array {
   const position = geometry.getAttribute('position');
-  const map = new Uint32Array(position.count);
-  const seen = weld ? new Map<string, number>() : null;
+  const n = position.count;
+  const map = new Uint32Array(n);
+  const offset = out.vertices;
+  // Welded: the kept vertices' source coordinates, and the table (slot -> kept vertex + 1, 0 empty).
+  let mask = 0;
+  let table: Int32Array | null = null;
+  let kept: Float64Array | null = null;
+  if (weld) {
+    let size = 16;
+    while (size < 2 * n) size *= 2;
+    mask = size - 1;
+    table = new Int32Array(size);
+    kept = new Float64Array(3 * n);
+  }
   let next = 0;
-  for (let i = 0; i < position.count; i++) {
+  for (let i = 0; i < n; i++) {
     // +0 folds -0 into 0 so the two weld together.
     const x = position.getX(i) + 0;
     const y = position.getY(i) + 0;
     const z = position.getZ(i) + 0;
-    if (seen) {
-      const key = `${x},${y},${z}`;
-      const existing = seen.get(key);
-      if (existing !== undefined) {
-        map[i] = existing;
+    if (table && kept) {
+      _bits[0] = x;
+      _bits[1] = y;
+      _bits[2] = z;
+      let h = 0;
+      for (let w = 0; w < 6; w++) {
+        h = Math.imul(h ^ _words[w]!, 0x85ebca6b);
+        h ^= h >>> 13;
+      }
+      h = Math.imul(h ^ (h >>> 16), 0xc2b2ae35);
+      let slot = (h ^ (h >>> 16)) & mask;
+      let found = -1;
+      for (let e = table[slot]!; e !== 0; slot = (slot + 1) & mask, e = table[slot]!) {
+        const k = 3 * (e - 1);
+        if (same(kept[k]!, x) && same(kept[k + 1]!, y) && same(kept[k + 2]!, z)) {
+          found = e - 1;
+          break;
+        }
+      }
+      if (found >= 0) {
+        map[i] = offset + found;
         continue;
       }
-      seen.set(key, next);
+      table[slot] = next + 1;
+      kept[3 * next] = x;
+      kept[3 * next + 1] = y;
+      kept[3 * next + 2] = z;
     }
     _p.set(x, y, z).applyMatrix4(matrixWorld);
-    out.push(_p.x, _p.y, _p.z);
-    map[i] = next++;
+    const at = 3 * (offset + next);
+    out.positions[at] = _p.x;
+    out.positions[at + 1] = _p.y;
+    out.positions[at + 2] = _p.z;
+    map[i] = offset + next++;
   }
+  out.vertices += next;
   return map;
 }
 
 /** Appends triangles through vertexMap, skipping those whose corners welded together. */
-function appendTriangles(geometry: BufferGeometry, vertexMap: Uint32Array, flip: boolean, out: number[]): void {
+function appendTriangles(geometry: BufferGeometry, vertexMap: Uint32Array, flip: boolean, out: Merged): void {
   const index = geometry.getIndex();
   const count = index ? index.count : geometry.getAttribute('position').count;
+  const indices = out.indices;
+  let at = out.corners;
   for (let t = 0; t + 2 < count; t += 3) {
     const a = vertexMap[index ? index.getX(t) : t]!;
     const b = vertexMap[index ? index.getX(t + 1) : t + 1]!;
     const c = vertexMap[index ? index.getX(t + 2) : t + 2]!;
     if (a === b || b === c || a === c) continue;
-    if (flip) out.push(a, c, b);
-    else out.push(a, b, c);
+    indices[at] = a;
+    indices[at + 1] = flip ? c : b;
+    indices[at + 2] = flip ? b : c;
+    at += 3;
   }
+  out.corners = at;
 }
