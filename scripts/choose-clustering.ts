@@ -16,8 +16,9 @@ import { referenceRig } from '../web/src/eval/referenceRig.ts';
 import { skeletonMetrics } from '../web/src/eval/skeletonMetrics.ts';
 import { RigSession } from '../web/src/rig/rig.ts';
 
-const BANDWIDTHS = [0, 0.05, 0.06, 0.08, 0.1];  // 0: the learnt h
-const THRESHOLDS = [1e-5, 1e-4, 3e-4, 1e-3, 3e-3, 1e-2];
+// 0: the network's learnt h; last, so the network has run (session.networkBandwidth is known).
+const BANDWIDTHS = [0.035, 0.04, 0.045, 0.05, 0.06, 0.08, 0];
+const THRESHOLDS = [1e-6, 3e-6, 1e-5, 3e-5, 1e-4, 3e-4, 1e-3];
 const limitArg = process.argv.indexOf('--limit');
 const limit = limitArg > 0 ? Number(process.argv[limitArg + 1]) : 40;
 
@@ -40,11 +41,12 @@ for (const entry of entries) {
     const acc = sums.get(key) ?? { iou: 0, j2j: 0, joints: 0, n: 0 };
     let joints: Float32Array;
     try {
-      joints = await session.joints({ bandwidth: h || undefined, threshold });
+      // Explicit, so a default already in clusteringDefaults.ts cannot stand in for the learnt h.
+      joints = await session.joints({ bandwidth: h || session.networkBandwidth, threshold });
     } catch {
       acc.n++; sums.set(key, acc); continue;  // no joint / too many joints: IoU 0, counted
     }
-    learnt = session.learntBandwidth ?? learnt;
+    learnt = session.networkBandwidth ?? learnt;
     const nJ = joints.length / 3;
     const star = Int32Array.from({ length: nJ }, (_, j) => (j === 0 ? -1 : 0));  // bones unused here
     const m = skeletonMetrics({ joints: scale(joints), parents: star }, { joints: refJoints, parents: ref.skeleton.parents }, diameters);

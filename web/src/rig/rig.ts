@@ -61,6 +61,11 @@ export class RigSession {
     return this.field ? DEFAULT_BANDWIDTH ?? this.field.bandwidth : undefined;
   }
 
+  /** The joint network's own learnt h (whatever the default is), once the network has run. */
+  get networkBandwidth(): number | undefined {
+    return this.field?.bandwidth;
+  }
+
   /** Joints in input units (#J x 3). Runs the joint network once per session. */
   async joints(o: ClusterOptions = {}): Promise<Float32Array> {
     this.onProgress('joints', STAGE_SHARE.joints[0]);
