@@ -12,6 +12,9 @@ import { validateGlb } from '../../../web/src/export/validateGlb';
 import { extractMesh } from '../../../web/src/load/extractMesh';
 import { parseModel } from '../../../web/src/load/loadModel';
 import { readSkeleton } from '../../../web/src/load/readSkeleton';
+import { nodeEnvironment } from '../../../web/src/cli/nodeEnvironment';
+import { SAMPLE_PATH } from '../../../web/src/cli/rigCommand';
+import { rig } from '../../../web/src/rig/rig';
 import { box, meshObject, stlBinary, uvSphere } from '../../fixtures/badInputs';
 
 /** A sphere of `rings` x `segments` + 2 vertices rigged to nJ joints, all children of the root
@@ -65,6 +68,16 @@ describe.skipIf(!haveModels)('rignet rig / skin (needs models/onnx/*.onnx)', () 
       for (let i = 0; i < influences.k; i++) sum += influences.weights[v * influences.k + i];
       expect(Math.abs(sum - 1)).toBeLessThan(1e-3);
     }
+  }, 180_000);
+
+  it('leaves unset clustering options to the library: the same skeleton as rig() with no options', async () => {
+    const summary = join(dir, 'defaults.json');
+    expect(rignet('rig', '-o', join(dir, 'defaults.glb'), '--json', summary).code).toBe(0);
+    const bytes = readFileSync(SAMPLE_PATH);
+    const model = await parseModel([{ name: 'humanoid.glb', data: bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer }]);
+    const e = extractMesh(model.object, { weld: 'all' });
+    const r = await rig(await nodeEnvironment(), { positions: e.positions, faces: Int32Array.from(e.indices) });
+    expect(JSON.parse(readFileSync(summary, 'utf8')).joints).toBe(r.skeleton.parents.length);
   }, 180_000);
 
   it('skin keeps the input skeleton and writes new weights', async () => {

@@ -75,8 +75,9 @@ async function avatarRequest(command: string, args: ParsedCommand): Promise<Avat
 function rigOptions(args: ParsedCommand): RigOptions {
   const v = args.values;
   return {
-    bandwidth: v.bandwidth === undefined ? undefined : numberOption('rig', 'bandwidth', v.bandwidth, 0.04, 0, 1),
-    threshold: numberOption('rig', 'threshold', v.threshold, 1e-5, 0, 1),
+    // Unset options stay undefined, so the library's defaults (clusteringDefaults.ts) apply.
+    bandwidth: v.bandwidth === undefined ? undefined : numberOption('rig', 'bandwidth', v.bandwidth, 0, 0, 1),
+    threshold: v.threshold === undefined ? undefined : numberOption('rig', 'threshold', v.threshold, 0, 0, 1),
     symmetry: !v['no-symmetry'],
   };
 }
