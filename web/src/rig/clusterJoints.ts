@@ -35,8 +35,14 @@ export function weightBudgetExceeded(nJ: number, nV: number): string | null {
   return `${nJ} joints for ${nV.toLocaleString('en')} vertices: the skinning weights would need ${mb} MiB per copy (at most ${MAX_WEIGHT_ENTRIES * 4 / 2 ** 20} MiB)`;
 }
 
-/** -> joints #J x 3, normalised frame, densest first. */
-export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField, o: ClusterOptions = {}): Float32Array {
+/** With the default threshold, a mesh unlike the training data can leave one dominant mode (a
+ * T-posed CC0 character: 1 joint at 3e-5, 15 at 1e-5). Below this many joints the default is
+ * lowered tenfold at a time, down to MIN_THRESHOLD, with a warning; an explicit threshold is kept. */
+const MIN_DEFAULT_JOINTS = 2;
+const MIN_THRESHOLD = 1e-8;
+
+/** -> joints #J x 3, normalised frame, densest first. Notes for the user go to `warnings`. */
+export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField, o: ClusterOptions = {}, warnings: string[] = []): Float32Array {
   const c = core.forStage('joints');
   const nV = field.attention.length;
   const inside = c.inside(net.positions, net.faces, field.displaced);
@@ -50,11 +56,20 @@ export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField,
     points.set(field.displaced.subarray(3 * v, 3 * v + 3), 3 * i);
     weights[i] = Math.max(field.attention[v], 1e-6);
   });
-  const { joints } = c.meanShift(points, weights, {
+  const cluster = (densityThreshold: number) => c.meanShift(points, weights, {
     bandwidth: o.bandwidth ?? DEFAULT_BANDWIDTH ?? field.bandwidth,
-    densityThreshold: o.threshold ?? DEFAULT_THRESHOLD,
+    densityThreshold,
     symmetric: o.symmetry ?? true,
-  });
+  }).joints;
+  let threshold = o.threshold ?? DEFAULT_THRESHOLD;
+  let joints = cluster(threshold);
+  if (o.threshold === undefined && joints.length / 3 < MIN_DEFAULT_JOINTS) {
+    const found = joints.length / 3;
+    while (joints.length / 3 < MIN_DEFAULT_JOINTS && threshold / 10 >= MIN_THRESHOLD) joints = cluster((threshold /= 10));
+    if (joints.length / 3 > found) {
+      warnings.push(`${found} joint${found === 1 ? '' : 's'} at the default density threshold ${DEFAULT_THRESHOLD}: lowered it to ${threshold.toExponential(0)} for ${joints.length / 3} (the mesh may be unlike the training data: check the skeleton)`);
+    }
+  }
   const nJ = joints.length / 3;
   if (nJ === 0) throw new RigError('joints', 'NO_JOINTS', 'no joint found: lower the density threshold');
   if (nJ > MAX_JOINTS) {

@@ -42,6 +42,8 @@ function now(): number {
 export class RigSession {
   readonly seconds: Record<StageName, number> = { preprocess: 0, joints: 0, connectivity: 0, skinning: 0 };
   private field?: JointField;
+  /** What the last clustering told the user (e.g. a lowered density threshold). */
+  private clusterWarnings: string[] = [];
 
   private constructor(private readonly env: RigEnvironment, readonly prepared: Prepared,
     public onProgress: ProgressCallback) {}
@@ -72,7 +74,8 @@ export class RigSession {
     const t = now();
     const net = this.prepared.net;
     this.field ??= await runJointNet(this.env.nets, net.positions, net.oneRing, net.geoNeighbors);
-    const normalized = clusterJoints(this.env.core, net, this.field, o);
+    this.clusterWarnings = [];
+    const normalized = clusterJoints(this.env.core, net, this.field, o, this.clusterWarnings);
     this.seconds.joints = now() - t;
     return this.env.core.applyDenormalization(normalized, this.prepared.transform);
   }
@@ -113,7 +116,7 @@ export class RigSession {
       skeleton,
       influences,
       seconds: { ...this.seconds },
-      warnings: [...this.prepared.warnings],
+      warnings: [...this.prepared.warnings, ...this.clusterWarnings],
     };
   }
 }

@@ -1,0 +1,36 @@
+import { beforeAll, describe, expect, it } from 'vitest';
+import { loadCore } from '../../../web/src/core/loadCore.ts';
+import type { RignetCore } from '../../../web/src/core/rignetCore.ts';
+import { clusterJoints } from '../../../web/src/rig/clusterJoints.ts';
+import { DEFAULT_THRESHOLD } from '../../../web/src/rig/clusteringDefaults.ts';
+import { box } from '../../fixtures/badInputs.ts';
+
+describe('clusterJoints: the default density threshold falls back when it leaves one joint', () => {
+  let core: RignetCore;
+  beforeAll(async () => { core = await loadCore(); });
+
+  // One dominant cluster (2,000 points of attention 1) and a faint one (20 of 0.05): its share of
+  // the density (rn_mean_shift: sum over its seeds of their densities), 20 / 4e6 = 5e-6, is below
+  // the default threshold.
+  const b = box([-0.5, 0, -0.5], [0.5, 1, 0.5]);
+  const net = { positions: b.positions, faces: b.faces, oneRing: new Int32Array(0), geoNeighbors: new Int32Array(0), fullVertices: 1000 };
+  const displaced: number[] = [], attention: number[] = [];
+  for (let i = 0; i < 2000; i++) { displaced.push(0, 0.5, 0); attention.push(1); }
+  for (let i = 0; i < 20; i++) { displaced.push(0.3, 0.5, 0); attention.push(0.05); }
+  const field = { displaced: Float32Array.from(displaced), attention: Float32Array.from(attention), bandwidth: 0.04 };
+
+  it('an explicit threshold is kept: one joint, no warning', () => {
+    const warnings: string[] = [];
+    expect(clusterJoints(core, net, field, { symmetry: false, threshold: DEFAULT_THRESHOLD }, warnings)).toHaveLength(3);
+    expect(warnings).toEqual([]);
+  });
+
+  it('the default is lowered until two joints survive, and the user is told', () => {
+    const warnings: string[] = [];
+    const joints = clusterJoints(core, net, field, { symmetry: false }, warnings);
+    expect(joints).toHaveLength(6);
+    expect(Math.max(Math.abs(joints[0]!), Math.abs(joints[3]!))).toBeCloseTo(0.3, 2);
+    expect(warnings).toHaveLength(1);
+    expect(warnings[0]).toMatch(/^1 joint at the default density threshold .*: lowered it to \de-\d+ for 2 /);
+  });
+});
