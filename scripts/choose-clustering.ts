@@ -74,4 +74,8 @@ writeFileSync(fileURLToPath(new URL('../web/src/rig/clusteringDefaults.ts', impo
  */
 export const DEFAULT_BANDWIDTH: number | null = ${h || null};
 export const DEFAULT_THRESHOLD = ${threshold};
+/** The joint network's learnt h when these were chosen (reports quote it). */
+export const LEARNT_BANDWIDTH_WHEN_CHOSEN = ${Number(learnt.toFixed(4))};
+/** Val models the choice was made on. */
+export const CHOSEN_ON_MODELS = ${entries.length};
 `);

@@ -5,3 +5,7 @@
  */
 export const DEFAULT_BANDWIDTH: number | null = 0.04;
 export const DEFAULT_THRESHOLD = 0.00003;
+/** The joint network's learnt h when these were chosen (reports quote it). */
+export const LEARNT_BANDWIDTH_WHEN_CHOSEN = 0.041;
+/** Val models the choice was made on. */
+export const CHOSEN_ON_MODELS = 80;
