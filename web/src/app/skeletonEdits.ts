@@ -110,6 +110,17 @@ export function deleteJoint(s: Skeleton, j: number): Skeleton {
   return { joints, parents: newParents, names, root: renumber(root) };
 }
 
+/** Folds joint b into joint a, which moves to `at`: b's children hang from a, b is removed (later indices shift down). */
+export function mergeSkeletonJoints(s: Skeleton, a: number, b: number, at: Point): Skeleton {
+  checkJoint(s, b);
+  if (a === b) throw new SkeletonEditError('A joint cannot be merged with itself.');
+  if (b !== s.root && isInSubtree(s, a, b)) throw new SkeletonEditError(`${s.names[a]} hangs below ${s.names[b]}: merge it the other way round.`);
+  let out = moveJoint(s, a, at);
+  if (out.root === b) out = setRoot(out, a);
+  for (const c of childrenOf(out, b)) out = setParent(out, c, a);
+  return deleteJoint(out, b);
+}
+
 /** Hangs `child` (and everything below it) from `parent`. */
 export function setParent(s: Skeleton, child: number, parent: number): Skeleton {
   checkJoint(s, child);

@@ -13,10 +13,10 @@ import { Matrix4, Vector3 } from 'three';
 import type { RigResult } from '../rig/types.ts';
 import { movedJoints, rebindRig } from './bindPose.ts';
 import { creatureNames, humanoidNames } from './creatureNames.ts';
-import { detectHumanoid, type Insertion } from './detectHumanoid.ts';
+import { detectHumanoid, humanoidFrameOrReason, type Insertion } from './detectHumanoid.ts';
 import { AVATAR_REQUIRED, missingBones, VRM_REQUIRED, type HumanBoneName, type JointLabels } from './humanoidLabels.ts';
 import { restPoseTransform, type RestPoseOptions } from './restPose.ts';
-import { cleanRig } from './rigCleanup.ts';
+import { cleanRig, planCleanup } from './rigCleanup.ts';
 import { insertJoint, reroot } from './rigEdits.ts';
 import { endFlags, weightedFlags, type Point3 } from './skeletonTopology.ts';
 import { tPoseTransforms } from './tPose.ts';
@@ -48,11 +48,17 @@ export function prepareAvatar(input: RigResult, options: AvatarOptions = {}): Av
   const notes = [...fix.notes];
   const all = (n: number) => Array.from({ length: n }, () => fix.transform.clone());
   // The input's names ride along as the skeleton's names until the avatar names replace them.
-  let rig = cleanRig(rebindRig(input, all(input.skeleton.parents.length)), notes);
+  let rig = cleanRig(rebindRig(input, all(input.skeleton.parents.length)), notes, { twinTrunk: fix.twinTrunk });
   let ends = endFlags(rig.skeleton.parents, weightedFlags(rig.influences, rig.skeleton.parents.length));
   let labels: JointLabels = new Array(rig.skeleton.parents.length).fill(null);
 
   const detection = fix.humanoid ? detectHumanoid(rig.skeleton, ends) : null;
+  if (!fix.humanoid) {
+    // Say why, so the user knows what to fix (or to label the joints by hand); read with twin
+    // trunk joints merged, the furthest the detection went.
+    const why = humanoidFrameOrReason(planCleanup(rig.skeleton, weightedFlags(rig.influences, rig.skeleton.parents.length), { twinTrunk: true }).skeleton);
+    if (typeof why === 'string') notes.push(`not read as a humanoid: ${why}`);
+  }
   if (detection) {
     labels = [...detection.labels];
     const hips = labels.indexOf('hips');

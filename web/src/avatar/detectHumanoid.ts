@@ -48,17 +48,30 @@ const FOOT_BAND = 0.15;
 const HEAD_BAND = 0.7;
 const CENTRAL = 0.15;
 const HAND_REACH = 0.1;
+/** Least sideways reach of an arm (shoulder to hand) per unit of forward reach: arms held 60
+ * degrees forward of the sides still pass. */
+const ARM_SIDEWAYS = 0.55;
+/** Most the feet may be apart front to back (a walking pose), as a fraction of the height. */
+const STRIDE = 0.4;
+/** A wrist lies at least this far along the arm, trunk to fingertip (a human's: about 0.75). */
+const WRIST_REACH = 0.6;
 /** Cost of a required label with no joint, and of skipping an optional one (assignChain). */
 const MISSING = 0.3;
 const SKIPPED = 0.08;
 
 /** Finds the body frame, or null. Mirror-blind: "left" is only the +x side here. */
 export function findHumanoidFrame(s: Skeleton): HumanoidFrame | null {
+  const found = humanoidFrameOrReason(s);
+  return typeof found === 'string' ? null : found;
+}
+
+/** The body frame, or why the skeleton is not a biped with arms (for the user: "no foot on the right"). */
+export function humanoidFrameOrReason(s: Skeleton): HumanoidFrame | string {
   const n = s.parents.length;
-  if (n < 8) return null;
+  if (n < 8) return `${n} joints are too few for a biped with arms`;
   const [min, max] = jointBounds(s);
   const height = max[1] - min[1];
-  if (!(height > 0)) return null;
+  if (!(height > 0)) return 'the joints are all at one height';
   const cx = (min[0] + max[0]) / 2;
   const leaves = treeLeaves(s.parents);
   const depth = depths(s);
@@ -74,7 +87,8 @@ export function findHumanoidFrame(s: Skeleton): HumanoidFrame | null {
   const footL = foot(1);
   const footR = foot(-1);
   const heads = leaves.filter((j) => p(j)[1] - min[1] > HEAD_BAND * height && Math.abs(p(j)[0] - cx) < CENTRAL * height);
-  if (footL < 0 || footR < 0 || !heads.length) return null;
+  if (footL < 0 || footR < 0) return `no foot on the ${footL < 0 ? (footR < 0 ? 'left or the right' : 'left') : 'right'} (a low leaf joint off the middle)`;
+  if (!heads.length) return 'no head (a high leaf joint near the middle)';
   const head = heads.sort((a, b) => p(b)[1] - p(a)[1])[0]!;
   const hand = (sign: number) => {
     const out = leaves.filter((j) => j !== head && j !== footL && j !== footR && p(j)[1] - min[1] > 0.25 * height && sign * (p(j)[0] - cx) > HAND_REACH * height);
@@ -82,26 +96,37 @@ export function findHumanoidFrame(s: Skeleton): HumanoidFrame | null {
   };
   const handL = hand(1);
   const handR = hand(-1);
-  if (handL < 0 || handR < 0) return null;
+  if (handL < 0 || handR < 0) return `no hand on the ${handL < 0 ? (handR < 0 ? 'left or the right' : 'left') : 'right'} (a leaf joint reaching out to the side)`;
 
   const hips = meetingJoint(s.parents, footL, footR, head);
   const trunk = treePath(s.parents, hips, head);
   const armL = meetingJoint(s.parents, handL, head, hips);
   const armR = meetingJoint(s.parents, handR, head, hips);
   const at = (j: number) => trunk.indexOf(j);
-  if (at(armL) <= 0 || at(armR) <= 0 || at(armL) === trunk.length - 1 || at(armR) === trunk.length - 1) return null;
+  if (at(armL) <= 0 || at(armR) <= 0 || at(armL) === trunk.length - 1 || at(armR) === trunk.length - 1) {
+    return 'the arms do not join the trunk between the hips and the head';
+  }
   const chest = at(armL) >= at(armR) ? armL : armR;
 
   // An upright trunk, hips between feet and head, feet well below the hips.
   const up = sub(p(head), p(hips));
-  if (!(up[1] > 0.6 * Math.hypot(...up))) return null;
+  if (!(up[1] > 0.6 * Math.hypot(...up))) return 'the trunk (hips to head) does not stand upright';
   const hipsHeight = (p(hips)[1] - min[1]) / height;
-  if (hipsHeight < 0.2 || hipsHeight > 0.75) return null;
-  if (p(chest)[1] <= p(hips)[1]) return null;
-  for (const f of [footL, footR]) if (p(hips)[1] - p(f)[1] < 0.25 * height) return null;
+  if (hipsHeight < 0.2 || hipsHeight > 0.75) return `the legs meet ${hipsHeight < 0.2 ? 'too low' : 'too high'} (at ${Math.round(100 * hipsHeight)}% of the height)`;
+  if (p(chest)[1] <= p(hips)[1]) return 'the arms branch off below the hips';
+  for (const f of [footL, footR]) if (p(hips)[1] - p(f)[1] < 0.25 * height) return 'a foot is not well below the hips';
+  // Side by side, not one behind the other: a stride is well under half the height; the front and
+  // hind feet of a quadruped turned a quarter are not.
+  if (Math.abs(p(footL)[2] - p(footR)[2]) > STRIDE * height) return 'the feet are one behind the other, not side by side';
+  // Arms reach out to the sides more than forward: the front legs of a quadruped reared up (read
+  // with another axis up) point ahead.
+  for (const [hand, root] of [[handL, armL], [handR, armR]] as const) {
+    const d = sub(p(hand), p(root));
+    if (Math.abs(d[0]) < ARM_SIDEWAYS * Math.abs(d[2])) return 'the arms point forward, not out to the sides (a quadruped reared up?)';
+  }
   // The feet's paths must not cross the arms' and vice versa (the meeting points guarantee the rest).
   const legL = new Set(treePath(s.parents, hips, footL));
-  if (legL.has(footR) || legL.has(handL) || legL.has(handR)) return null;
+  if (legL.has(footR) || legL.has(handL) || legL.has(handR)) return 'a leg runs through the other leg or an arm';
   return { hips, chest, head, feet: [footL, footR], hands: [handL, handR], armRoots: [armL, armR] };
 }
 
@@ -184,11 +209,13 @@ function labelArm(
   s: Skeleton, path: number[], trimmed: number[], side: 'left' | 'right', neighbours: number[][], ends: Uint8Array,
   label: Label, insertions: Insertion[],
 ): void {
-  // path: arm root (on the trunk) ... fingertip. The hand is the first joint where fingers branch,
+  // path: arm root (on the trunk) ... fingertip. The hand is the first joint where fingers branch
+  // at least WRIST_REACH of the way out (a predicted arm can sprout side joints near the elbow),
   // else the last joint before the tips.
   const p = (j: number) => position(s, j);
   const root = path[0]!;
-  let h = trimmed.findIndex((j, i) => i >= 2 && neighbours[j]!.length >= 3);
+  const tip = p(path[path.length - 1]!);
+  let h = trimmed.findIndex((j, i) => i >= 2 && neighbours[j]!.length >= 3 && along(p(j), p(root), tip) >= WRIST_REACH);
   if (h < 0) h = trimmed.length - 1;
   const expected = [0.12, 0.3, 0.65];
   const fit = (hand: number) => {

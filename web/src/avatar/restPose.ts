@@ -32,6 +32,8 @@ export interface RestPoseFix {
   transform: Matrix4;
   /** Whether the skeleton reads as a humanoid in the avatar frame. */
   humanoid: boolean;
+  /** Whether it does so only once its twin trunk joints are merged (rigCleanup's twinTrunk). */
+  twinTrunk: boolean;
   /** What was changed, for the user ("turned Z up to Y up", "scaled x0.01 to 1.70 m"). */
   notes: string[];
 }
@@ -51,6 +53,7 @@ export function upRotation(axis: UpAxis): Matrix4 {
 
 const AXES: UpAxis[] = ['+y', '+z', '-z', '-y', '+x', '-x'];
 
+
 function rotated(s: Skeleton, m: Matrix4): Skeleton {
   const joints = new Float32Array(s.joints.length);
   const v = new Vector3();
@@ -58,14 +61,19 @@ function rotated(s: Skeleton, m: Matrix4): Skeleton {
   return { ...s, joints };
 }
 
-/** The frame found with `up` applied to the cleaned skeleton, and how upright its trunk stands (1: straight up). */
-function frameWithUp(s: Skeleton, weighted: Uint8Array, up: Matrix4): { frame: HumanoidFrame; upright: number; cleaned: Skeleton } | null {
-  const cleaned = planCleanup(rotated(s, up), weighted).skeleton;
-  const frame = findHumanoidFrame(cleaned);
-  if (!frame) return null;
-  const [h, t] = [position(cleaned, frame.hips), position(cleaned, frame.head)];
-  const d = [t[0] - h[0], t[1] - h[1], t[2] - h[2]];
-  return { frame, upright: d[1]! / Math.hypot(...d), cleaned };
+/** The frame found with `up` applied to the cleaned skeleton, and how upright its trunk stands (1: straight up).
+ * The cleanup merges twin trunk joints only when the skeleton does not read as a biped without. */
+function frameWithUp(s: Skeleton, weighted: Uint8Array, up: Matrix4): { frame: HumanoidFrame; upright: number; cleaned: Skeleton; twinTrunk: boolean } | null {
+  const turned = rotated(s, up);
+  for (const twinTrunk of [false, true]) {
+    const cleaned = planCleanup(turned, weighted, { twinTrunk }).skeleton;
+    const frame = findHumanoidFrame(cleaned);
+    if (!frame) continue;
+    const [h, t] = [position(cleaned, frame.hips), position(cleaned, frame.head)];
+    const d = [t[0] - h[0], t[1] - h[1], t[2] - h[2]];
+    return { frame, upright: d[1]! / Math.hypot(...d), cleaned, twinTrunk };
+  }
+  return null;
 }
 
 /**
@@ -138,5 +146,5 @@ export function restPoseTransform(rig: RigResult, options: RestPoseOptions = {})
     .makeTranslation(-centre.x * scale, -box.min.y * scale, -centre.z * scale)
     .multiply(new Matrix4().makeScale(scale, scale, scale))
     .multiply(rotation);
-  return { transform, humanoid: found !== null, notes };
+  return { transform, humanoid: found !== null, twinTrunk: found?.twinTrunk ?? false, notes };
 }

@@ -8,20 +8,36 @@
  *     follow the root, not the legs) has each foot re-attached to the nearest leg joint above it,
  *     so a rotated knee carries its foot.
  *  3. An unweighted root with a single child is removed (the child becomes the root), repeatedly.
- * RigNet's own rigs pass through unchanged: every joint but the tips carries weight.
+ *  4. On request (`twinTrunk`, tried when a skeleton does not read as a humanoid without it): twin
+ *     joints near the symmetry plane (x = 0), mirror images hanging from one joint, of which one
+ *     carries the trunk on up, are merged into one joint on the plane. RigNet's symmetric clustering
+ *     can split a wide torso's spine into two mirrored chains a few centimetres apart (the built-in
+ *     sample does), with the legs on one and the head on the other: no biped can be read from that.
+ *     Upper legs (going down) and clavicles (going out) are never merged.
+ * RigNet's own rigs pass through steps 1-3 unchanged: every joint but the tips carries weight.
  */
-import { deleteJoint, setParent } from '../app/skeletonEdits.ts';
+import { deleteJoint, mergeSkeletonJoints, setParent } from '../app/skeletonEdits.ts';
 import type { RigResult, Skeleton } from '../rig/types.ts';
-import { removeJoints, reparentJoint } from './rigEdits.ts';
-import { childLists, distance, jointBounds, position, subtree, weightedFlags } from './skeletonTopology.ts';
+import { mergeJoints, removeJoints, reparentJoint } from './rigEdits.ts';
+import { childLists, distance, jointBounds, position, subtree, weightedFlags, type Point3 } from './skeletonTopology.ts';
 
 /** Below this fraction of the joints' height above their lowest, a joint stands on the ground. */
 const GROUND = 0.1;
 /** A subtree entirely this low is a foot (or toe) hung from a ground root. */
 const FOOT_HEIGHT = 0.2;
+/** Twin trunk joints: at most this far either side of the plane, mirrored to within TWIN_MATCH,
+ * below TWIN_TOP (ears and antennae above a head stay apart); fractions of the joints' height. */
+const TWIN_HALF_WIDTH = 0.08;
+const TWIN_MATCH = 0.02;
+const TWIN_TOP = 0.85;
 
 /** One repair; joint indices are those of the skeleton as the steps before it left it. */
-export type CleanupStep = { remove: number } | { child: number; parent: number };
+export type CleanupStep = { remove: number } | { child: number; parent: number } | { merge: number; into: number; at: Point3 };
+
+export interface CleanupOptions {
+  /** Merge twin trunk joints (step 4). */
+  twinTrunk?: boolean;
+}
 
 /** The skeleton and which joints carry weight, as the planning sees them. */
 interface Planning {
@@ -35,10 +51,11 @@ interface Planning {
  * The repairs for a skeleton whose weighted joints are flagged, and the skeleton after them. The
  * plan needs no weights, so trying many orientations (restPose.ts) stays cheap on big meshes.
  */
-export function planCleanup(skeleton: Skeleton, weighted: Uint8Array): Planning {
+export function planCleanup(skeleton: Skeleton, weighted: Uint8Array, options: CleanupOptions = {}): Planning {
   const plan: Planning = { skeleton, weighted, steps: [], notes: [] };
   removeDeadSubtrees(plan);
   reattachGroundFeet(plan);
+  if (options.twinTrunk) mergeTwinTrunk(plan);
   for (;;) {
     const s = plan.skeleton;
     const kids = childLists(s.parents)[s.root]!;
@@ -50,8 +67,8 @@ export function planCleanup(skeleton: Skeleton, weighted: Uint8Array): Planning 
 }
 
 /** The rig with the repairs applied, weights carried along (removed joints hand theirs on). */
-export function cleanRig(rig: RigResult, notes: string[] = []): RigResult {
-  const plan = planCleanup(rig.skeleton, weightedFlags(rig.influences, rig.skeleton.parents.length));
+export function cleanRig(rig: RigResult, notes: string[] = [], options: CleanupOptions = {}): RigResult {
+  const plan = planCleanup(rig.skeleton, weightedFlags(rig.influences, rig.skeleton.parents.length), options);
   notes.push(...plan.notes);
   let out = rig;
   let removals: number[] = [];
@@ -61,7 +78,10 @@ export function cleanRig(rig: RigResult, notes: string[] = []): RigResult {
   };
   for (const step of plan.steps) {
     if ('remove' in step) removals.push(step.remove);
-    else {
+    else if ('merge' in step) {
+      flush();
+      out = mergeJoints(out, step.into, step.merge, step.at);
+    } else {
       flush();
       out = reparentJoint(out, step.child, step.parent);
     }
@@ -133,3 +153,49 @@ function reattachGroundFeet(plan: Planning): void {
   }
   if (moved.length) plan.notes.push(`re-attached feet hung from the ground root ${s.names[root]} to the legs (${moved.join(', ')})`);
 }
+
+function mergeTwinTrunk(plan: Planning): void {
+  const [min, max] = jointBounds(plan.skeleton);
+  const height = max[1] - min[1];
+  if (!(height > 0)) return;
+  const merged: string[] = [];
+  // Top-down, one pair at a time: a merged joint's children may hold the next pair up the spine.
+  for (let found = true; found; ) {
+    found = false;
+    const s = plan.skeleton;
+    const p = (j: number) => position(s, j);
+    const children = childLists(s.parents);
+    const order = [s.root];
+    for (let i = 0; i < order.length; i++) order.push(...children[order[i]!]!);
+    // The plane through the twins' parent (the input need not be centred on x = 0).
+    const out = (j: number, plane: number) => Math.abs(p(j)[0] - plane);
+    // A child that carries the trunk on: higher by a little, and not further out from the plane.
+    const carriesTrunk = (j: number, plane: number) =>
+      children[j]!.some((c) => p(c)[1] > p(j)[1] + TWIN_MATCH * height && out(c, plane) <= out(j, plane) + TWIN_MATCH * height);
+    search: for (const parent of order) {
+      const kids = children[parent]!;
+      const plane = p(parent)[0];
+      for (const a of kids) {
+        const pa = p(a);
+        if (pa[0] <= plane || pa[0] - plane > TWIN_HALF_WIDTH * height || pa[1] - min[1] > TWIN_TOP * height) continue;
+        for (const b of kids) {
+          const pb = p(b);
+          if (b === a || Math.abs(pa[0] + pb[0] - 2 * plane) > TWIN_MATCH * height || Math.abs(pa[1] - pb[1]) > TWIN_MATCH * height ||
+            Math.abs(pa[2] - pb[2]) > TWIN_MATCH * height) continue;
+          if (!carriesTrunk(a, plane) && !carriesTrunk(b, plane)) continue;
+          const at: Point3 = [(pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2, (pa[2] + pb[2]) / 2];
+          merged.push(`${s.names[a]} + ${s.names[b]}`);
+          const weighted = Uint8Array.from(plan.weighted);
+          weighted[a] = weighted[a]! | weighted[b]!;
+          plan.weighted = Uint8Array.from([...weighted].filter((_, k) => k !== b));
+          plan.skeleton = mergeSkeletonJoints(s, a, b, at);
+          plan.steps.push({ merge: b, into: a, at });
+          found = true;
+          break search;
+        }
+      }
+    }
+  }
+  if (merged.length) plan.notes.push(`merged ${merged.length} pair${merged.length === 1 ? '' : 's'} of twin spine joints onto the symmetry plane (${merged.join(', ')})`);
+}
+

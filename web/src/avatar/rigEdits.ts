@@ -6,12 +6,13 @@
  *  - insertJoint splits the bone p -> c at a point q: of p's weight on a vertex, the part beyond q
  *    (by the vertex's position along the bone, blended over a short band) goes to q;
  *  - removeJoint hands its weights to its parent (to its first child when it is the root);
+ *  - mergeJoints folds one joint into another: its children and its weights go to the other;
  *  - reroot turns the bones on the path to the new root around: the weights on each such bone move
  *    to the joint that now starts it.
  * The input is never changed. New joints are appended, so existing joint indices stay valid
  * (except after removeJoint, which shifts later joints down by one).
  */
-import { addJoint, deleteJoint, setParent, setRoot } from '../app/skeletonEdits.ts';
+import { addJoint, deleteJoint, mergeSkeletonJoints, setParent, setRoot } from '../app/skeletonEdits.ts';
 import type { RigResult, SkinInfluences } from '../rig/types.ts';
 import { childLists, type Point3 } from './skeletonTopology.ts';
 
@@ -117,6 +118,19 @@ export function removeJoints(rig: RigResult, sequence: number[]): RigResult {
     skeleton = deleteJoint(skeleton, j);
   }
   const influences = editInfluences(rig.influences, (_, list) => list.map(([k, w]) => [where[k]!, w]));
+  return { ...rig, skeleton, influences };
+}
+
+/**
+ * Folds joint `b` into joint `a`, which moves to `at`: b's children hang from a, b's weights go to a,
+ * b is removed (so indices above b shift down by one). For twin joints that are one joint (mirrored
+ * halves of a spine): their bones already leave from nearly the same place.
+ */
+export function mergeJoints(rig: RigResult, a: number, b: number, at: Point3): RigResult {
+  const skeleton = mergeSkeletonJoints(rig.skeleton, a, b, at);
+  const heir = a - (a > b ? 1 : 0);
+  const renumber = (k: number) => (k === b ? heir : k - (k > b ? 1 : 0));
+  const influences = editInfluences(rig.influences, (_, list) => list.map(([k, w]) => [renumber(k), w]));
   return { ...rig, skeleton, influences };
 }
 
