@@ -19,6 +19,7 @@ describe('bench report', () => {
       wasm: [{ step: 'repair_mesh', mesh: 'sphere', n: 4902, joints: 40, ms: 22.2 }],
       native: [{ step: 'repair_mesh', mesh: 'sphere', n: 4902, joints: 40, ms: 3.56 }],
       nativeNote: 'Native: measured.',
+      scenes: [{ ...size(0, 5018), scene: 'limbs', vertexBudget: 3000, joints: 40 }],
     },
     notes: ['shared machine'],
   });
@@ -33,6 +34,13 @@ describe('bench report', () => {
     expect(md).toContain('| preprocess | *not core (networks, JS)* | 50.0 | 50.0 |');
     expect(md).toContain('| skinning | *not core (networks, JS)* | 250 | 250 |');
     expect(md).toContain('| joints | *not core (networks, JS)* | 200 | 200 |');
+  });
+
+  it('sums the core calls of the whole pipeline on a synthetic scene, per stage and in all', () => {
+    // core 30 + 20 (preprocess) + 150 (skinning) = 200; networks and JS: 750 - 200.
+    expect(md).toContain('| limbs | 5,018 | 50.0 | 0.00 | 0.00 | 150 | **200** | 550 |');
+    expect(md).toContain('| all | **core total** | **200** | **200** |');
+    expect(md).toContain('simplified to 3,000 vertices when larger');
   });
 
   it('puts wasm beside native for each core step', () => {

@@ -58,7 +58,11 @@ export interface BenchReport {
   artefacts: { name: string; bytes: number }[];
   node?: { environmentMs: number; baselineRssMiB: number; sizes: SizedTimings[] };
   browser?: BrowserBench;
-  core?: { wasm: CoreStepTiming[]; native: CoreStepTiming[]; nativeNote: string };
+  core?: {
+    wasm: CoreStepTiming[]; native: CoreStepTiming[]; nativeNote: string;
+    /** The whole pipeline (wasm core + networks) on each scene, connectivity and skinning on its 40 bones. */
+    scenes?: (PipelineTimings & { scene: string; vertexBudget: number })[];
+  };
   notes: string[];
 }
 
@@ -92,6 +96,17 @@ export function formatBenchMarkdown(r: BenchReport): string {
     out.push('## Core steps one by one (ms, median)', '');
     out.push(`The synthetic scenes of wasm/tools/rignet_core_bench.cpp (a sphere and 13 limbs, 40 joints), rebuilt identically for wasm. ${r.core.nativeNote}`, '');
     out.push(...coreStepTable(r.core.wasm, r.core.native), '');
+    const scenes = r.core.scenes ?? [];
+    if (scenes.length) {
+      out.push('### The whole pipeline on the synthetic scenes, at their 40 bones (wasm, ms, median)', '');
+      out.push(`The steps above run on the scene as given; the pipeline runs them on the network-resolution mesh (simplified to ${scenes[0]!.vertexBudget.toLocaleString('en')} vertices when larger) and its mean-shift on the displaced points the joint network makes, not on raw vertices. Here RigSession runs on each scene: the joint stage as in the app (networks, then the mean-shift on what they find), connectivity and skinning on the scene's own 40 joints. Core calls timed as in the pipeline tables; the core total is the geometric pipeline.`, '');
+      out.push(`| scene | vertices | ${STAGES.join(' core ms | ')} core ms | **core total ms** | networks + JS ms |`, `|---|---|${STAGES.map(() => '---|').join('')}---|---|`);
+      for (const s of scenes) {
+        const stageCore = (st: string) => Object.entries(s.coreMs).filter(([k]) => k.startsWith(`${st}.`)).reduce((t, [, v]) => t + v, 0);
+        out.push(`| ${s.scene} | ${s.vertices.toLocaleString('en')} | ${STAGES.map((st) => ms(stageCore(st))).join(' | ')} | **${ms(coreTotal(s))}** | ${ms(Math.max(0, s.totalMs - coreTotal(s)))} |`);
+      }
+      out.push('', ...coreCallTable(scenes), '');
+    }
   }
   if (r.notes.length) out.push('## Notes', '', ...r.notes.map((n) => `- ${n}`), '');
   return out.join('\n');
@@ -122,7 +137,7 @@ function stageTable(sizes: SizedTimings[], memoryTitle: string, memory: (s: Size
   return lines;
 }
 
-function coreCallTable(sizes: SizedTimings[]): string[] {
+function coreCallTable(sizes: PipelineTimings[]): string[] {
   const keys = [...new Set(sizes.flatMap((s) => Object.keys(s.coreMs)))];
   const lines = [`| stage | core call | ${sizes.map((s) => `${s.vertices.toLocaleString('en')} v`).join(' | ')} |`, `|---|---|${sizes.map(() => '---|').join('')}`];
   for (const stage of STAGES) {
@@ -135,7 +150,12 @@ function coreCallTable(sizes: SizedTimings[]): string[] {
       return ms(Math.max(0, s.stageMs[stage] - core));
     }).join(' | ')} |`);
   }
+  lines.push(`| all | **core total** | ${sizes.map((s) => `**${ms(coreTotal(s))}**`).join(' | ')} |`);
   return lines;
+}
+
+function coreTotal(s: PipelineTimings): number {
+  return Object.values(s.coreMs).reduce((t, v) => t + v, 0);
 }
 
 function coreStepTable(wasm: CoreStepTiming[], native: CoreStepTiming[]): string[] {

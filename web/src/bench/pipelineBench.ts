@@ -5,6 +5,7 @@
  * Node and in a browser page (the caller measures memory, which each measures its own way).
  */
 import { median } from '../eval/median';
+import type { RigError } from '../core/rigError';
 import { RigSession, type RigEnvironment } from '../rig/rig';
 import type { StageName, TriangleMesh } from '../rig/types';
 import { timedCore } from './timedCore';
@@ -24,8 +25,14 @@ export interface PipelineTimings {
   coreMs: Record<string, number>;
 }
 
-/** Rigs the mesh `runs` times (fresh session each) and returns the medians. */
-export async function benchPipeline(env: RigEnvironment, mesh: TriangleMesh, runs: number): Promise<PipelineTimings> {
+/**
+ * Rigs the mesh `runs` times (fresh session each) and returns the medians. With `bones` (a fixed
+ * skeleton, e.g. a synthetic scene's 40 joints), the joint stage still runs the networks and the
+ * mean-shift on the mesh, but connectivity and skinning work on those bones: the pipeline's cost at
+ * a known bone count, whatever the networks find.
+ */
+export async function benchPipeline(env: RigEnvironment, mesh: TriangleMesh, runs: number,
+  bones?: { joints: Float32Array; parents: Int32Array }): Promise<PipelineTimings> {
   const stageRuns: Record<StageName, number[]> = { preprocess: [], joints: [], connectivity: [], skinning: [] };
   const totals: number[] = [];
   const coreRuns = new Map<string, number[]>();
@@ -34,9 +41,18 @@ export async function benchPipeline(env: RigEnvironment, mesh: TriangleMesh, run
     const { core, timings } = timedCore(env.core);
     const t0 = performance.now();
     const session = RigSession.create({ core, nets: env.nets }, mesh, (stage) => { timings.label = stage; });
-    const found = await session.joints();
-    const skeleton = await session.connect(found);
-    await session.skin(skeleton);
+    let found: Float32Array = new Float32Array(0);
+    const tJoints = performance.now();
+    try {
+      found = await session.joints();
+    } catch (error) {
+      // With bones given, the joints found only cost time: a scene unlike any character (a ball)
+      // may give more modes than the app accepts, after the work was done.
+      if (!bones || (error as RigError).code !== 'TOO_MANY_JOINTS') throw error;
+      session.seconds.joints = (performance.now() - tJoints) / 1000;
+    }
+    const skeleton = await session.connect(bones ? bones.joints : found);
+    await session.skin(bones ? { ...skeleton, parents: bones.parents, root: bones.parents.indexOf(-1) } : skeleton);
     totals.push(performance.now() - t0);
     joints = skeleton.parents.length;
     for (const s of STAGES) stageRuns[s].push(1000 * session.seconds[s]);

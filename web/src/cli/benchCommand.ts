@@ -132,6 +132,14 @@ async function coreSteps(runs: number): Promise<NonNullable<BenchReport['core']>
     process.stderr.write(`bench core: ${scene.name}, ${(scene.mesh.positions.length / 3).toLocaleString('en')} vertices (wasm)...\n`);
     wasm.push(...benchCoreSteps(core, scene, runs));
   }
+  // The whole pipeline on each scene at its 40 bones (the issue's "5K vertices, 40 bones" case).
+  const env = await nodeEnvironment();
+  const scenes: NonNullable<NonNullable<BenchReport['core']>['scenes']> = [];
+  for (const scene of benchScenes()) {
+    process.stderr.write(`bench core: the pipeline on ${scene.name}, ${(scene.mesh.positions.length / 3).toLocaleString('en')} vertices, ${scene.parents.length} bones...\n`);
+    const timings = await benchPipeline(env, scene.mesh, runs, scene);
+    scenes.push({ ...timings, vertexBudget: env.nets.features.vertex_budget, scene: scene.name });
+  }
   let native: CoreStepTiming[] = [];
   let nativeNote = 'No native figures: wasm/build/native/rignet_core_bench is not built (scripts/build-native).';
   if (existsSync(NATIVE_BENCH)) {
@@ -144,7 +152,7 @@ async function coreSteps(runs: number): Promise<NonNullable<BenchReport['core']>
       nativeNote = `The native benchmark failed: ${(error as Error).message.split('\n')[0]}`;
     }
   }
-  return { wasm, native, nativeNote };
+  return { wasm, native, nativeNote, scenes };
 }
 
 function artefacts(): { name: string; bytes: number }[] {
