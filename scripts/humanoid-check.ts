@@ -3,18 +3,23 @@
  * model, is its own (reference, deforming) skeleton detected as a biped with arms, and is the
  * skeleton rignet-web predicts for the bare mesh? Both go through prepareAvatar (rest-pose fixes,
  * cleanup, detection), the reference with weights predicted for its own skeleton (`skin`).
- *   npx tsx scripts/humanoid-check.ts [--data DIR]     (default ../shared/data/quaternius-cc0)
+ * Each predicted skeleton that is not read as a humanoid gets the detection's reason.
+ *   npx tsx scripts/humanoid-check.ts [--data DIR] [--md FILE]   (default ../shared/data/quaternius-cc0)
+ * --md writes the report with its header (command, machine, commit): docs/AVATAR.md.
  */
-import { existsSync, readFileSync } from 'node:fs';
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { prepareAvatar } from '../web/src/avatar/avatarRig.ts';
 import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
+import { formatRunHeader, runInfo } from '../web/src/cli/runHeader.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
 import { parseModel } from '../web/src/load/loadModel.ts';
 import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
 import { rig, skin } from '../web/src/rig/rig.ts';
 
+const mdArg = process.argv.indexOf('--md');
+const mdFile = mdArg > 0 ? process.argv[mdArg + 1]! : null;
 const dataArg = process.argv.indexOf('--data');
 const data = dataArg > 0 ? process.argv[dataArg + 1]! : fileURLToPath(new URL('../../shared/data/quaternius-cc0', import.meta.url));
 if (!existsSync(data)) {
@@ -24,7 +29,11 @@ if (!existsSync(data)) {
 installNodePolyfills();
 const env = await nodeEnvironment();
 const counts = { models: 0, reference: 0, predicted: 0, both: 0, failed: 0 };
-console.log('| model | reference joints | humanoid | predicted joints | humanoid |\n|---|---|---|---|---|');
+const lines: string[] = ['| model | reference joints | humanoid | predicted joints | humanoid |', '|---|---|---|---|---|'];
+const say = (line: string) => {
+  lines.push(line);
+  console.log(line);
+};
 for (const entry of datasetEntries(data)) {
   const bytes = readFileSync(entry.path);
   try {
@@ -37,11 +46,22 @@ for (const entry of datasetEntries(data)) {
     if (refAvatar.humanoid) counts.reference++;
     if (avatar.humanoid) counts.predicted++;
     if (refAvatar.humanoid && avatar.humanoid) counts.both++;
-    console.log(`| ${entry.name} | ${ref.skeleton.parents.length} | ${refAvatar.humanoid ? 'yes' : 'no'} | ${predicted.skeleton.parents.length} | ${avatar.humanoid ? 'yes' : 'no'} |`);
+    const why = avatar.humanoid ? '' : avatar.notes.find((n) => n.startsWith('not read as a humanoid: '))?.slice(24) ?? '';
+    say(`| ${entry.name} | ${ref.skeleton.parents.length} | ${refAvatar.humanoid ? 'yes' : 'no'} | ${predicted.skeleton.parents.length} | ${avatar.humanoid ? 'yes' : `no${why ? `: ${why}` : ''}`} |`);
   } catch (e) {
     counts.failed++;
-    console.log(`| ${entry.name} | – | – | – | failed: ${(e as Error).message.split('\n')[0]} |`);
+    say(`| ${entry.name} | – | – | – | failed: ${(e as Error).message.split('\n')[0]} |`);
   }
 }
-console.log(`\n${counts.models} models: reference skeleton humanoid ${counts.reference}, predicted humanoid ${counts.predicted}, ` +
-  `predicted humanoid where the reference is ${counts.both} / ${counts.reference}; ${counts.failed} failed`);
+const summary = `${counts.models} models: reference skeleton humanoid ${counts.reference}, predicted humanoid ${counts.predicted}, ` +
+  `predicted humanoid where the reference is ${counts.both} / ${counts.reference}; ${counts.failed} failed`;
+console.log(`\n${summary}`);
+if (mdFile) {
+  const info = { ...runInfo(), command: `npx tsx scripts/humanoid-check.ts ${process.argv.slice(2).join(' ')}` };
+  writeFileSync(mdFile, [
+    ...formatRunHeader('Avatars: which characters read as humanoids', info), '',
+    'For each CC0 game character: is its own skeleton (the deforming joints, weights predicted for it by the skin network) read as a biped with arms by the avatar path (web/src/avatar: rest-pose fixes, cleanup, detectHumanoid), and is the skeleton the networks predict for the bare mesh? A humanoid gets VRM and Mixamo bone names, the Mixamo and VRM exports and the humanoid clips; the others get descriptive names (`tail_1`, `wing_L_2`). The reason given for a predicted skeleton that is not read as a humanoid is the detection\'s own (the app shows it too).', '',
+    `**${summary}.**`, '',
+    ...lines, '',
+  ].join('\n'));
+}
