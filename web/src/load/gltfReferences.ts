@@ -10,6 +10,8 @@ import type { GltfJson } from './gltfContainer.ts';
 
 const COMPONENT_BYTES: Record<number, number> = { 5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4 };
 const TYPE_COMPONENTS: Record<string, number> = { SCALAR: 1, VEC2: 2, VEC3: 3, VEC4: 4, MAT2: 4, MAT3: 9, MAT4: 16 };
+/** Deepest node tree accepted: a real rig is tens of levels deep; three's recursion overflows at a few thousand. */
+const MAX_NODE_DEPTH = 1000;
 
 interface Accessor { bufferView?: number; byteOffset?: number; componentType?: number; count?: number; type?: string; sparse?: unknown }
 interface BufferView { buffer?: number; byteOffset?: number; byteLength?: number; byteStride?: number }
@@ -86,5 +88,16 @@ export function checkGltfReferences(name: string, json: GltfJson): void {
       k = parent[k]!;
     }
     for (k = i; k !== -1 && !reachesRoot[k]; k = parent[k]!) reachesRoot[k] = 1;
+  }
+  // three's loader and scene graph recurse once per level: a chain thousands deep overflows the
+  // call stack. Depths are memoised walking up, so this stays linear too.
+  const depth = new Int32Array(nodes.length).fill(-1);
+  const path: number[] = [];
+  for (let i = 0; i < nodes.length; i++) {
+    let k = i;
+    for (; k !== -1 && depth[k] === -1; k = parent[k]!) path.push(k);
+    let d = k === -1 ? 0 : depth[k]!;
+    while (path.length) depth[path.pop()!] = ++d;
+    if (d > MAX_NODE_DEPTH) throw bad(`node ${i} is ${d} levels deep in the node tree; at most ${MAX_NODE_DEPTH} are supported`);
   }
 }
