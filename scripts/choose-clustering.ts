@@ -1,10 +1,15 @@
 /**
- * Choose the mean-shift bandwidth and density threshold on val.txt (the issue asks for the
- * threshold chosen on val, as RigNet tunes it on its validation set): for each model the joint
- * network runs once (RigSession), then every (h, threshold) of a grid is clustered and scored by
- * IoU and CD-J2J against the reference joints (METRICS.md). The best mean IoU wins (ties: lower
- * CD-J2J) and is written to web/src/rig/clusteringDefaults.ts, which the pipeline uses by default.
- *   npx tsx scripts/choose-clustering.ts [--limit N]      (needs ../shared/data)
+ * Choose the mean-shift density threshold (and, with --grid-h, the bandwidth) on val.txt, as RigNet
+ * tunes its threshold on its validation set: for each model the joint network runs once
+ * (RigSession), then every (h, threshold) of a grid is clustered and scored by IoU and CD-J2J
+ * against the reference joints (METRICS.md). Every row is printed; the best mean IoU (ties: lower
+ * CD-J2J) among the candidates is written to web/src/rig/clusteringDefaults.ts, which the pipeline
+ * uses by default. The candidates are the thresholds at the network's learnt h, as in the paper
+ * (the mean-shift fine-tune learns h); --grid-h lets a fixed h win too. Session 3 measured why
+ * that is the default: on all 270 val models h 0.05 beat the learnt 0.0418 by 1.1 IoU points
+ * (55.1 against 54.0) with 18.6 joints per model against the references' 23.9 (the learnt h: 24.6),
+ * and on the CC0 characters it left 5 of 30 humanoids readable as bipeds, against 13.
+ *   npx tsx scripts/choose-clustering.ts [--limit N] [--grid-h]     (needs ../shared/data)
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -21,6 +26,7 @@ const BANDWIDTHS = [0.035, 0.04, 0.045, 0.05, 0.06, 0.08, 0];
 const THRESHOLDS = [1e-6, 3e-6, 1e-5, 3e-5, 1e-4, 3e-4, 1e-3];
 const limitArg = process.argv.indexOf('--limit');
 const limit = limitArg > 0 ? Number(process.argv[limitArg + 1]) : 40;
+const gridH = process.argv.includes('--grid-h');
 
 installNodePolyfills();
 const env = await nodeEnvironment();
@@ -63,13 +69,14 @@ for (const [key, a] of sums) {
   const [h, t] = key.split(' ').map(Number);
   const iou = a.iou / a.n, j2j = a.j2j / a.n;
   console.log(`| ${h || `learnt ${learnt.toFixed(4)}`} | ${t} | ${(100 * iou).toFixed(1)} | ${(100 * j2j).toFixed(2)} | ${(a.joints / a.n).toFixed(1)} |`);
+  if (!gridH && h !== 0) continue;
   if (!best || iou > best[1] + 1e-9 || (Math.abs(iou - best[1]) <= 1e-9 && j2j < best[2])) best = [key, iou, j2j];
 }
 const [h, threshold] = best![0].split(' ').map(Number);
 console.log(`chosen: h ${h || 'learnt'} threshold ${threshold} (IoU ${(100 * best![1]).toFixed(1)}%, CD-J2J ${(100 * best![2]).toFixed(2)}%) on ${entries.length} val models`);
 writeFileSync(fileURLToPath(new URL('../web/src/rig/clusteringDefaults.ts', import.meta.url)), `/**
- * Default mean-shift settings, chosen on val.txt by scripts/choose-clustering.ts (best mean IoU over
- * ${entries.length} models; do not edit by hand: re-run it after retraining the joint network).
+ * Default mean-shift settings, chosen on val.txt by scripts/choose-clustering.ts${gridH ? ' --grid-h' : ''} (best mean IoU over
+ * ${entries.length} models${gridH ? '' : ' at the learnt h'}; do not edit by hand: re-run it after retraining the joint network).
  * bandwidth null: the joint network's learnt h (${learnt.toFixed(4)} when chosen).
  */
 export const DEFAULT_BANDWIDTH: number | null = ${h || null};

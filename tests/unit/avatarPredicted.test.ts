@@ -6,7 +6,7 @@ import { describe, expect, it } from 'vitest';
 import { prepareAvatar } from '../../web/src/avatar/avatarRig.ts';
 import { humanoidFrameOrReason } from '../../web/src/avatar/detectHumanoid.ts';
 import { VRM_REQUIRED, type HumanBoneName } from '../../web/src/avatar/humanoidLabels.ts';
-import { mergeJoints } from '../../web/src/avatar/rigEdits.ts';
+import { mergeJoints, reattachJoint } from '../../web/src/avatar/rigEdits.ts';
 import { cleanRig } from '../../web/src/avatar/rigCleanup.ts';
 import { nodeEnvironment } from '../../web/src/cli/nodeEnvironment.ts';
 import { extractMesh } from '../../web/src/load/extractMesh.ts';
@@ -95,6 +95,19 @@ describe('twin spine chains', () => {
     expect(notes).toEqual([]);
   });
 
+  it('reattachJoint moves the old bone\'s weights to the new parent, and only those', () => {
+    // chest 0 -> shoulder 1 -> (hand 2, neck 3); vertices: one by the arm bone, one by the neck bone.
+    const rig = jointRig([[0, 1, 0], [0.2, 1.1, 0], [0.6, 1.1, 0], [0.05, 1.3, 0]], [-1, 0, 1, 1]);
+    const withVertices: RigResult = {
+      ...rig,
+      mesh: { positions: new Float32Array([0.4, 1.12, 0, 0.12, 1.22, 0]), faces: new Int32Array(0) },
+      influences: { k: 1, joints: new Uint16Array([1, 1]), weights: new Float32Array([1, 1]) },
+    };
+    const out = reattachJoint(withVertices, 3, 0);
+    expect(out.skeleton.parents[3]).toBe(0);
+    expect(Array.from(out.influences.joints)).toEqual([1, 0]);
+  });
+
   it('mergeJoints hands children and weights to the joint kept', () => {
     const rig = jointRig([[0, 0, 0], [1, 1, 0], [-1, 1, 0], [-1, 2, 0]], [-1, 0, 0, 2]);
     const out = mergeJoints(rig, 1, 2, [0, 1, 0]);
@@ -145,6 +158,18 @@ describe.skipIf(!haveModels)('the built-in sample rigged by the networks (needs 
       expect(arm[0]).toBeLessThan(arm[1]!);
       expect(arm[1]).toBeLessThan(arm[2]!);
     }
+    // Mirrored bones at mirrored places (a label one joint off on one side breaks every clip).
+    for (const part of ['UpperArm', 'LowerArm', 'Hand', 'UpperLeg', 'LowerLeg', 'Foot'] as const) {
+      const [l, r] = [labelled(avatar, `left${part}`), labelled(avatar, `right${part}`)];
+      expect(Math.abs(l[0] + r[0]), part).toBeLessThan(0.02);
+      expect(Math.abs(l[1] - r[1]), part).toBeLessThan(0.02);
+    }
+    // The head hangs from the trunk, not from an arm; the sample faces +z already.
+    const s = avatar.result.skeleton;
+    for (let j = avatar.labels.indexOf('head'); j >= 0; j = s.parents[j]!) {
+      expect(avatar.labels[j] ?? '', s.names[j]).not.toMatch(/Arm|Shoulder|Hand/);
+    }
+    expect(avatar.notes.join('; ')).not.toMatch(/faced/);
     const hips = labelled(avatar, 'hips')[1];
     expect(labelled(avatar, 'leftUpperLeg')[1]).toBeLessThan(hips);
     expect(labelled(avatar, 'chest')[1]).toBeGreaterThan(hips);

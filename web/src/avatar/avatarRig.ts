@@ -17,7 +17,7 @@ import { detectHumanoid, humanoidFrameOrReason, type Insertion } from './detectH
 import { AVATAR_REQUIRED, missingBones, VRM_REQUIRED, type HumanBoneName, type JointLabels } from './humanoidLabels.ts';
 import { restPoseTransform, type RestPoseOptions } from './restPose.ts';
 import { cleanRig, planCleanup } from './rigCleanup.ts';
-import { insertJoint, reroot } from './rigEdits.ts';
+import { insertJoint, reattachJoint, reroot } from './rigEdits.ts';
 import { endFlags, weightedFlags, type Point3 } from './skeletonTopology.ts';
 import { tPoseTransforms } from './tPose.ts';
 
@@ -65,6 +65,10 @@ export function prepareAvatar(input: RigResult, options: AvatarOptions = {}): Av
     if (rig.skeleton.root !== hips) {
       notes.push(`made the hips (${rig.skeleton.names[hips]}) the root`);
       rig = reroot(rig, hips);
+    }
+    for (const { child, parent } of detection.reattachments) {
+      notes.push(`hung ${rig.skeleton.names[child]} (${labels[child] ?? 'the head chain'}) from ${rig.skeleton.names[parent]} (${labels[parent]}), not from an arm`);
+      rig = reattachJoint(rig, child, parent);
     }
     for (const insertion of detection.insertions) {
       const added = insertAlong(rig, insertion);

@@ -27,8 +27,16 @@ export interface Insertion {
   t: number;
 }
 
+/** A joint to hang from another (its bone's weights going along): a head chain off a shoulder. */
+export interface Reattachment {
+  child: number;
+  parent: number;
+}
+
 export interface HumanoidDetection {
   labels: JointLabels;
+  /** Applied first (after rooting at the hips), then the insertions. */
+  reattachments: Reattachment[];
   insertions: Insertion[];
 }
 
@@ -51,6 +59,10 @@ const HAND_REACH = 0.1;
 /** Least sideways reach of an arm (shoulder to hand) per unit of forward reach: arms held 60
  * degrees forward of the sides still pass. */
 const ARM_SIDEWAYS = 0.55;
+/** A trunk joint on the symmetry plane is at most this far from the hips' x (fraction of the height). */
+const ON_PLANE = 0.05;
+/** Farthest a low leaf may stand from its side's foot (toe and heel tips of one foot). */
+const FOOT_SPREAD = 0.25;
 /** Most the feet may be apart front to back (a walking pose), as a fraction of the height. */
 const STRIDE = 0.4;
 /** A wrist lies at least this far along the arm, trunk to fingertip (a human's: about 0.75). */
@@ -86,6 +98,14 @@ export function humanoidFrameOrReason(s: Skeleton): HumanoidFrame | string {
   };
   const footL = foot(1);
   const footR = foot(-1);
+  // Two feet, not four: every low leaf on a side stands near that side's foot (toe and heel tips
+  // do); a quadruped's front and hind feet are far apart.
+  for (const [sign, f] of [[1, footL], [-1, footR]] as const) {
+    if (f < 0) continue;
+    const far = leaves.some((j) => p(j)[1] - min[1] < FOOT_BAND * height && sign * (p(j)[0] - cx) > 0.02 * height &&
+      Math.hypot(p(j)[0] - p(f)[0], p(j)[2] - p(f)[2]) > FOOT_SPREAD * height);
+    if (far) return 'more than two feet on the ground (a quadruped?)';
+  }
   const heads = leaves.filter((j) => p(j)[1] - min[1] > HEAD_BAND * height && Math.abs(p(j)[0] - cx) < CENTRAL * height);
   if (footL < 0 || footR < 0) return `no foot on the ${footL < 0 ? (footR < 0 ? 'left or the right' : 'left') : 'right'} (a low leaf joint off the middle)`;
   if (!heads.length) return 'no head (a high leaf joint near the middle)';
@@ -106,7 +126,13 @@ export function humanoidFrameOrReason(s: Skeleton): HumanoidFrame | string {
   if (at(armL) <= 0 || at(armR) <= 0 || at(armL) === trunk.length - 1 || at(armR) === trunk.length - 1) {
     return 'the arms do not join the trunk between the hips and the head';
   }
-  const chest = at(armL) >= at(armR) ? armL : armR;
+  let chest = at(armL) >= at(armR) ? armL : armR;
+  let armRoots: [number, number] = [armL, armR];
+  // A predicted head chain may leave from one shoulder: the higher arm root is then off the plane.
+  // The chest is the other root when that one is on it, and both arms start there (symmetric labels).
+  const other = chest === armL ? armR : armL;
+  const offPlane = (j: number) => Math.abs(p(j)[0] - p(hips)[0]) > ON_PLANE * height;
+  if (offPlane(chest) && !offPlane(other) && at(other) > 0) [chest, armRoots] = [other, [other, other]];
 
   // An upright trunk, hips between feet and head, feet well below the hips.
   const up = sub(p(head), p(hips));
@@ -127,7 +153,7 @@ export function humanoidFrameOrReason(s: Skeleton): HumanoidFrame | string {
   // The feet's paths must not cross the arms' and vice versa (the meeting points guarantee the rest).
   const legL = new Set(treePath(s.parents, hips, footL));
   if (legL.has(footR) || legL.has(handL) || legL.has(handR)) return 'a leg runs through the other leg or an arm';
-  return { hips, chest, head, feet: [footL, footR], hands: [handL, handR], armRoots: [armL, armR] };
+  return { hips, chest, head, feet: [footL, footR], hands: [handL, handR], armRoots };
 }
 
 /** Labels (and joints to insert) for a biped with arms; `ends` flags bone tips (endFlags), left unlabelled. */
@@ -136,6 +162,7 @@ export function detectHumanoid(s: Skeleton, ends: Uint8Array): HumanoidDetection
   if (!frame) return null;
   const labels: JointLabels = new Array(s.parents.length).fill(null);
   const insertions: Insertion[] = [];
+  const reattachments: Reattachment[] = [];
   const label = (j: number, bone: HumanBoneName) => (labels[j] = bone);
   const neighbours = neighbourLists(s.parents);
   const trimEnds = (path: number[], keep: number) => {
@@ -146,12 +173,12 @@ export function detectHumanoid(s: Skeleton, ends: Uint8Array): HumanoidDetection
 
   label(frame.hips, 'hips');
   (['left', 'right'] as const).forEach((side, i) => labelLeg(s, frame.hips, trimEnds(treePath(s.parents, frame.hips, frame.feet[i]), 3), side, label, insertions));
-  labelTrunk(s, frame, trimEnds(treePath(s.parents, frame.chest, frame.head), 2), label, insertions);
+  labelTrunk(s, frame, trimEnds(treePath(s.parents, frame.chest, frame.head), 2), label, insertions, reattachments);
   (['left', 'right'] as const).forEach((side, i) => {
     const path = treePath(s.parents, frame.armRoots[i], frame.hands[i]);
     labelArm(s, path, trimEnds(path, 3), side, neighbours, ends, label, insertions);
   });
-  return { labels, insertions };
+  return { labels, reattachments, insertions };
 }
 
 // ------------------------------------------------------------------ chains
@@ -179,7 +206,7 @@ function labelLeg(s: Skeleton, hips: number, path: number[], side: 'left' | 'rig
   placeChain(before, coords, picked, [`${side}UpperLeg`, `${side}LowerLeg`], [0.08, 0.5], hips, foot, label, insertions);
 }
 
-function labelTrunk(s: Skeleton, frame: HumanoidFrame, headPath: number[], label: Label, insertions: Insertion[]): void {
+function labelTrunk(s: Skeleton, frame: HumanoidFrame, headPath: number[], label: Label, insertions: Insertion[], reattachments: Reattachment[]): void {
   const p = (j: number) => position(s, j);
   const { hips, chest } = frame;
   const between = treePath(s.parents, hips, chest).slice(1, -1).filter((j) => along(p(j), p(hips), p(chest)) > 0.05);
@@ -195,7 +222,12 @@ function labelTrunk(s: Skeleton, frame: HumanoidFrame, headPath: number[], label
     label(chest, 'upperChest');
   }
   // headPath: chest ... head tip, ends trimmed (one kept when nothing else is left).
-  const up = headPath.slice(1);
+  // Joints off the plane on the way up (a shoulder the head chain leaves from) belong to an arm.
+  const [lo, hi] = jointBounds(s);
+  const central = headPath.slice(1).filter((j) => Math.abs(p(j)[0] - p(hips)[0]) <= ON_PLANE * (hi[1] - lo[1]));
+  const up = central.length ? central : headPath.slice(1);
+  // Skipped joints: the head chain hangs from an arm; it is hung from the chest instead.
+  if (central.length && central[0] !== headPath[1]) reattachments.push({ child: central[0]!, parent: chest });
   if (up.length >= 2) {
     label(up[0]!, 'neck');
     label(up[up.length - 1]!, 'head');

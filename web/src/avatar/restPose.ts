@@ -78,19 +78,26 @@ function frameWithUp(s: Skeleton, weighted: Uint8Array, up: Matrix4): { frame: H
 
 /**
  * The quarter turn about +Y that makes a standing skeleton face +Z, from its feet: the last bone
- * of each leg (ankle to toe tip), horizontal part, averaged over both feet so their splay cancels.
- * quarters: how many quarter turns it faced away (0: +z, 1: +x, 2: -z, 3: -x); 0 without toes.
+ * of each leg (ankle to toe tip) where it lies nearer flat than upright, horizontal part, averaged
+ * over both feet so their splay cancels. quarters: how many quarter turns it faced away (0: +z,
+ * 1: +x, 2: -z, 3: -x); 0 without toes, or when the two feet disagree.
  */
 export function facingTurn(s: Skeleton, frame: HumanoidFrame): { quarters: number; rotation: Matrix4 } {
   const forward = new Vector3();
+  let feet = 0;
   for (const foot of frame.feet) {
     const leg = treePath(s.parents, frame.hips, foot);
     if (leg.length < 2) continue;
     const [a, b] = [position(s, leg[leg.length - 2]!), position(s, leg[leg.length - 1]!)];
     const d = new Vector3(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
-    if (Math.hypot(d.x, d.z) > 0.5 * Math.abs(d.y)) forward.add(new Vector3(d.x, 0, d.z).normalize());
+    // A toe bone lies nearer flat than upright; a predicted leg's last bone often points down.
+    if (Math.hypot(d.x, d.z) > Math.abs(d.y)) {
+      forward.add(new Vector3(d.x, 0, d.z).normalize());
+      feet++;
+    }
   }
-  if (forward.lengthSq() < 0.25) return { quarters: 0, rotation: new Matrix4() };
+  // Both feet must agree (within about 90 degrees): tips pointing at each other say nothing.
+  if (feet === 0 || forward.length() < 0.7 * feet) return { quarters: 0, rotation: new Matrix4() };
   const quarters = (((Math.round(Math.atan2(forward.x, forward.z) / (Math.PI / 2))) % 4) + 4) % 4;
   return { quarters, rotation: new Matrix4().makeRotationY(-quarters * (Math.PI / 2)) };
 }

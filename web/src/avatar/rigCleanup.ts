@@ -9,11 +9,12 @@
  *     so a rotated knee carries its foot.
  *  3. An unweighted root with a single child is removed (the child becomes the root), repeatedly.
  *  4. On request (`twinTrunk`, tried when a skeleton does not read as a humanoid without it): twin
- *     joints near the symmetry plane (x = 0), mirror images hanging from one joint, of which one
- *     carries the trunk on up, are merged into one joint on the plane. RigNet's symmetric clustering
- *     can split a wide torso's spine into two mirrored chains a few centimetres apart (the built-in
- *     sample does), with the legs on one and the head on the other: no biped can be read from that.
- *     Upper legs (going down) and clavicles (going out) are never merged.
+ *     joints near the symmetry plane (across x, through their parent), mirror images hanging from one
+ *     joint, of which one carries the body on upwards, are merged into one joint on the plane.
+ *     RigNet's symmetric clustering can split a wide torso's spine into two mirrored chains a few
+ *     centimetres apart (the built-in sample does), with the legs on one and the head on the other:
+ *     no biped can be read from that. Upper legs (going down) are never merged; clavicles going up
+ *     to the shoulders may be, which costs the clavicles, not the arms.
  * RigNet's own rigs pass through steps 1-3 unchanged: every joint but the tips carries weight.
  */
 import { deleteJoint, mergeSkeletonJoints, setParent } from '../app/skeletonEdits.ts';
@@ -27,7 +28,7 @@ const GROUND = 0.1;
 const FOOT_HEIGHT = 0.2;
 /** Twin trunk joints: at most this far either side of the plane, mirrored to within TWIN_MATCH,
  * below TWIN_TOP (ears and antennae above a head stay apart); fractions of the joints' height. */
-const TWIN_HALF_WIDTH = 0.08;
+const TWIN_HALF_WIDTH = 0.1;
 const TWIN_MATCH = 0.02;
 const TWIN_TOP = 0.85;
 
@@ -93,11 +94,16 @@ export function cleanRig(rig: RigResult, notes: string[] = [], options: CleanupO
 function remove(plan: Planning, j: number): void {
   const s = plan.skeleton;
   const heir = s.parents[j]! >= 0 ? s.parents[j]! : childLists(s.parents)[j]![0]!;
-  const weighted = Uint8Array.from(plan.weighted);
-  weighted[heir] = weighted[heir]! | weighted[j]!;
-  plan.weighted = Uint8Array.from([...weighted].filter((_, k) => k !== j));
+  handOnWeighted(plan, j, heir);
   plan.skeleton = deleteJoint(s, j);
   plan.steps.push({ remove: j });
+}
+
+/** Joint `from` is going: `to` carries its weight from now on, and from's flag leaves the list. */
+function handOnWeighted(plan: Planning, from: number, to: number): void {
+  const weighted = Uint8Array.from(plan.weighted);
+  weighted[to] = weighted[to]! | weighted[from]!;
+  plan.weighted = Uint8Array.from([...weighted].filter((_, k) => k !== from));
 }
 
 function removeDeadSubtrees(plan: Planning): void {
@@ -167,14 +173,11 @@ function mergeTwinTrunk(plan: Planning): void {
     const children = childLists(s.parents);
     const order = [s.root];
     for (let i = 0; i < order.length; i++) order.push(...children[order[i]!]!);
-    // The plane through the twins' parent (the input need not be centred on x = 0).
-    const out = (j: number, plane: number) => Math.abs(p(j)[0] - plane);
-    // A child that carries the trunk on: higher by a little, and not further out from the plane.
-    const carriesTrunk = (j: number, plane: number) =>
-      children[j]!.some((c) => p(c)[1] > p(j)[1] + TWIN_MATCH * height && out(c, plane) <= out(j, plane) + TWIN_MATCH * height);
+    // A child that carries the body on upwards (to the neck or the shoulders); upper legs go down.
+    const carriesTrunk = (j: number) => children[j]!.some((c) => p(c)[1] > p(j)[1] + TWIN_MATCH * height);
     search: for (const parent of order) {
       const kids = children[parent]!;
-      const plane = p(parent)[0];
+      const plane = p(parent)[0]; // through the twins' parent: the input need not be centred on x = 0
       for (const a of kids) {
         const pa = p(a);
         if (pa[0] <= plane || pa[0] - plane > TWIN_HALF_WIDTH * height || pa[1] - min[1] > TWIN_TOP * height) continue;
@@ -182,12 +185,10 @@ function mergeTwinTrunk(plan: Planning): void {
           const pb = p(b);
           if (b === a || Math.abs(pa[0] + pb[0] - 2 * plane) > TWIN_MATCH * height || Math.abs(pa[1] - pb[1]) > TWIN_MATCH * height ||
             Math.abs(pa[2] - pb[2]) > TWIN_MATCH * height) continue;
-          if (!carriesTrunk(a, plane) && !carriesTrunk(b, plane)) continue;
+          if (!carriesTrunk(a) && !carriesTrunk(b)) continue;
           const at: Point3 = [(pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2, (pa[2] + pb[2]) / 2];
           merged.push(`${s.names[a]} + ${s.names[b]}`);
-          const weighted = Uint8Array.from(plan.weighted);
-          weighted[a] = weighted[a]! | weighted[b]!;
-          plan.weighted = Uint8Array.from([...weighted].filter((_, k) => k !== b));
+          handOnWeighted(plan, b, a);
           plan.skeleton = mergeSkeletonJoints(s, a, b, at);
           plan.steps.push({ merge: b, into: a, at });
           found = true;

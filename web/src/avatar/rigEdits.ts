@@ -7,6 +7,7 @@
  *    (by the vertex's position along the bone, blended over a short band) goes to q;
  *  - removeJoint hands its weights to its parent (to its first child when it is the root);
  *  - mergeJoints folds one joint into another: its children and its weights go to the other;
+ *  - reattachJoint hangs a joint from another parent, the weights of its old bone going along;
  *  - reroot turns the bones on the path to the new root around: the weights on each such bone move
  *    to the joint that now starts it.
  * The input is never changed. New joints are appended, so existing joint indices stay valid
@@ -131,6 +132,29 @@ export function mergeJoints(rig: RigResult, a: number, b: number, at: Point3): R
   const heir = a - (a > b ? 1 : 0);
   const renumber = (k: number) => (k === b ? heir : k - (k > b ? 1 : 0));
   const influences = editInfluences(rig.influences, (_, list) => list.map(([k, w]) => [renumber(k), w]));
+  return { ...rig, skeleton, influences };
+}
+
+/**
+ * Hangs `child` from `parent` and moves the bone with it: of the old parent's weight, the part on
+ * vertices nearer the old bone (old parent -> child) than to its other bones goes to `parent`, the
+ * joint that now starts the bone to `child` (a head chain taken off a shoulder and hung from the chest).
+ */
+export function reattachJoint(rig: RigResult, child: number, parent: number): RigResult {
+  const s = rig.skeleton;
+  const old = s.parents[child]!;
+  const skeleton = setParent(s, child, parent);
+  if (old < 0) return { ...rig, skeleton };
+  const others = childLists(s.parents)[old]!.filter((c) => c !== child);
+  const positions = rig.mesh.positions;
+  const J = s.joints;
+  const influences = editInfluences(rig.influences, (v, list) =>
+    list.map(([k, w]): Influence => {
+      if (k !== old) return [k, w];
+      const own = segmentDistance2(positions, 3 * v, J, 3 * old, J, 3 * child);
+      return others.some((c) => segmentDistance2(positions, 3 * v, J, 3 * old, J, 3 * c) < own) ? [k, w] : [parent, w];
+    }),
+  );
   return { ...rig, skeleton, influences };
 }
 
