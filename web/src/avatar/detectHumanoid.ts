@@ -8,9 +8,11 @@
  *     the leaves reaching furthest out on either side above the legs (hands).
  *  2. Body frame from tree meeting points (the tree is taken undirected, so the root may be
  *     anywhere): hips = where the feet and the head meet, the arm branch points = where each hand
- *     joins the trunk; the higher of them is the chest joint C the arms hang from.
+ *     joins the trunk; the higher of them is the chest joint C the arms hang from (unless it lies
+ *     off the symmetry plane, a predicted head chain leaving from one shoulder: then the other).
  *  3. Checks that make it a biped: an upright trunk, hips between feet and head, arms branching
- *     from the trunk above the hips, hands out to the sides.
+ *     from the trunk above the hips, hands out to the sides rather than forward, two feet side by
+ *     side (not four, not one behind the other). Each failed check is a reason for the user.
  *  4. Chains labelled by position along them (a small assignment of labels to joints in order,
  *     against human proportions): legs, spine, neck and head, arms, fingers. A required bone with
  *     no joint becomes an Insertion: a joint to add on the segment between two labelled ones.
@@ -132,7 +134,7 @@ export function humanoidFrameOrReason(s: Skeleton): HumanoidFrame | string {
   // The chest is the other root when that one is on it, and both arms start there (symmetric labels).
   const other = chest === armL ? armR : armL;
   const offPlane = (j: number) => Math.abs(p(j)[0] - p(hips)[0]) > ON_PLANE * height;
-  if (offPlane(chest) && !offPlane(other) && at(other) > 0) [chest, armRoots] = [other, [other, other]];
+  if (offPlane(chest) && !offPlane(other)) [chest, armRoots] = [other, [other, other]];
 
   // An upright trunk, hips between feet and head, feet well below the hips.
   const up = sub(p(head), p(hips));
