@@ -53,7 +53,6 @@ export function upRotation(axis: UpAxis): Matrix4 {
 
 const AXES: UpAxis[] = ['+y', '+z', '-z', '-y', '+x', '-x'];
 
-
 function rotated(s: Skeleton, m: Matrix4): Skeleton {
   const joints = new Float32Array(s.joints.length);
   const v = new Vector3();
