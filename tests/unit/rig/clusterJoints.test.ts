@@ -5,7 +5,7 @@ import { clusterJoints } from '../../../web/src/rig/clusterJoints.ts';
 import { DEFAULT_THRESHOLD } from '../../../web/src/rig/clusteringDefaults.ts';
 import { box } from '../../fixtures/badInputs.ts';
 
-describe('clusterJoints: the default density threshold falls back when it leaves one joint', () => {
+describe('clusterJoints: the default density threshold falls back when it leaves one joint, or too many', () => {
   let core: RignetCore;
   beforeAll(async () => { core = await loadCore(); });
 
@@ -32,5 +32,26 @@ describe('clusterJoints: the default density threshold falls back when it leaves
     expect(Math.max(Math.abs(joints[0]!), Math.abs(joints[3]!))).toBeCloseTo(0.3, 2);
     expect(warnings).toHaveLength(1);
     expect(warnings[0]).toMatch(/^1 joint at the default density threshold .*: lowered it to \de-\d+ for 2 /);
+  });
+
+  // 250 separate spots inside the box (more than MAX_JOINTS), 5 points each: 150 of attention 1,
+  // 100 of attention 0.1. Shares (seeds' weights x densities) about 6.6e-3 and 6.6e-5: all pass the
+  // default 3e-5, only the heavy ones 3e-4.
+  const many = (() => {
+    const d: number[] = [], a: number[] = [];
+    let spot = 0;
+    for (let i = 0; i < 7 && spot < 250; i++) for (let j = 0; j < 7 && spot < 250; j++) for (let k = 0; k < 6 && spot < 250; k++, spot++) {
+      for (let r = 0; r < 5; r++) { d.push(-0.42 + 0.13 * i, 0.1 + 0.14 * k, -0.42 + 0.13 * j); a.push(spot < 150 ? 1 : 0.1); }
+    }
+    return { displaced: Float32Array.from(d), attention: Float32Array.from(a), bandwidth: 0.04 };
+  })();
+
+  it('the default is raised until at most MAX_JOINTS remain, and the user is told; an explicit one still refuses', () => {
+    const warnings: string[] = [];
+    const joints = clusterJoints(core, net, many, { symmetry: false, bandwidth: 0.04 }, warnings);
+    expect(joints.length / 3).toBe(150);
+    expect(warnings).toHaveLength(1);
+    expect(warnings[0]).toMatch(/^250 joints at the default density threshold .*: raised it to 3e-4 for 150 \(at most 200;/);
+    expect(() => clusterJoints(core, net, many, { symmetry: false, bandwidth: 0.04, threshold: DEFAULT_THRESHOLD })).toThrow(/250 joints found \(at most 200\)/);
   });
 });

@@ -40,6 +40,9 @@ export function weightBudgetExceeded(nJ: number, nV: number): string | null {
  * lowered tenfold at a time, down to MIN_THRESHOLD, with a warning; an explicit threshold is kept. */
 const MIN_DEFAULT_JOINTS = 2;
 const MIN_THRESHOLD = 1e-8;
+/** Likewise above MAX_JOINTS the default is raised tenfold at a time, up to MAX_THRESHOLD (a blob
+ * of a character, Slime: 240 joints at 3e-5), so the user gets a rig to correct rather than an error. */
+const MAX_THRESHOLD = 0.1;
 
 /** -> joints #J x 3, normalised frame, densest first. Notes for the user go to `warnings`. */
 export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField, o: ClusterOptions = {}, warnings: string[] = []): Float32Array {
@@ -68,6 +71,13 @@ export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField,
     while (joints.length / 3 < MIN_DEFAULT_JOINTS && threshold / 10 >= MIN_THRESHOLD) joints = cluster((threshold /= 10));
     if (joints.length / 3 > found) {
       warnings.push(`${found} joint${found === 1 ? '' : 's'} at the default density threshold ${DEFAULT_THRESHOLD}: lowered it to ${threshold.toExponential(0)} for ${joints.length / 3} (the mesh may be unlike the training data: check the skeleton)`);
+    }
+  }
+  if (o.threshold === undefined && joints.length / 3 > MAX_JOINTS) {
+    const found = joints.length / 3;
+    while (joints.length / 3 > MAX_JOINTS && threshold * 10 <= MAX_THRESHOLD) joints = cluster((threshold *= 10));
+    if (joints.length / 3 < found) {
+      warnings.push(`${found} joints at the default density threshold ${DEFAULT_THRESHOLD}: raised it to ${threshold.toExponential(0)} for ${joints.length / 3} (at most ${MAX_JOINTS}; the mesh may be unlike the training data: check the skeleton)`);
     }
   }
   const nJ = joints.length / 3;
