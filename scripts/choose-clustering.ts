@@ -7,8 +7,9 @@
  * uses by default. The candidates are the thresholds at the network's learnt h, as in the paper
  * (the mean-shift fine-tune learns h); --grid-h lets a fixed h win too. Session 3 measured why
  * that is the default: on all 270 val models h 0.05 beat the learnt 0.0418 by 1.1 IoU points
- * (55.1 against 54.0) with 18.6 joints per model against the references' 23.9 (the learnt h: 24.6),
- * and on the CC0 characters it left 5 of 30 humanoids readable as bipeds, against 13.
+ * (55.1 against 54.0) with 18.6 joints per model against the references' 23.9 (the learnt h: 24.6);
+ * too few joints is what a user cannot fix by hand (on the CC0 characters: 5 of 30 humanoids
+ * readable as bipeds at h 0.05, 6 at the learnt h, with the same networks and detection).
  *   npx tsx scripts/choose-clustering.ts [--limit N] [--grid-h]     (needs ../shared/data)
  */
 import { readFileSync, writeFileSync } from 'node:fs';
