@@ -72,6 +72,13 @@ function segmentDistance2(x: ArrayLike<number>, xo: number, a: ArrayLike<number>
   return d2;
 }
 
+/** Whether vertex v lies nearer the bone owner -> end than every bone owner -> c of `others`. */
+function onBone(rig: RigResult, v: number, owner: number, end: number, others: number[]): boolean {
+  const P = rig.mesh.positions, J = rig.skeleton.joints;
+  const own = segmentDistance2(P, 3 * v, J, 3 * owner, J, 3 * end);
+  return !others.some((c) => segmentDistance2(P, 3 * v, J, 3 * owner, J, 3 * c) < own);
+}
+
 function smoothstep(e0: number, e1: number, x: number): number {
   const t = Math.min(1, Math.max(0, (x - e0) / (e1 - e0)));
   return t * t * (3 - 2 * t);
@@ -146,14 +153,8 @@ export function reattachJoint(rig: RigResult, child: number, parent: number): Ri
   const skeleton = setParent(s, child, parent);
   if (old < 0) return { ...rig, skeleton };
   const others = childLists(s.parents)[old]!.filter((c) => c !== child);
-  const positions = rig.mesh.positions;
-  const J = s.joints;
   const influences = editInfluences(rig.influences, (v, list) =>
-    list.map(([k, w]): Influence => {
-      if (k !== old) return [k, w];
-      const own = segmentDistance2(positions, 3 * v, J, 3 * old, J, 3 * child);
-      return others.some((c) => segmentDistance2(positions, 3 * v, J, 3 * old, J, 3 * c) < own) ? [k, w] : [parent, w];
-    }),
+    list.map(([k, w]): Influence => (k === old && onBone(rig, v, old, child, others) ? [parent, w] : [k, w])),
   );
   return { ...rig, skeleton, influences };
 }
@@ -173,16 +174,11 @@ export function reroot(rig: RigResult, j: number): RigResult {
   for (let k = j; k >= 0; k = s.parents[k]!) path.push(k);
   const heirOf = new Map<number, number>(); // old owner of a turned bone -> its new owner
   for (let i = 0; i + 1 < path.length; i++) heirOf.set(path[i + 1]!, path[i]!);
-  const positions = rig.mesh.positions;
-  const J = s.joints;
   const influences = editInfluences(rig.influences, (v, list) =>
     list.map(([k, w]): Influence => {
       const heir = heirOf.get(k);
-      if (heir === undefined) return [k, w];
       // k's weight on this vertex belongs to the turned bone k -> heir unless another of k's bones is nearer.
-      const own = segmentDistance2(positions, 3 * v, J, 3 * k, J, 3 * heir);
-      const nearerElsewhere = children[k]!.some((c) => c !== heir && segmentDistance2(positions, 3 * v, J, 3 * k, J, 3 * c) < own);
-      return nearerElsewhere ? [k, w] : [heir, w];
+      return heir !== undefined && onBone(rig, v, k, heir, children[k]!.filter((c) => c !== heir)) ? [heir, w] : [k, w];
     }),
   );
   return { ...rig, skeleton: setRoot(s, j), influences };

@@ -102,8 +102,7 @@ export function formatBenchMarkdown(r: BenchReport): string {
       out.push(`The steps above run on the scene as given; the pipeline runs them on the network-resolution mesh (simplified to ${scenes[0]!.vertexBudget.toLocaleString('en')} vertices when larger) and its mean-shift on the displaced points the joint network makes, not on raw vertices. Here RigSession runs on each scene: the joint stage as in the app (networks, then the mean-shift on what they find), connectivity and skinning on the scene's own 40 joints. Core calls timed as in the pipeline tables; the core total is the geometric pipeline.`, '');
       out.push(`| scene | vertices | ${STAGES.join(' core ms | ')} core ms | **core total ms** | networks + JS ms |`, `|---|---|${STAGES.map(() => '---|').join('')}---|---|`);
       for (const s of scenes) {
-        const stageCore = (st: string) => Object.entries(s.coreMs).filter(([k]) => k.startsWith(`${st}.`)).reduce((t, [, v]) => t + v, 0);
-        out.push(`| ${s.scene} | ${s.vertices.toLocaleString('en')} | ${STAGES.map((st) => ms(stageCore(st))).join(' | ')} | **${ms(coreTotal(s))}** | ${ms(Math.max(0, s.totalMs - coreTotal(s)))} |`);
+        out.push(`| ${s.scene} | ${s.vertices.toLocaleString('en')} | ${STAGES.map((st) => ms(stageCoreMs(s, st))).join(' | ')} | **${ms(coreTotal(s))}** | ${ms(Math.max(0, s.totalMs - coreTotal(s)))} |`);
       }
       out.push('', ...coreCallTable(scenes), '');
     }
@@ -145,13 +144,15 @@ function coreCallTable(sizes: PipelineTimings[]): string[] {
       lines.push(`| ${stage} | ${k.slice(stage.length + 1)} | ${sizes.map((s) => ms(s.coreMs[k])).join(' | ')} |`);
     }
     // What is not in the core: networks (onnxruntime) and the TypeScript around them.
-    lines.push(`| ${stage} | *not core (networks, JS)* | ${sizes.map((s) => {
-      const core = Object.entries(s.coreMs).filter(([k]) => k.startsWith(`${stage}.`)).reduce((t, [, v]) => t + v, 0);
-      return ms(Math.max(0, s.stageMs[stage] - core));
-    }).join(' | ')} |`);
+    lines.push(`| ${stage} | *not core (networks, JS)* | ${sizes.map((s) => ms(Math.max(0, s.stageMs[stage] - stageCoreMs(s, stage)))).join(' | ')} |`);
   }
   lines.push(`| all | **core total** | ${sizes.map((s) => `**${ms(coreTotal(s))}**`).join(' | ')} |`);
   return lines;
+}
+
+/** Milliseconds of the core calls made in one stage ("stage.function" keys). */
+function stageCoreMs(s: PipelineTimings, stage: string): number {
+  return Object.entries(s.coreMs).filter(([k]) => k.startsWith(`${stage}.`)).reduce((t, [, v]) => t + v, 0);
 }
 
 function coreTotal(s: PipelineTimings): number {

@@ -5,7 +5,6 @@
  * Node and in a browser page (the caller measures memory, which each measures its own way).
  */
 import { median } from '../eval/median';
-import type { RigError } from '../core/rigError';
 import { RigSession, type RigEnvironment } from '../rig/rig';
 import type { StageName, TriangleMesh } from '../rig/types';
 import { timedCore } from './timedCore';
@@ -41,16 +40,7 @@ export async function benchPipeline(env: RigEnvironment, mesh: TriangleMesh, run
     const { core, timings } = timedCore(env.core);
     const t0 = performance.now();
     const session = RigSession.create({ core, nets: env.nets }, mesh, (stage) => { timings.label = stage; });
-    let found: Float32Array = new Float32Array(0);
-    const tJoints = performance.now();
-    try {
-      found = await session.joints();
-    } catch (error) {
-      // With bones given, the joints found only cost time: a scene unlike any character (a ball)
-      // may give more modes than the app accepts, after the work was done.
-      if (!bones || (error as RigError).code !== 'TOO_MANY_JOINTS') throw error;
-      session.seconds.joints = (performance.now() - tJoints) / 1000;
-    }
+    const found = await session.joints();
     const skeleton = await session.connect(bones ? bones.joints : found);
     await session.skin(bones ? { ...skeleton, parents: bones.parents, root: bones.parents.indexOf(-1) } : skeleton);
     totals.push(performance.now() - t0);

@@ -66,18 +66,15 @@ export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField,
   }).joints;
   let threshold = o.threshold ?? DEFAULT_THRESHOLD;
   let joints = cluster(threshold);
-  if (o.threshold === undefined && joints.length / 3 < MIN_DEFAULT_JOINTS) {
-    const found = joints.length / 3;
-    while (joints.length / 3 < MIN_DEFAULT_JOINTS && threshold / 10 >= MIN_THRESHOLD) joints = cluster((threshold /= 10));
-    if (joints.length / 3 > found) {
-      warnings.push(`${found} joint${found === 1 ? '' : 's'} at the default density threshold ${DEFAULT_THRESHOLD}: lowered it to ${threshold.toExponential(0)} for ${joints.length / 3} (the mesh may be unlike the training data: check the skeleton)`);
-    }
-  }
-  if (o.threshold === undefined && joints.length / 3 > MAX_JOINTS) {
-    const found = joints.length / 3;
-    while (joints.length / 3 > MAX_JOINTS && threshold * 10 <= MAX_THRESHOLD) joints = cluster((threshold *= 10));
-    if (joints.length / 3 < found) {
-      warnings.push(`${found} joints at the default density threshold ${DEFAULT_THRESHOLD}: raised it to ${threshold.toExponential(0)} for ${joints.length / 3} (at most ${MAX_JOINTS}; the mesh may be unlike the training data: check the skeleton)`);
+  const found = joints.length / 3;
+  // Only the default moves: tenfold at a time towards the allowed joint count, within its bounds.
+  const lower = found < MIN_DEFAULT_JOINTS, raise = found > MAX_JOINTS;
+  if (o.threshold === undefined && (lower || raise)) {
+    const next = (t: number) => (lower ? t / 10 : t * 10);
+    const outside = () => (lower ? joints.length / 3 < MIN_DEFAULT_JOINTS : joints.length / 3 > MAX_JOINTS);
+    while (outside() && next(threshold) >= MIN_THRESHOLD && next(threshold) <= MAX_THRESHOLD) joints = cluster((threshold = next(threshold)));
+    if (joints.length / 3 !== found) {
+      warnings.push(`${found} joint${found === 1 ? '' : 's'} at the default density threshold ${DEFAULT_THRESHOLD}: ${lower ? 'lowered' : 'raised'} it to ${threshold.toExponential(0)} for ${joints.length / 3} (${raise ? `at most ${MAX_JOINTS}; ` : ''}the mesh may be unlike the training data: check the skeleton)`);
     }
   }
   const nJ = joints.length / 3;
