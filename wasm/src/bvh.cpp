@@ -17,6 +17,7 @@
 #include <wasm_simd128.h>
 #endif
 
+#include "ray_triangle.h"
 #include "vec3.h"
 
 namespace rn {
@@ -27,8 +28,11 @@ constexpr int kBins = 16;
 // SAH bin of a centroid, clamped before the int conversion: with extents past FLT_MAX the scale
 // is 0 and (x - lo) * 0 is inf x 0 = NaN, whose conversion to int is undefined (fuzzer finding).
 // fmax turns NaN into 0; finite values get the same bin as plain truncation and clamping.
+// Clamped by comparisons, not fmin/fmax: those are libm calls in a native build without
+// -ffast-math, and this runs three times per triangle per level.
 inline int bin_of(float x, float lo, float scale) {
-  return int(std::fmin(std::fmax((x - lo) * scale, 0.0f), kBins - 1.0f));
+  const float t = (x - lo) * scale;
+  return t > 0.0f ? (t < kBins - 1.0f ? int(t) : kBins - 1) : 0;
 }
 constexpr int kMaxSahDepth = 64;  // past it: median splits, so depth <= 64 + log2(#F) = 89
 constexpr int kStack = 3 * 90 + 8;  // a 4-wide node visit adds at most 3 entries per level
@@ -69,16 +73,13 @@ struct BinaryNode {
   int count;  // 0: inner
 };
 
+// Lanes 0-2 are x, y, z (lane 3 unused), so a grow is one min and one max (SSE / simd128).
 struct Box {
-  float lo[3] = {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),
-                 std::numeric_limits<float>::infinity()};
-  float hi[3] = {-std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
-                 -std::numeric_limits<float>::infinity()};
-  void grow(const float* lo_, const float* hi_) {
-    for (int i = 0; i < 3; ++i) {
-      lo[i] = std::min(lo[i], lo_[i]);
-      hi[i] = std::max(hi[i], hi_[i]);
-    }
+  f4 lo = broadcast(std::numeric_limits<float>::infinity());
+  f4 hi = broadcast(-std::numeric_limits<float>::infinity());
+  void grow(f4 lo_, f4 hi_) {
+    lo = min4(lo, lo_);
+    hi = max4(hi, hi_);
   }
   float half_area() const {
     if (!(hi[0] >= lo[0])) return 0;
@@ -86,73 +87,6 @@ struct Box {
     return dx * dy + dy * dz + dz * dx;
   }
 };
-
-// A ray prepared for the watertight test: sheared so that it runs along +z from the origin.
-struct ShearedRay {
-  float o[3];
-  float inv[3];  // 1 / dir, finite (tiny components replaced) so box slabs never give NaN
-  int kx, ky, kz;
-  float sx, sy, sz;
-};
-
-ShearedRay make_ray(const float o[3], const float d[3]) {
-  ShearedRay r;
-  for (int i = 0; i < 3; ++i) {
-    r.o[i] = o[i];
-    float di = std::fabs(d[i]) < 1e-30f ? std::copysign(1e-30f, d[i]) : d[i];
-    r.inv[i] = 1.0f / di;
-  }
-  r.kz = 0;
-  if (std::fabs(d[1]) > std::fabs(d[r.kz])) r.kz = 1;
-  if (std::fabs(d[2]) > std::fabs(d[r.kz])) r.kz = 2;
-  r.kx = (r.kz + 1) % 3;
-  r.ky = (r.kx + 1) % 3;
-  if (d[r.kz] < 0) std::swap(r.kx, r.ky);  // keep the winding
-  r.sx = d[r.kx] / d[r.kz];
-  r.sy = d[r.ky] / d[r.kz];
-  r.sz = 1.0f / d[r.kz];
-  return r;
-}
-
-// Sign of the origin against the sheared 2D edge p -> q. Products of floats are exact in double,
-// so the sign is exact; an origin exactly on the edge's line is moved by (eps, eps^2).
-inline int edge_sign(double e, float px, float py, float qx, float qy) {
-  if (e > 0) return 1;
-  if (e < 0) return -1;
-  float dy = qy - py;
-  if (dy != 0) return dy > 0 ? -1 : 1;
-  float dx = qx - px;
-  if (dx != 0) return dx > 0 ? 1 : -1;
-  return 0;
-}
-
-// Watertight ray/triangle test: true with *t when the ray hits tri (9 floats) at t in
-// (0, t_limit).
-inline bool intersect(const ShearedRay& r, const float* tri, float t_limit, float* t) {
-  const float* a = tri;
-  const float* b = tri + 3;
-  const float* c = tri + 6;
-  const float az = a[r.kz] - r.o[r.kz], bz = b[r.kz] - r.o[r.kz], cz = c[r.kz] - r.o[r.kz];
-  const float ax = (a[r.kx] - r.o[r.kx]) - r.sx * az, ay = (a[r.ky] - r.o[r.ky]) - r.sy * az;
-  const float bx = (b[r.kx] - r.o[r.kx]) - r.sx * bz, by = (b[r.ky] - r.o[r.ky]) - r.sy * bz;
-  const float cx = (c[r.kx] - r.o[r.kx]) - r.sx * cz, cy = (c[r.ky] - r.o[r.ky]) - r.sy * cz;
-  const double U = double(cx) * by - double(cy) * bx;
-  const double V = double(ax) * cy - double(ay) * cx;
-  const double W = double(bx) * ay - double(by) * ax;
-  // Quick reject on strict signs, then resolve exact zeros.
-  if ((U < 0 || V < 0 || W < 0) && (U > 0 || V > 0 || W > 0)) return false;
-  const int su = edge_sign(U, cx, cy, bx, by);
-  const int sv = edge_sign(V, ax, ay, cx, cy);
-  const int sw = edge_sign(W, bx, by, ax, ay);
-  if (su == 0 || su != sv || sv != sw) return false;
-  const double det = U + V + W;
-  if (det == 0) return false;
-  const double T = (U * az + V * bz + W * cz) * double(r.sz);
-  const double tt = T / det;
-  if (!(tt > 0) || !(tt < t_limit)) return false;
-  *t = static_cast<float>(tt);
-  return *t > 0;
-}
 
 // Closest point of segment [a, b] to p as the weight of b.
 inline double segment_parameter(const Vec3& p, const Vec3& a, const Vec3& b) {
@@ -220,16 +154,20 @@ Bvh::Bvh(const float* V, int /*nV*/, const int* F, int nF) { build(V, F, nF); }
 
 void Bvh::build(const float* V, const int* F, int nF) {
   // 1. Binary binned-SAH tree over the triangles' boxes and centroids.
-  std::vector<float> lo(3 * size_t(nF)), hi(3 * size_t(nF)), cen(3 * size_t(nF));
-  for (int f = 0; f < nF; ++f)
-    for (int i = 0; i < 3; ++i) {
-      float a = V[3 * F[3 * f] + i], b = V[3 * F[3 * f + 1] + i], c = V[3 * F[3 * f + 2] + i];
-      lo[3 * f + i] = std::min(a, std::min(b, c));
-      hi[3 * f + i] = std::max(a, std::max(b, c));
-      cen[3 * f + i] = 0.5f * lo[3 * f + i] + 0.5f * hi[3 * f + i];
+  std::vector<f4> lo(nF), hi(nF), cen(nF);
+  for (int f = 0; f < nF; ++f) {
+    f4 p[3];
+    for (int k = 0; k < 3; ++k) {
+      const float* v = V + 3 * size_t(F[3 * f + k]);
+      p[k] = f4{v[0], v[1], v[2], 0.0f};
     }
+    lo[f] = min4(p[0], min4(p[1], p[2]));
+    hi[f] = max4(p[0], max4(p[1], p[2]));
+    cen[f] = broadcast(0.5f) * lo[f] + broadcast(0.5f) * hi[f];
+  }
   std::vector<int> order(nF);
   std::iota(order.begin(), order.end(), 0);
+  std::vector<int> scratch(nF);
   std::vector<BinaryNode> bin;
   bin.reserve(2 * size_t(nF));
   bin.push_back(BinaryNode{});
@@ -237,7 +175,7 @@ void Bvh::build(const float* V, const int* F, int nF) {
   // Pad boxes so that rounding in the slab test never culls a triangle that the exact
   // triangle test would hit.
   Box all;
-  for (int f = 0; f < nF; ++f) all.grow(&lo[3 * f], &hi[3 * f]);
+  for (int f = 0; f < nF; ++f) all.grow(lo[f], hi[f]);
   float extent = 0;
   for (int i = 0; i < 3; ++i) extent = std::max(extent, all.hi[i] - all.lo[i]);
   const float pad = 1e-6f * extent;
@@ -251,8 +189,8 @@ void Bvh::build(const float* V, const int* F, int nF) {
     Box box, cbox;
     for (int k = task.begin; k < task.end; ++k) {
       int f = order[k];
-      box.grow(&lo[3 * f], &hi[3 * f]);
-      cbox.grow(&cen[3 * f], &cen[3 * f]);
+      box.grow(lo[f], hi[f]);
+      cbox.grow(cen[f], cen[f]);
     }
     BinaryNode& node = bin[task.node];
     for (int i = 0; i < 3; ++i) {
@@ -279,9 +217,9 @@ void Bvh::build(const float* V, const int* F, int nF) {
       for (int k = task.begin; k < task.end; ++k) {
         const int f = order[k];
         for (int a = 0; a < 3; ++a) {
-          const int bi = bin_of(cen[3 * f + a], cbox.lo[a], scale[a]);
+          const int bi = bin_of(cen[f][a], cbox.lo[a], scale[a]);
           ++counts[a][bi];
-          bins[a][bi].grow(&lo[3 * f], &hi[3 * f]);
+          bins[a][bi].grow(lo[f], hi[f]);
         }
       }
       float best_cost = std::numeric_limits<float>::infinity();
@@ -317,17 +255,21 @@ void Bvh::build(const float* V, const int* F, int nF) {
         const float split_cost = node_area > 0 ? 1.0f + best_cost / node_area : float(n);
         if (split_cost >= float(n) && n <= kMaxLeaf) continue;  // SAH prefers a leaf
         const float s = scale[best_axis], base = cbox.lo[best_axis];
-        auto it = std::stable_partition(
-            order.begin() + task.begin, order.begin() + task.end, [&](int f) {
-              return bin_of(cen[3 * f + best_axis], base, s) <= best_split;
-            });
-        mid = int(it - order.begin());
+        // Stable partition through one scratch buffer (std::stable_partition allocates per node).
+        int left_end = task.begin, right_end = 0;
+        for (int k = task.begin; k < task.end; ++k) {
+          const int f = order[k];
+          if (bin_of(cen[f][best_axis], base, s) <= best_split) order[left_end++] = f;
+          else scratch[right_end++] = f;
+        }
+        std::copy(scratch.begin(), scratch.begin() + right_end, order.begin() + left_end);
+        mid = left_end;
         if (mid == task.begin || mid == task.end) mid = -1;
       }
     }
     if (mid < 0) {  // median split under a total order (centroid, index): deterministic
       std::sort(order.begin() + task.begin, order.begin() + task.end, [&](int f, int g) {
-        float cf = cen[3 * f + axis], cg = cen[3 * g + axis];
+        float cf = cen[f][axis], cg = cen[g][axis];
         return cf < cg || (cf == cg && f < g);
       });
       mid = task.begin + n / 2;

@@ -3,7 +3,7 @@
 // fixed, non-axis-aligned directions vote: a hole, a slit or a non-manifold fin can flip one
 // ray's parity but rarely two. Each direction has a different dominant axis, so from the centre
 // of a box at most one of them leaves through any one face. Crossings through shared edges and
-// vertices are counted once by the watertight triangle test (bvh.h).
+// vertices are counted once by the watertight triangle test (ray_triangle.h).
 //
 // RigNet voxelises the mesh (88^3, binvox) instead; parity on the surface itself needs no grid
 // and no resolution choice.
@@ -27,12 +27,19 @@ const float kDirections[3][3] = {
     {0.3015113f, -0.2156655f, 0.9287093f},
 };
 
+// The majority of the three rays' parities; crossings(i) counts along kDirections[i]. When the
+// first two agree the third cannot change the majority: it is cast only to break a tie.
+template <class Crossings>
+bool parity_vote(Crossings&& crossings) {
+  const int first = crossings(0) & 1, second = crossings(1) & 1;
+  if (first == second) return first != 0;
+  return (crossings(2) & 1) != 0;
+}
+
 }  // namespace
 
 bool point_inside(const Bvh& bvh, const float p[3]) {
-  int votes = 0;
-  for (int i = 0; i < 3; ++i) votes += bvh.count_crossings(p, kDirections[i]) & 1;
-  return votes >= 2;
+  return parity_vote([&](int i) { return bvh.count_crossings(p, kDirections[i]); });
 }
 
 // InsideTest's grid. Why its answers are point_inside's, for a closed mesh (every edge in an
@@ -80,7 +87,8 @@ bool closed_mesh(const int* F, int nF) {
 
 }  // namespace
 
-InsideTest::InsideTest(const Bvh& bvh, const float* V, int nV, const int* F, int nF) : bvh_(bvh) {
+InsideTest::InsideTest(const float* V, int nV, const int* F, int nF, float reach)
+    : V_(V), F_(F), nV_(nV), nF_(nF), reach_(reach) {
   if (nV <= 0 || nF <= 0 || !closed_mesh(F, nF)) return;
   float lo[3], hi[3], big = 0;
   for (int a = 0; a < 3; ++a) lo[a] = hi[a] = V[a];
@@ -146,6 +154,18 @@ InsideTest::InsideTest(const Bvh& bvh, const float* V, int nV, const int* F, int
   answer_.assign(components, -1);
 }
 
+int InsideTest::crossings(int direction, const float p[3]) {
+  std::unique_ptr<CrossingColumns>& columns = columns_[direction];
+  if (!columns) columns.reset(new CrossingColumns(V_, nV_, F_, nF_, kDirections[direction], reach_));
+  return columns->count(p);
+}
+
+// point_inside's vote, with the crossings counted in columns.
+bool InsideTest::exact(const float p[3]) {
+  ++exact_tests_;
+  return parity_vote([&](int i) { return crossings(i, p); });
+}
+
 bool InsideTest::operator()(const float p[3]) {
   if (label_.empty()) return exact(p);
   int c[3];
@@ -170,8 +190,8 @@ int rn_inside(const float* V, int nV, const int* F, int nF, const float* P, int 
     if (s != RN_OK) return s;
     if (nP < 0 || (nP > 0 && (!P || !inside_out))) return RN_ERR_INVALID_ARGUMENT;
     if ((s = rn::check_points(P, nP)) != RN_OK) return s;
-    const rn::Bvh bvh(V, nV, F, nF);
-    for (int i = 0; i < nP; ++i) inside_out[i] = rn::point_inside(bvh, P + 3 * size_t(i)) ? 1 : 0;
+    rn::InsideTest inside(V, nV, F, nF, rn::largest_coordinate(P, size_t(nP)));
+    for (int i = 0; i < nP; ++i) inside_out[i] = inside(P + 3 * size_t(i)) ? 1 : 0;
     return RN_OK;
   });
 }

@@ -26,7 +26,8 @@ struct Lcg {
 // by the grid, failing on any answer that differs from point_inside.
 int compare(const fx::Mesh& m, bool expect_grid, uint64_t seed) {
   const rn::Bvh bvh(m.V.data(), m.nV(), m.F.data(), m.nF());
-  rn::InsideTest inside(bvh, m.V.data(), m.nV(), m.F.data(), m.nF());
+  // Reach: the random points go up to 0.2 of the box beyond it; some far ones test every face.
+  rn::InsideTest inside(m.V.data(), m.nV(), m.F.data(), m.nF(), rn::largest_coordinate(m.V.data(), m.V.size() / 3));
   EXPECT_EQ(inside.has_grid(), expect_grid);
   float lo[3], hi[3];
   for (int a = 0; a < 3; ++a) lo[a] = hi[a] = m.V[a];
