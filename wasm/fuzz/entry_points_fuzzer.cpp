@@ -44,6 +44,13 @@ static void exercise(const float* V, int nV, const int* F, int nF, const FuzzMes
   std::vector<float> w(nV, 1.0f), modes(6 * nV), dens(2 * nV);
   int nModes = 0;
   rn_mean_shift(V, w.data(), nV, std::fabs(m.param), 0.3f, 40, 1e-5f, static_cast<int>(m.choice & 1), modes.data(), dens.data(), &nModes);
+  {
+    const float thresholds[3] = {0.0f, 1e-5f, std::fabs(std::sin(m.param))};
+    std::vector<float> tmodes(3 * 6 * size_t(nV)), tdens(3 * 2 * size_t(nV));
+    int counts[3];
+    rn_mean_shift_thresholds(V, w.data(), nV, std::fabs(m.param), 0.3f, 40, thresholds, 3,
+                             static_cast<int>(m.choice & 1), tmodes.data(), tdens.data(), counts);
+  }
   std::vector<float> cost(static_cast<size_t>(nJ) * nJ, 1.0f);
   std::vector<int> par(nJ);
   rn_minimum_spanning_tree(cost.data(), nJ, 0, J.data(), static_cast<int>(m.choice & 2), par.data());

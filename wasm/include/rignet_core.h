@@ -249,6 +249,17 @@ int rn_mean_shift(const float* P, const float* w, int nP, float bandwidth, float
                   int max_iters, float density_threshold, int symmetric, float* modes_out,
                   float* density_out, int* nModes_out);
 
+/* rn_mean_shift at nT density thresholds (1 <= nT <= RN_MAX_THRESHOLDS) for the cost of one:
+ * the seeds and their shares do not depend on the threshold, so they converge once and only the
+ * threshold and the non-maximum suppression run per threshold. Threshold t's modes go to
+ * modes_out + t x (2 x #P x 3) and its shares to density_out + t x (2 x #P) (capacities
+ * nT x 2 x #P x 3 and nT x 2 x #P), its count to nModes_out[t]; each is exactly what
+ * rn_mean_shift gives at that threshold. */
+#define RN_MAX_THRESHOLDS 64
+int rn_mean_shift_thresholds(const float* P, const float* w, int nP, float bandwidth, float step,
+                             int max_iters, const float* thresholds, int nT, int symmetric,
+                             float* modes_out, float* density_out, int* nModes_out);
+
 /* ------------------------------------------------------------------------------------------ */
 /* 8. Connectivity and skinning                                                                */
 /* ------------------------------------------------------------------------------------------ */

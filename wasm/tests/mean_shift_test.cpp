@@ -217,3 +217,53 @@ TEST(MeanShift, RefusesBadArguments) {
             RN_OK);
   EXPECT_EQ(n, 0);
 }
+
+// One convergence for several thresholds: each threshold's modes are exactly rn_mean_shift's.
+TEST(MeanShift, SeveralThresholdsMatchOneCallEach) {
+  Cloud c;
+  unsigned s = 12345;
+  auto next = [&] { return (s = s * 1103515245u + 12345u) / 4294967296.0f; };
+  for (int b = 0; b < 12; ++b) {  // blobs of different weights, some near the plane
+    const float x = 0.4f * next() - 0.1f, y = next(), z = 0.3f * next(), weight = 0.05f + next();
+    for (int k = 0; k < 20 + b * 10; ++k) c.add(x + 0.03f * next(), y + 0.03f * next(), z + 0.03f * next(), weight * next());
+  }
+  for (int k = 0; k < 30; ++k) c.add(next(), next(), next(), 0.01f * next());  // stray points
+  const std::vector<float> thresholds = {0.0f, 1e-6f, 1e-5f, 3e-5f, 1e-4f, 1e-3f, 1e-2f, 0.1f, 1.0f};
+  const int nT = int(thresholds.size()), cap = 2 * c.n();
+  for (int symmetric = 0; symmetric <= 1; ++symmetric)
+    for (float h : {0.0f, 0.02f, 0.05f}) {
+      std::vector<float> modes(size_t(nT) * cap * 3, NAN), share(size_t(nT) * cap, NAN);
+      std::vector<int> n(nT, -1);
+      ASSERT_EQ(rn_mean_shift_thresholds(c.P.data(), c.w.data(), c.n(), h, 0.3f, 40, thresholds.data(), nT,
+                                         symmetric, modes.data(), share.data(), n.data()), RN_OK);
+      int distinct = 0;
+      for (int t = 0; t < nT; ++t) {
+        const Result one = cluster(c, h, symmetric, thresholds[t]);
+        ASSERT_EQ(one.status, RN_OK);
+        ASSERT_EQ(n[t], one.n) << "threshold " << thresholds[t] << " h " << h << " symmetric " << symmetric;
+        distinct += t > 0 && n[t] != n[t - 1];
+        for (int i = 0; i < 3 * one.n; ++i) ASSERT_EQ(modes[size_t(3) * cap * t + i], one.modes[i]);
+        for (int i = 0; i < one.n; ++i) ASSERT_EQ(share[size_t(cap) * t + i], one.share[i]);
+      }
+      EXPECT_GE(distinct, 2) << "the thresholds should keep different numbers of modes (h " << h << ")";
+    }
+}
+
+TEST(MeanShift, SeveralThresholdsRefuseBadArguments) {
+  Cloud c;
+  c.blob(0.1f, 0.2f, 0.0f, 0.004f, 4.0f, 1.0f);
+  std::vector<float> modes(64 * 6 * c.n() * 3), share(64 * 2 * c.n());
+  std::vector<int> n(65);
+  const float good[2] = {1e-5f, 1e-3f}, negative[2] = {1e-5f, -1.0f}, nan[2] = {NAN, 1e-3f};
+  auto call = [&](const float* t, int nT) {
+    return rn_mean_shift_thresholds(c.P.data(), c.w.data(), c.n(), 0.04f, 0.3f, 40, t, nT, 1, modes.data(), share.data(), n.data());
+  };
+  EXPECT_EQ(call(good, 2), RN_OK);
+  EXPECT_EQ(call(good, 0), RN_ERR_INVALID_ARGUMENT);
+  EXPECT_EQ(call(nullptr, 2), RN_ERR_INVALID_ARGUMENT);
+  EXPECT_EQ(call(negative, 2), RN_ERR_INVALID_ARGUMENT);
+  EXPECT_EQ(call(nan, 2), RN_ERR_NON_FINITE);
+  std::vector<float> many(RN_MAX_THRESHOLDS + 1, 1e-5f);
+  EXPECT_EQ(call(many.data(), RN_MAX_THRESHOLDS + 1), RN_ERR_INVALID_ARGUMENT);
+  EXPECT_EQ(call(many.data(), RN_MAX_THRESHOLDS), RN_OK);
+}

@@ -285,6 +285,20 @@ int main() {
     run(Q, wq, 0.0f, 1);
   }
   print("rn_mean_shift");
+  {
+    std::vector<float> w(nV);
+    Random r{11};
+    for (float& x : w) x = 0.01f + r.next();
+    const float thresholds[3] = {0.0f, 1e-5f, 1e-2f};
+    std::vector<float> modes(3 * 6 * w.size()), share(3 * 2 * w.size());
+    std::vector<int> count(3);
+    mix(rn_mean_shift_thresholds(normalized.data(), w.data(), int(w.size()), 0.04f, 0.3f, 40, thresholds, 3, 1,
+                                 modes.data(), share.data(), count.data()));
+    mix(count);
+    mix(modes);
+    mix(share);
+  }
+  print("rn_mean_shift_thresholds");
 
   // 8. Connectivity and skinning.
   {

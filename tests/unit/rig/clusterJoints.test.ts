@@ -54,4 +54,20 @@ describe('clusterJoints: the default density threshold falls back when it leaves
     expect(warnings[0]).toMatch(/^250 joints at the default density threshold .*: raised it to 3e-4 for 150 \(at most 200;/);
     expect(() => clusterJoints(core, net, many, { symmetry: false, bandwidth: 0.04, threshold: DEFAULT_THRESHOLD })).toThrow(/250 joints found \(at most 200\)/);
   });
+
+  it('meanShiftAtThresholds gives, for each threshold, exactly what meanShift gives at it', () => {
+    const points = Float32Array.from(displaced, (x, i) => x + 0.01 * Math.sin(i * 12.9898));  // spread clusters
+    const weights = Float32Array.from(attention);
+    const thresholds = [1e-8, 1e-5, 1e-3, 0.3];
+    for (const symmetric of [false, true]) {
+      const all = core.meanShiftAtThresholds(points, weights, { bandwidth: 0.04, symmetric }, thresholds);
+      expect(all).toHaveLength(thresholds.length);
+      thresholds.forEach((t, i) => {
+        const one = core.meanShift(points, weights, { bandwidth: 0.04, symmetric, densityThreshold: t });
+        expect(all[i]!.joints).toEqual(one.joints);
+        expect(all[i]!.density).toEqual(one.density);
+      });
+      expect(new Set(all.map((r) => r.joints.length)).size).toBeGreaterThan(1);  // the thresholds differ
+    }
+  });
 });

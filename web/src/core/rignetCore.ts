@@ -23,6 +23,10 @@ export interface RepairedMesh {
   report: RepairReport;
 }
 
+export interface MeanShiftOptions { bandwidth: number; step?: number; maxIters?: number; symmetric?: boolean }
+/** Joints #J x 3 (densest first) and each one's share of the density. */
+export interface MeanShiftModes { joints: Float32Array; density: Float32Array }
+
 /** {s, cx, ymin, cz}: normalised p' = ((x - cx) s, (y - ymin) s, (z - cz) s). */
 export type Normalization = Float32Array;
 
@@ -317,16 +321,26 @@ export class RignetCore {
 
   // ---- 7. mean shift -------------------------------------------------------------------------
 
-  meanShift(points: ArrayLike<number>, weights: ArrayLike<number>, o: { bandwidth: number; step?: number; maxIters?: number; densityThreshold?: number; symmetric?: boolean }): { joints: Float32Array; density: Float32Array } {
+  meanShift(points: ArrayLike<number>, weights: ArrayLike<number>, o: MeanShiftOptions & { densityThreshold?: number }): MeanShiftModes {
+    return this.meanShiftAtThresholds(points, weights, o, [o.densityThreshold ?? 1e-5])[0]!;
+  }
+
+  /** meanShift at each density threshold, for the cost of one: the seeds converge once
+   * (rn_mean_shift_thresholds); result t is exactly meanShift's at thresholds[t]. */
+  meanShiftAtThresholds(points: ArrayLike<number>, weights: ArrayLike<number>, o: MeanShiftOptions, thresholds: readonly number[]): MeanShiftModes[] {
     const nP = checkTriples('meanShift', points, 'points');
     if (weights.length !== nP) throw new RigError(this.stage, 'RN_ERR_INVALID_ARGUMENT', `meanShift: ${weights.length} weights for ${nP} points`);
+    const nT = thresholds.length;
     return this.run((h, call) => {
       const cap = Math.max(2 * nP, 1);
-      const pm = h.alloc(cap * 12), pd = h.alloc(cap * 4), cnt = h.alloc(4);
-      call('rn_mean_shift', h.input(f32(points)), h.input(f32(weights)), nP, o.bandwidth, o.step ?? 0.3, o.maxIters ?? 40,
-        o.densityThreshold ?? 1e-5, o.symmetric === false ? 0 : 1, pm, pd, cnt);
-      const n = h.read<Int32Array>(Int32Array, cnt, 1)[0];
-      return { joints: h.read(Float32Array, pm, n * 3), density: h.read(Float32Array, pd, n) };
+      const pm = h.alloc(nT * cap * 12), pd = h.alloc(nT * cap * 4), cnt = h.alloc(nT * 4);
+      call('rn_mean_shift_thresholds', h.input(f32(points)), h.input(f32(weights)), nP, o.bandwidth, o.step ?? 0.3, o.maxIters ?? 40,
+        h.input(f32(thresholds)), nT, o.symmetric === false ? 0 : 1, pm, pd, cnt);
+      const counts = h.read<Int32Array>(Int32Array, cnt, nT);
+      return Array.from(counts, (n, t) => ({
+        joints: h.read(Float32Array, pm + t * cap * 12, n * 3),
+        density: h.read(Float32Array, pd + t * cap * 4, n),
+      }));
     });
   }
 

@@ -44,6 +44,14 @@ const MIN_THRESHOLD = 1e-8;
  * of a character, Slime: 240 joints at 3e-5), so the user gets a rig to correct rather than an error. */
 const MAX_THRESHOLD = 0.1;
 
+/** t, then t / 10, t / 100 ... down to MIN_THRESHOLD, then t x 10 ... up to MAX_THRESHOLD. */
+function thresholdLadder(t: number): number[] {
+  const ladder = [t];
+  for (let x = t / 10; x >= MIN_THRESHOLD; x /= 10) ladder.push(x);
+  for (let x = t * 10; x <= MAX_THRESHOLD; x *= 10) ladder.push(x);
+  return ladder;
+}
+
 /** -> joints #J x 3, normalised frame, densest first. Notes for the user go to `warnings`. */
 export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField, o: ClusterOptions = {}, warnings: string[] = []): Float32Array {
   const c = core.forStage('joints');
@@ -59,20 +67,21 @@ export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField,
     points.set(field.displaced.subarray(3 * v, 3 * v + 3), 3 * i);
     weights[i] = Math.max(field.attention[v], 1e-6);
   });
-  const cluster = (densityThreshold: number) => c.meanShift(points, weights, {
-    bandwidth: o.bandwidth ?? DEFAULT_BANDWIDTH ?? field.bandwidth,
-    densityThreshold,
-    symmetric: o.symmetry ?? true,
-  }).joints;
-  let threshold = o.threshold ?? DEFAULT_THRESHOLD;
-  let joints = cluster(threshold);
+  const options = { bandwidth: o.bandwidth ?? DEFAULT_BANDWIDTH ?? field.bandwidth, symmetric: o.symmetry ?? true };
+  // The fallback's thresholds come from the same converged seeds: all in one core call.
+  const ladder = o.threshold === undefined ? thresholdLadder(DEFAULT_THRESHOLD) : [o.threshold];
+  const results = c.meanShiftAtThresholds(points, weights, options, ladder).map((r) => r.joints);
+  let threshold = ladder[0]!, joints = results[0]!;
   const found = joints.length / 3;
   // Only the default moves: tenfold at a time towards the allowed joint count, within its bounds.
   const lower = found < MIN_DEFAULT_JOINTS, raise = found > MAX_JOINTS;
-  if (o.threshold === undefined && (lower || raise)) {
-    const next = (t: number) => (lower ? t / 10 : t * 10);
-    const outside = () => (lower ? joints.length / 3 < MIN_DEFAULT_JOINTS : joints.length / 3 > MAX_JOINTS);
-    while (outside() && next(threshold) >= MIN_THRESHOLD && next(threshold) <= MAX_THRESHOLD) joints = cluster((threshold = next(threshold)));
+  if (lower || raise) {
+    const outside = (j: Float32Array) => (lower ? j.length / 3 < MIN_DEFAULT_JOINTS : j.length / 3 > MAX_JOINTS);
+    for (let t = 1; t < ladder.length && outside(joints); t++) {
+      if (lower !== ladder[t]! < ladder[0]!) continue;  // the other direction's rungs
+      threshold = ladder[t]!;
+      joints = results[t]!;
+    }
     if (joints.length / 3 !== found) {
       warnings.push(`${found} joint${found === 1 ? '' : 's'} at the default density threshold ${DEFAULT_THRESHOLD}: ${lower ? 'lowered' : 'raised'} it to ${threshold.toExponential(0)} for ${joints.length / 3} (${raise ? `at most ${MAX_JOINTS}; ` : ''}the mesh may be unlike the training data: check the skeleton)`);
     }
