@@ -43,23 +43,24 @@ for (const entry of entries) {
   const refJoints = scale(ref.skeleton.joints);
   const diameters = env.core.localShapeDiameter(scale(ref.mesh.positions), ref.mesh.faces, refJoints, ref.skeleton.parents);
   const session = RigSession.create(env, ref.mesh);
-  for (const h of BANDWIDTHS) for (const threshold of THRESHOLDS) {
-    const key = `${h} ${threshold}`;
-    const acc = sums.get(key) ?? { iou: 0, j2j: 0, joints: 0, n: 0 };
-    let joints: Float32Array;
-    try {
-      // Explicit, so a default already in clusteringDefaults.ts cannot stand in for the learnt h.
-      joints = await session.joints({ bandwidth: h || session.networkBandwidth, threshold });
-    } catch {
-      acc.n++; sums.set(key, acc); continue;  // no joint / too many joints: IoU 0, counted
-    }
+  for (const h of BANDWIDTHS) {
+    // Explicit, so a default already in clusteringDefaults.ts cannot stand in for the learnt h
+    // (0 comes last: by then the network has run and its h is known).
+    const bandwidth = h || session.networkBandwidth!;
+    const results = await session.jointsAtThresholds({ bandwidth }, THRESHOLDS);
     learnt = session.networkBandwidth ?? learnt;
-    const nJ = joints.length / 3;
-    const star = Int32Array.from({ length: nJ }, (_, j) => (j === 0 ? -1 : 0));  // bones unused here
-    const m = skeletonMetrics({ joints: scale(joints), parents: star }, { joints: refJoints, parents: ref.skeleton.parents }, diameters);
-    if (m.valid) { acc.iou += m.iou; acc.j2j += m.cdJ2J; acc.joints += nJ; }
-    acc.n++;
-    sums.set(key, acc);
+    THRESHOLDS.forEach((threshold, t) => {
+      const key = `${h} ${threshold}`;
+      const acc = sums.get(key) ?? { iou: 0, j2j: 0, joints: 0, n: 0 };
+      const joints = results[t]!;
+      acc.n++;
+      sums.set(key, acc);
+      if (!(joints instanceof Float32Array)) return;  // no joint / too many joints: IoU 0, counted
+      const nJ = joints.length / 3;
+      const star = Int32Array.from({ length: nJ }, (_, j) => (j === 0 ? -1 : 0));  // bones unused here
+      const m = skeletonMetrics({ joints: scale(joints), parents: star }, { joints: refJoints, parents: ref.skeleton.parents }, diameters);
+      if (m.valid) { acc.iou += m.iou; acc.j2j += m.cdJ2J; acc.joints += nJ; }
+    });
   }
   process.stderr.write('.');
 }

@@ -52,8 +52,9 @@ function thresholdLadder(t: number): number[] {
   return ladder;
 }
 
-/** -> joints #J x 3, normalised frame, densest first. Notes for the user go to `warnings`. */
-export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField, o: ClusterOptions = {}, warnings: string[] = []): Float32Array {
+/** The joints (#J x 3, normalised frame, densest first) at each density threshold, from one
+ * convergence of the mean-shift; no count checks (clusterJoints makes them). */
+export function clusterAtThresholds(core: RignetCore, field: JointField, net: NetMesh, o: Omit<ClusterOptions, 'threshold'>, thresholds: readonly number[]): Float32Array[] {
   const c = core.forStage('joints');
   const nV = field.attention.length;
   const inside = c.inside(net.positions, net.faces, field.displaced);
@@ -68,9 +69,24 @@ export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField,
     weights[i] = Math.max(field.attention[v], 1e-6);
   });
   const options = { bandwidth: o.bandwidth ?? DEFAULT_BANDWIDTH ?? field.bandwidth, symmetric: o.symmetry ?? true };
+  return c.meanShiftAtThresholds(points, weights, options, thresholds).map((r) => r.joints);
+}
+
+/** Why #J joints cannot be rigged (none, too many, too many weights), or null when they can. */
+export function jointCountProblem(nJ: number, net: NetMesh): RigError | null {
+  if (nJ === 0) return new RigError('joints', 'NO_JOINTS', 'no joint found: lower the density threshold');
+  if (nJ > MAX_JOINTS) {
+    return new RigError('joints', 'TOO_MANY_JOINTS', `${nJ} joints found (at most ${MAX_JOINTS}): raise the bandwidth or the density threshold`);
+  }
+  const tooLarge = weightBudgetExceeded(nJ, net.fullVertices);
+  return tooLarge ? new RigError('joints', 'TOO_LARGE', `${tooLarge}; raise the bandwidth for fewer joints, or decimate the mesh`) : null;
+}
+
+/** -> joints #J x 3, normalised frame, densest first. Notes for the user go to `warnings`. */
+export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField, o: ClusterOptions = {}, warnings: string[] = []): Float32Array {
   // The fallback's thresholds come from the same converged seeds: all in one core call.
   const ladder = o.threshold === undefined ? thresholdLadder(DEFAULT_THRESHOLD) : [o.threshold];
-  const results = c.meanShiftAtThresholds(points, weights, options, ladder).map((r) => r.joints);
+  const results = clusterAtThresholds(core, field, net, o, ladder);
   let threshold = ladder[0]!, joints = results[0]!;
   const found = joints.length / 3;
   // Only the default moves: tenfold at a time towards the allowed joint count, within its bounds.
@@ -86,12 +102,7 @@ export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField,
       warnings.push(`${found} joint${found === 1 ? '' : 's'} at the default density threshold ${DEFAULT_THRESHOLD}: ${lower ? 'lowered' : 'raised'} it to ${threshold.toExponential(0)} for ${joints.length / 3} (${raise ? `at most ${MAX_JOINTS}; ` : ''}the mesh may be unlike the training data: check the skeleton)`);
     }
   }
-  const nJ = joints.length / 3;
-  if (nJ === 0) throw new RigError('joints', 'NO_JOINTS', 'no joint found: lower the density threshold');
-  if (nJ > MAX_JOINTS) {
-    throw new RigError('joints', 'TOO_MANY_JOINTS', `${nJ} joints found (at most ${MAX_JOINTS}): raise the bandwidth or the density threshold`);
-  }
-  const tooLarge = weightBudgetExceeded(nJ, net.fullVertices);
-  if (tooLarge) throw new RigError('joints', 'TOO_LARGE', `${tooLarge}; raise the bandwidth for fewer joints, or decimate the mesh`);
+  const problem = jointCountProblem(joints.length / 3, net);
+  if (problem) throw problem;
   return joints;
 }

@@ -9,7 +9,7 @@ import type { RignetCore } from '../core/rignetCore';
 import { RigError } from '../core/rigError';
 import { runJointNet, type JointField } from '../nets/jointNet';
 import type { Nets } from '../nets/netSession';
-import { clusterJoints, weightBudgetExceeded, type ClusterOptions } from './clusterJoints';
+import { clusterAtThresholds, clusterJoints, jointCountProblem, weightBudgetExceeded, type ClusterOptions } from './clusterJoints';
 import { DEFAULT_BANDWIDTH } from './clusteringDefaults';
 import { connectJoints } from './connectJoints';
 import { predictSkin } from './predictSkin';
@@ -78,6 +78,15 @@ export class RigSession {
     const normalized = clusterJoints(this.env.core, net, this.field, o, this.clusterWarnings);
     this.seconds.joints = now() - t;
     return this.env.core.applyDenormalization(normalized, this.prepared.transform);
+  }
+
+  /** Joints in input units at each density threshold (one mean-shift convergence for all), or the
+   * error joints() would throw at that threshold; no fallback. For choosing the defaults on val. */
+  async jointsAtThresholds(o: Omit<ClusterOptions, 'threshold'>, thresholds: readonly number[]): Promise<(Float32Array | RigError)[]> {
+    const net = this.prepared.net;
+    this.field ??= await runJointNet(this.env.nets, net.positions, net.oneRing, net.geoNeighbors);
+    return clusterAtThresholds(this.env.core, this.field, net, o, thresholds).map((joints) =>
+      jointCountProblem(joints.length / 3, net) ?? this.env.core.applyDenormalization(joints, this.prepared.transform));
   }
 
   /** Connect joints (input units) into a skeleton. */
