@@ -398,6 +398,18 @@ describe.skipIf(!existsSync(SAMPLE))('rigging requests, with stand-in workers', 
     expect(await page.isEnabled('#rig-run')).toBe(true);
   });
 
+  it('a fresh rig asks for the default density threshold until the slider leaves it', async () => {
+    const page = await freshPage('chain');
+    await page.click('#rig-run');
+    await page.waitForFunction(() => document.body.dataset.rig === 'ready');
+    expect(await dataset(page, 'joints')).toBe('4'); // no explicit threshold: the stub adds no joint
+    expect(await page.textContent('#threshold-value')).toMatch(/\(default\)$/);
+    await page.fill('#threshold', '-3');
+    await page.dispatchEvent('#threshold', 'change');
+    await page.waitForFunction(() => document.body.dataset.joints === '5'); // explicit now
+    expect(await page.textContent('#threshold-value')).not.toMatch(/default/);
+  });
+
   it('rigs, re-clusters from the level-of-detail slider, and updates the rig after an edit', async () => {
     const page = await freshPage('chain');
     await page.click('#rig-run');

@@ -6,6 +6,7 @@
  * (a log slider, 1e-6 .. 1e-2) and left/right symmetry. It only shows state and reports clicks.
  */
 import type { ClusterOptions } from '../rig/clusterJoints.ts';
+import { DEFAULT_THRESHOLD } from '../rig/clusteringDefaults.ts';
 import type { StageName } from '../rig/types.ts';
 
 export interface RigPanelEvents {
@@ -19,8 +20,10 @@ export interface RigPanelEvents {
 export type MessageKind = 'info' | 'warning' | 'error';
 
 const STAGES: StageName[] = ['preprocess', 'joints', 'connectivity', 'skinning'];
-/** RigNet's default density threshold. */
-const DEFAULT_THRESHOLD_LOG10 = -5;
+/** The slider starts at the pipeline's default threshold (chosen on val). While it is there the
+ * default itself is asked for, not the slider's rounding of it, so a fresh rig from the app is the
+ * CLI's and the eval's, fallback included (clusterJoints lowers or raises only the default). */
+const DEFAULT_THRESHOLD_LOG10 = Math.log10(DEFAULT_THRESHOLD);
 
 function byId<T extends HTMLElement>(id: string): T {
   const found = document.getElementById(id);
@@ -55,6 +58,7 @@ export class RigPanel {
       input.addEventListener('change', () => events.recluster(this.clusterOptions(true)));
     }
     this.symmetry.addEventListener('change', () => events.recluster(this.clusterOptions(true)));
+    this.threshold.value = String(DEFAULT_THRESHOLD_LOG10);
     this.showValues();
   }
 
@@ -144,16 +148,21 @@ export class RigPanel {
   private clusterOptions(withBandwidth: boolean): ClusterOptions {
     return {
       ...(withBandwidth ? { bandwidth: Number(this.bandwidth.value) } : {}),
-      threshold: 10 ** Number(this.threshold.value),
+      ...(this.thresholdAtDefault() ? {} : { threshold: 10 ** Number(this.threshold.value) }),
       symmetry: this.symmetry.checked,
     };
+  }
+
+  /** Within half a slider step of the default. */
+  private thresholdAtDefault(): boolean {
+    return Math.abs(Number(this.threshold.value) - DEFAULT_THRESHOLD_LOG10) <= Number(this.threshold.step) / 2 + 1e-9;
   }
 
   private showValues(): void {
     const h = Number(this.bandwidth.value);
     const learnt = this.learnt !== undefined && Math.abs(h - this.learnt) < 5e-4 ? ' (learnt)' : '';
     this.bandwidthValue.textContent = `h = ${h.toFixed(3)}${learnt}`;
-    this.thresholdValue.textContent = scientific(10 ** Number(this.threshold.value));
+    this.thresholdValue.textContent = this.thresholdAtDefault() ? `${scientific(DEFAULT_THRESHOLD)} (default)` : scientific(10 ** Number(this.threshold.value));
   }
 }
 
