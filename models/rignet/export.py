@@ -1,8 +1,8 @@
 """Export trained networks to ONNX for onnxruntime-web (models/onnx/<net>.onnx + tensors.json).
 
-    python -m models.rignet.export [--nets joint bone root skin] [--ckpt DIR] [--out models/onnx]
+    python -m models.rignet.export [--nets joint bone root skin] [--ckpt DIR] [--out models/onnx] [--run skin=skin-wide]
 
-Takes <ckpt>/<net>/best.pt (else latest.pt; for joint, <ckpt>/joint-ms first). Vertex and joint counts are dynamic; neighbour lists
+Takes <ckpt>/<net>/best.pt (else latest.pt; for joint, <ckpt>/joint-ms first; --run NET=RUN: <ckpt>/RUN). Vertex and joint counts are dynamic; neighbour lists
 are int32 (what the geometry core writes), so the app passes the core's arrays straight through.
 The ONNX metadata_props carry: config (the checkpoint's JSON config, which rebuilds the PyTorch
 model), git_commit, steps, epochs, val_loss, feature_config. The input/output names, dtypes and
@@ -157,12 +157,16 @@ def main(argv=None):
     ap.add_argument("--nets", nargs="*", default=list(TENSORS))
     ap.add_argument("--ckpt", default=os.environ.get("RIGNET_CKPT", "/work/cache/checkpoints"))
     ap.add_argument("--out", default=str(OUT))
+    ap.add_argument("--run", action="append", default=[], metavar="NET=RUN",
+                    help="export NET from the run RUN instead (e.g. skin=skin-wide, after comparing their validation)")
     a = ap.parse_args(argv)
+    chosen = dict(r.split("=", 1) for r in a.run)
     out = Path(a.out)
     total = 0
     for net in a.nets:
         # The joint net's mean-shift fine-tune (run joint-ms) supersedes its pretraining when present.
-        runs = [Path(a.ckpt) / r for r in ((f"{net}-ms", net) if net == "joint" else (net,))]
+        names = (chosen[net],) if net in chosen else (f"{net}-ms", net) if net == "joint" else (net,)
+        runs = [Path(a.ckpt) / r for r in names]
         d = next((r for r in runs if (r / "latest.pt").exists()), runs[-1])
         ckpt = d / "best.pt" if (d / "best.pt").exists() else d / "latest.pt"
         if not ckpt.exists():

@@ -270,8 +270,10 @@ int rn_mean_shift_thresholds(const float* P, const float* w, int nP, float bandw
  * first, hangs from the tree joint that reached that cost first.
  * symmetric != 0 with joint positions J (#J x 3; J may be NULL otherwise): a joint's mirror twin
  * is the nearest other joint within 0.02 of its mirror image across x = 0, neither on the plane
- * |x| <= 0.02. When bone i -> j is added, i and j have twins i', j', i' is in the tree and j' is
- * not, bone i' -> j' is added at once too (unless its cost is +inf) (RigNet).
+ * |x| <= 0.02. The costs are first made mirror-symmetric (cost(i, j) -> the mean of cost(i, j)
+ * and cost(i', j'), a joint without a twin standing for itself); then, when bone i -> j is
+ * added, i and j have twins i', j', i' is in the tree and j' is not, bone i' -> j' is added at
+ * once too (unless its cost is +inf) (RigNet).
  * Errors: INVALID_ARGUMENT (root out of range, or +inf costs cut a joint off), NON_FINITE (NaN or
  * -inf cost), TOO_LARGE. */
 int rn_minimum_spanning_tree(const float* cost, int nJ, int root, const float* J, int symmetric,

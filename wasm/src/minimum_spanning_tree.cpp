@@ -7,6 +7,11 @@
 // (-x, y, z) (lowest index on ties), neither of the two on the plane |x| <= 0.02. When Prim adds
 // bone i -> j and i, j have twins i', j' with i' already in the tree and j' not, bone i' -> j' is
 // added at once as well (unless its cost is +inf), so a left limb implies its right twin.
+// Before Prim the costs are made mirror-symmetric: cost(i, j) becomes the mean of cost(i, j) and
+// cost(i', j') (a joint without a twin stands for itself; +inf stays +inf). BoneNet is not
+// mirror-equivariant, and with its raw costs a joint could join the tree from the wrong side
+// before its twin's bone was added, leaving a left knee hung from the thigh and the right one
+// from the shin (seen on the built-in sample).
 //
 // Ties: the next joint is the outside joint of least cost to the tree, the lowest index among
 // equals; its parent is the tree joint that first reached that cost (keys drop only on strictly
@@ -99,7 +104,17 @@ extern "C" int rn_minimum_spanning_tree(const float* cost, int nJ, int root, con
       twin = mirror_twins(J, nJ);
     }
 
-    Prim prim(cost, nJ, parents_out);
+    std::vector<float> mirrored;
+    if (symmetric) {
+      mirrored.resize(size_t(n));
+      auto self_or_twin = [&](int a) { return twin[a] >= 0 ? twin[a] : a; };
+      for (int i = 0; i < nJ; ++i)
+        for (int j = 0; j < nJ; ++j) {
+          const float a = cost[long(i) * nJ + j], b = cost[long(self_or_twin(i)) * nJ + self_or_twin(j)];
+          mirrored[size_t(i) * nJ + j] = 0.5f * a + 0.5f * b;  // +inf if either is
+        }
+    }
+    Prim prim(symmetric ? mirrored.data() : cost, nJ, parents_out);
     prim.add(root, -1);
     for (int added = 1; added < nJ;) {
       const int j = prim.next();

@@ -69,6 +69,25 @@ TEST(MinimumSpanningTree, SymmetricTGivesMirroredArms) {
   EXPECT_EQ(parents, (std::vector<int>{-1, 0, 1, 0, 3, 0}));  // bone 1 -> 2 implies 3 -> 4
 }
 
+TEST(MinimumSpanningTree, SymmetricCostsKeepTwinsOnTwinParents) {
+  // Root 0 on the plane; thighs 1 (left) and 2 (right), knees 3 and 4 below them. The right
+  // knee's own bone is dear and the root offers it a cheap one: with the raw costs it joins from
+  // the root before the left knee's bone is added, and the twin rule has nothing left to mirror.
+  const std::vector<float> J = {0, 0.6f, 0, 0.1f, 0.5f, 0, -0.1f, 0.5f, 0, 0.1f, 0.3f, 0, -0.1f, 0.3f, 0};
+  std::vector<float> cost(25, 1.0f);
+  auto set = [&](int a, int b, float c) { cost[a * 5 + b] = cost[b * 5 + a] = c; };
+  set(0, 1, 0.1f);
+  set(0, 2, 0.1f);
+  set(1, 3, 0.2f);
+  set(2, 4, 0.5f);
+  set(0, 4, 0.15f);
+  std::vector<int> parents(5);
+  ASSERT_EQ(rn_minimum_spanning_tree(cost.data(), 5, 0, J.data(), 0, parents.data()), RN_OK);
+  EXPECT_EQ(parents, (std::vector<int>{-1, 0, 0, 1, 0}));  // plain Prim: the right knee off the root
+  ASSERT_EQ(rn_minimum_spanning_tree(cost.data(), 5, 0, J.data(), 1, parents.data()), RN_OK);
+  EXPECT_EQ(parents, (std::vector<int>{-1, 0, 0, 1, 2}));  // knees on their own thighs
+}
+
 TEST(MinimumSpanningTree, JointsOnThePlaneHaveNoTwin) {
   // 1/2 and 3/4 are exact mirror pairs but at x = +-0.015, on the plane: not twins, so adding
   // bone 1 -> 3 must not force 2 -> 4; 4 takes its cheap bone from 3.

@@ -1,7 +1,8 @@
 /**
  * Stage 2b: joints from the joint network's field by attention-weighted mean-shift (RigNet):
  * keep displaced points with attention > 1e-3 that lie inside the mesh, cluster with bandwidth h,
- * keep modes above the density threshold; symmetric mode mirrors across x = 0. Re-running this with
+ * keep modes above the density threshold (scaled to the number of points clustered); symmetric
+ * mode mirrors across x = 0. Re-running this with
  * another h or threshold needs no network: the viewer's level-of-detail control calls it directly.
  */
 import type { RignetCore } from '../core/rignetCore';
@@ -13,7 +14,8 @@ import type { NetMesh } from './preprocess';
 export interface ClusterOptions {
   /** Mean-shift bandwidth h in the normalised frame; default: chosen on val (clusteringDefaults.ts). */
   bandwidth?: number;
-  /** Minimum share of the total density for a mode to become a joint; default chosen on val. */
+  /** Minimum share of the total density for a mode to become a joint, for 1,000 clustered points
+   * (DENSITY_REFERENCE_POINTS: scaled by 1,000 / #points); default chosen on val. */
   threshold?: number;
   symmetry?: boolean;
 }
@@ -52,8 +54,17 @@ function thresholdLadder(t: number): number[] {
   return ladder;
 }
 
-/** The joints (#J x 3, normalised frame, densest first) at each density threshold, from one
- * convergence of the mean-shift; no count checks (clusterJoints makes them). */
+/** Density thresholds are meant for this many clustered points. A mode's share of the density
+ * (rn_mean_shift) falls as 1 / #points when the same shape has more vertices, so a fixed share
+ * kept nearly every mode of a 300-vertex low-poly animal (96 joints for 20) and few of a
+ * 4,000-vertex one (8 for 29); the share asked is threshold x 1,000 / #points. Measured with
+ * session 3's networks at threshold 3e-5: val IoU 54.0 -> 54.8% (270 models; the square root of
+ * the ratio: 54.4%), CC0 35.3 -> 36.4% (64), CC0 humanoids read as bipeds 6 -> 11 of 30. */
+export const DENSITY_REFERENCE_POINTS = 1000;
+
+/** The joints (#J x 3, normalised frame, densest first) at each density threshold (meant for
+ * DENSITY_REFERENCE_POINTS points), from one convergence of the mean-shift; no count checks
+ * (clusterJoints makes them). */
 export function clusterAtThresholds(core: RignetCore, field: JointField, net: NetMesh, o: Omit<ClusterOptions, 'threshold'>, thresholds: readonly number[]): Float32Array[] {
   const c = core.forStage('joints');
   const nV = field.attention.length;
@@ -69,7 +80,8 @@ export function clusterAtThresholds(core: RignetCore, field: JointField, net: Ne
     weights[i] = Math.max(field.attention[v], 1e-6);
   });
   const options = { bandwidth: o.bandwidth ?? DEFAULT_BANDWIDTH ?? field.bandwidth, symmetric: o.symmetry ?? true };
-  return c.meanShiftAtThresholds(points, weights, options, thresholds).map((r) => r.joints);
+  const perPoints = DENSITY_REFERENCE_POINTS / keep.length;
+  return c.meanShiftAtThresholds(points, weights, options, thresholds.map((t) => Math.min(1, t * perPoints))).map((r) => r.joints);
 }
 
 /** Why #J joints cannot be rigged (none, too many, too many weights), or null when they can. */
