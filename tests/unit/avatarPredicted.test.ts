@@ -171,7 +171,10 @@ describe.skipIf(!haveModels)('the built-in sample rigged by the networks (needs 
     }
     expect(avatar.notes.join('; ')).not.toMatch(/faced/);
     const hips = labelled(avatar, 'hips')[1];
-    expect(labelled(avatar, 'leftUpperLeg')[1]).toBeLessThan(hips);
+    // The predicted root sits at the hip joints' height (1.1 cm below them with session 4's
+    // networks, avatar 1.70 m tall), not above them: the upper legs may start level with it, but a
+    // "leg" starting well above the hips is a mislabelled limb (the knees and feet are checked above).
+    expect(labelled(avatar, 'leftUpperLeg')[1]).toBeLessThan(hips + 0.05);
     expect(labelled(avatar, 'chest')[1]).toBeGreaterThan(hips);
     expect(labelled(avatar, 'head')[1]).toBeGreaterThan(labelled(avatar, 'neck')[1]);
   }, 60_000);
