@@ -13,14 +13,6 @@
 
 namespace {
 
-struct Lcg {
-  uint64_t s;
-  double next() {
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return double(s >> 11) * (1.0 / 9007199254740992.0);
-  }
-};
-
 const float kDirections[][3] = {
     {0.9128709f, 0.3162278f, 0.2581989f}, {-0.2672612f, 0.9258201f, 0.2672612f},
     {0.3015113f, -0.2156655f, 0.9287093f}, {0, 0, 1}, {0, -1, 0}, {-1, 0, 0}, {1, 1, 1}};
@@ -38,7 +30,7 @@ void compare(const fx::Mesh& m, uint64_t seed, float reach = 0) {
       hi[a] = std::max(hi[a], m.V[3 * v + a]);
     }
   std::vector<float> origins;
-  Lcg r{seed};
+  fx::Lcg r{seed};
   for (int i = 0; i < 3000; ++i)
     for (int a = 0; a < 3; ++a) {
       const float pad = 0.3f * (hi[a] - lo[a]) + 1e-3f;

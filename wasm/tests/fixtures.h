@@ -3,6 +3,7 @@
 // All closed ones are consistently oriented outwards. Namespace fx keeps them apart from the
 // other fixture headers of this folder.
 #pragma once
+#include <cstdint>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -10,6 +11,15 @@
 #include <vector>
 
 namespace fx {
+
+// Deterministic numbers in [0, 1) for the randomised tests.
+struct Lcg {
+  uint64_t s;
+  double next() {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return double(s >> 11) * (1.0 / 9007199254740992.0);
+  }
+};
 
 struct Mesh {
   std::vector<float> V;  // #V x 3

@@ -12,15 +12,6 @@
 
 namespace {
 
-// Deterministic numbers in [0, 1).
-struct Lcg {
-  uint64_t s;
-  double next() {
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return double(s >> 11) * (1.0 / 9007199254740992.0);
-  }
-};
-
 // Random points in the box around the mesh, points near its vertices and samples of random
 // segments between vertices (as rn_segment_outside_fraction asks); returns the number answered
 // by the grid, failing on any answer that differs from point_inside.
@@ -36,7 +27,7 @@ int compare(const fx::Mesh& m, bool expect_grid, uint64_t seed) {
       lo[a] = std::min(lo[a], m.V[3 * v + a]);
       hi[a] = std::max(hi[a], m.V[3 * v + a]);
     }
-  Lcg r{seed};
+  fx::Lcg r{seed};
   int asked = 0, mismatches = 0;
   auto check = [&](const float p[3]) {
     ++asked;

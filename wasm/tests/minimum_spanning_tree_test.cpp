@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <vector>
 #include "rignet_core.h"
 
@@ -17,6 +18,13 @@ std::vector<float> distance_costs(const std::vector<float>& J) {
             dz = J[3 * i + 2] - J[3 * j + 2];
       cost[i * n + j] = std::sqrt(dx * dx + dy * dy + dz * dz);
     }
+  return cost;
+}
+
+// n x n costs of 1, but for the listed edges (a, b, cost), both ways.
+std::vector<float> edge_costs(int n, std::initializer_list<std::tuple<int, int, float>> edges) {
+  std::vector<float> cost(size_t(n) * n, 1.0f);
+  for (const auto& [a, b, c] : edges) cost[a * n + b] = cost[b * n + a] = c;
   return cost;
 }
 }  // namespace
@@ -54,14 +62,14 @@ TEST(MinimumSpanningTree, SymmetricTGivesMirroredArms) {
   // Root 0 on the plane; left arm 1 -> 2, right arm 3 -> 4, spine 5 below the root.
   const std::vector<float> J = {0,    1, 0, 0.1f, 1, 0, 0.2f, 1,    0,
                                 -0.1f, 1, 0, -0.2f, 1, 0, 0,    0.8f, 0};
-  std::vector<float> cost(36, 1.0f);
-  auto set = [&](int a, int b, float c) { cost[a * 6 + b] = cost[b * 6 + a] = c; };
-  set(0, 1, 0.1f);
-  set(0, 3, 0.1f);
-  set(1, 2, 0.11f);
-  set(0, 5, 0.12f);
-  set(3, 4, 0.3f);  // the right forearm's own bone is dear...
-  set(4, 5, 0.2f);  // ...and the spine offers a cheaper one (but dearer than the root's 0.12)
+  const std::vector<float> cost = edge_costs(6, {
+      {0, 1, 0.1f},
+      {0, 3, 0.1f},
+      {1, 2, 0.11f},
+      {0, 5, 0.12f},
+      {3, 4, 0.3f},  // the right forearm's own bone is dear...
+      {4, 5, 0.2f},  // ...and the spine offers a cheaper one (but dearer than the root's 0.12)
+  });
   std::vector<int> parents(6);
   ASSERT_EQ(rn_minimum_spanning_tree(cost.data(), 6, 0, J.data(), 0, parents.data()), RN_OK);
   EXPECT_EQ(parents, (std::vector<int>{-1, 0, 1, 0, 5, 0}));  // plain Prim: lopsided
@@ -74,13 +82,13 @@ TEST(MinimumSpanningTree, SymmetricCostsKeepTwinsOnTwinParents) {
   // knee's own bone is dear and the root offers it a cheap one: with the raw costs it joins from
   // the root before the left knee's bone is added, and the twin rule has nothing left to mirror.
   const std::vector<float> J = {0, 0.6f, 0, 0.1f, 0.5f, 0, -0.1f, 0.5f, 0, 0.1f, 0.3f, 0, -0.1f, 0.3f, 0};
-  std::vector<float> cost(25, 1.0f);
-  auto set = [&](int a, int b, float c) { cost[a * 5 + b] = cost[b * 5 + a] = c; };
-  set(0, 1, 0.1f);
-  set(0, 2, 0.1f);
-  set(1, 3, 0.2f);
-  set(2, 4, 0.5f);
-  set(0, 4, 0.15f);
+  const std::vector<float> cost = edge_costs(5, {
+      {0, 1, 0.1f},
+      {0, 2, 0.1f},
+      {1, 3, 0.2f},
+      {2, 4, 0.5f},
+      {0, 4, 0.15f},
+  });
   std::vector<int> parents(5);
   ASSERT_EQ(rn_minimum_spanning_tree(cost.data(), 5, 0, J.data(), 0, parents.data()), RN_OK);
   EXPECT_EQ(parents, (std::vector<int>{-1, 0, 0, 1, 0}));  // plain Prim: the right knee off the root
@@ -93,13 +101,13 @@ TEST(MinimumSpanningTree, JointsOnThePlaneHaveNoTwin) {
   // bone 1 -> 3 must not force 2 -> 4; 4 takes its cheap bone from 3.
   const std::vector<float> J = {0,      1,    0, 0.015f, 0.9f, 0, -0.015f, 0.9f, 0,
                                 0.015f, 0.8f, 0, -0.015f, 0.8f, 0};
-  std::vector<float> cost(25, 1.0f);
-  auto set = [&](int a, int b, float c) { cost[a * 5 + b] = cost[b * 5 + a] = c; };
-  set(0, 1, 0.1f);
-  set(0, 2, 0.1f);
-  set(1, 3, 0.1f);
-  set(2, 4, 0.5f);
-  set(3, 4, 0.05f);
+  const std::vector<float> cost = edge_costs(5, {
+      {0, 1, 0.1f},
+      {0, 2, 0.1f},
+      {1, 3, 0.1f},
+      {2, 4, 0.5f},
+      {3, 4, 0.05f},
+  });
   std::vector<int> parents(5);
   ASSERT_EQ(rn_minimum_spanning_tree(cost.data(), 5, 0, J.data(), 1, parents.data()), RN_OK);
   EXPECT_EQ(parents, (std::vector<int>{-1, 0, 0, 1, 3}));
