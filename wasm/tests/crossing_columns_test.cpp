@@ -23,12 +23,7 @@ const float kDirections[][3] = {
 void compare(const fx::Mesh& m, uint64_t seed, float reach = 0) {
   const rn::Bvh bvh(m.V.data(), m.nV(), m.F.data(), m.nF());
   float lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) lo[a] = hi[a] = m.V[a];
-  for (int v = 0; v < m.nV(); ++v)
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], m.V[3 * v + a]);
-      hi[a] = std::max(hi[a], m.V[3 * v + a]);
-    }
+  m.bounds(lo, hi);
   std::vector<float> origins;
   fx::Lcg r{seed};
   for (int i = 0; i < 3000; ++i)

@@ -3,6 +3,7 @@
 // All closed ones are consistently oriented outwards. Namespace fx keeps them apart from the
 // other fixture headers of this folder.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <cmath>
 #include <functional>
@@ -26,6 +27,14 @@ struct Mesh {
   std::vector<int> F;    // #F x 3
   int nV() const { return static_cast<int>(V.size() / 3); }
   int nF() const { return static_cast<int>(F.size() / 3); }
+  // Bounding box of the vertices (at least one).
+  void bounds(float lo[3], float hi[3]) const {
+    for (int a = 0; a < 3; ++a) lo[a] = hi[a] = V[a];
+    for (size_t i = 0; i < V.size(); ++i) {
+      lo[i % 3] = std::min(lo[i % 3], V[i]);
+      hi[i % 3] = std::max(hi[i % 3], V[i]);
+    }
+  }
   int add_vertex(double x, double y, double z) {
     V.push_back(float(x));
     V.push_back(float(y));

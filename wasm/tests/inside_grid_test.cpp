@@ -21,12 +21,7 @@ int compare(const fx::Mesh& m, bool expect_grid, uint64_t seed) {
   rn::InsideTest inside(m.V.data(), m.nV(), m.F.data(), m.nF(), rn::largest_coordinate(m.V.data(), m.V.size() / 3));
   EXPECT_EQ(inside.has_grid(), expect_grid);
   float lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) lo[a] = hi[a] = m.V[a];
-  for (int v = 0; v < m.nV(); ++v)
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], m.V[3 * v + a]);
-      hi[a] = std::max(hi[a], m.V[3 * v + a]);
-    }
+  m.bounds(lo, hi);
   fx::Lcg r{seed};
   int asked = 0, mismatches = 0;
   auto check = [&](const float p[3]) {
