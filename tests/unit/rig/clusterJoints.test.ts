@@ -51,7 +51,8 @@ describe('clusterJoints: the default density threshold falls back when it leaves
     const joints = clusterJoints(core, net, many, { symmetry: false, bandwidth: 0.04 }, warnings);
     expect(joints.length / 3).toBe(150);
     expect(warnings).toHaveLength(1);
-    expect(warnings[0]).toMatch(/^250 joints at the default density threshold .*: raised it to 3e-4 for 150 \(at most 200;/);
+    const raised = (DEFAULT_THRESHOLD * 10).toExponential(0);  // one tenfold step
+    expect(warnings[0]).toMatch(new RegExp(`^250 joints at the default density threshold .*: raised it to ${raised} for 150 \\(at most 200;`));
     expect(() => clusterJoints(core, net, many, { symmetry: false, bandwidth: 0.04, threshold: DEFAULT_THRESHOLD })).toThrow(/250 joints found \(at most 200\)/);
   });
 
