@@ -16,6 +16,13 @@ namespace rn {
 // directions (inside.cpp).
 bool point_inside(const Bvh& bvh, const float p[3]);
 
+// The largest |coordinate| of n points: the reach an InsideTest is built for.
+inline float largest_coordinate(const float* P, size_t n) {
+  float big = 0;
+  for (size_t i = 0; i < 3 * n; ++i) big = std::max(big, std::fabs(P[i]));
+  return big;
+}
+
 // point_inside for many points of one mesh, with the same answers, faster where the mesh is
 // closed (every edge shared by an even number of faces, none with a repeated vertex): then each
 // ray's parity is the same for every point of a connected region that no face comes near, so a
@@ -25,13 +32,6 @@ bool point_inside(const Bvh& bvh, const float p[3]);
 // argument). Points in crossed cells, outside the grid, or on an open mesh take the exact test,
 // whose rays count their crossings in crossing columns (built for a direction on its first use)
 // rather than the BVH: the same counts, several times faster.
-// The largest |coordinate| of n points: the reach an InsideTest is built for.
-inline float largest_coordinate(const float* P, size_t n) {
-  float big = 0;
-  for (size_t i = 0; i < 3 * n; ++i) big = std::max(big, std::fabs(P[i]));
-  return big;
-}
-
 class InsideTest {
  public:
   // V, F: the mesh (already checked), kept by pointer; reach: the largest |coordinate| of the
@@ -39,7 +39,7 @@ class InsideTest {
   InsideTest(const float* V, int nV, const int* F, int nF, float reach);
   bool operator()(const float p[3]);
   bool has_grid() const { return !label_.empty(); }
-  int exact_tests() const { return exact_tests_; }  // points that took point_inside so far
+  int exact_tests() const { return exact_tests_; }  // points that took the exact test so far
 
  private:
   const float* V_;
