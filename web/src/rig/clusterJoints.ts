@@ -2,8 +2,8 @@
  * Stage 2b: joints from the joint network's field by attention-weighted mean-shift (RigNet):
  * keep displaced points with attention > 1e-3 that lie inside the mesh, cluster with bandwidth h,
  * keep modes above the density threshold (scaled to the number of points clustered); symmetric
- * mode mirrors across x = 0. Re-running this with
- * another h or threshold needs no network: the viewer's level-of-detail control calls it directly.
+ * mode mirrors across x = 0. Re-running this with another h or threshold needs no network: the
+ * viewer's level-of-detail control calls it directly.
  */
 import type { RignetCore } from '../core/rignetCore';
 import { RigError } from '../core/rigError';
