@@ -4,12 +4,13 @@
  * (RigSession), then every (h, threshold) of a grid is clustered and scored by IoU and CD-J2J
  * against the reference joints (METRICS.md). Every row is printed; the best mean IoU (ties: lower
  * CD-J2J) among the candidates with at least the references' joints per model (see below) is
- * written to web/src/rig/clusteringDefaults.ts, which the pipeline uses by default. The candidates are the thresholds at the network's learnt h, as in the paper
- * (the mean-shift fine-tune learns h); --grid-h lets a fixed h win too. Session 3 measured why
- * that is the default: on all 270 val models h 0.05 beat the learnt 0.0418 by 1.1 IoU points
- * (55.1 against 54.0) with 18.6 joints per model against the references' 23.9 (the learnt h: 24.6);
- * too few joints is what a user cannot fix by hand (on the CC0 characters: 5 of 30 humanoids
- * readable as bipeds at h 0.05, 6 at the learnt h, with the same networks and detection).
+ * written to web/src/rig/clusteringDefaults.ts, which the pipeline uses by default. The candidates
+ * are the thresholds at the network's learnt h, as in the paper (the mean-shift fine-tune learns
+ * h); --grid-h lets a fixed h win too. Session 3 measured why that is the default: on all 270
+ * val models h 0.05 beat the learnt 0.0418 by 1.1 IoU points (55.1 against 54.0) with 18.6 joints
+ * per model against the references' 23.9 (the learnt h: 24.6); too few joints is what a user
+ * cannot fix by hand (on the CC0 characters: 5 of 30 humanoids readable as bipeds at h 0.05, 6 at
+ * the learnt h, with the same networks and detection).
  *   npx tsx scripts/choose-clustering.ts [--limit N] [--grid-h]     (needs ../shared/data)
  */
 import { readFileSync, writeFileSync } from 'node:fs';
@@ -69,10 +70,11 @@ for (const entry of entries) {
 process.stderr.write('\n');
 // Best mean IoU (ties: lower CD-J2J) among the candidates that predict at least as many joints per
 // model as the references have: a user deletes a joint in one click, but a missing one must be
-// placed by hand and the mesh re-skinned. Session 4 measured why: on 270 val models the
-// threshold with the best IoU (5e-5 with the point-count scaling, 55.5%) gave 21.0 joints against
-// 23.9 and CD-J2J 4.34%, and read 8 of the 30 CC0 humanoids as bipeds; 3e-5 gave 54.8%, 24.3 joints,
-// 4.13% and 11 of 30. When no candidate has enough joints, the best IoU of all.
+// placed by hand and the mesh re-skinned. Session 4 measured why, with session 3's networks: on
+// 270 val models the threshold with the best IoU (5e-5 with the point-count scaling, 55.5%) gave
+// 21.0 joints against 23.9 and CD-J2J 4.34%, and read 8 of the 30 CC0 humanoids as bipeds; 3e-5
+// gave 54.8%, 24.3 joints, 4.13% and 11 of 30. When no candidate has enough joints, the best IoU
+// of all.
 type Best = [string, number, number];
 let best: Best | undefined, bestEnough: Best | undefined;
 const better = (b: Best | undefined, iou: number, j2j: number) => !b || iou > b[1] + 1e-9 || (Math.abs(iou - b[1]) <= 1e-9 && j2j < b[2]);

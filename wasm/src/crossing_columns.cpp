@@ -33,10 +33,6 @@ CrossingColumns::CrossingColumns(const float* V, int nV, const int* F, int nF, c
   reach_ = std::fabs(reach);
   for (int i = 0; i < 3 * nV; ++i) reach_ = std::max(reach_, std::fabs(V[i]));
   const double pad = double(kPad) * reach_;
-  auto project = [&](const float* v, double* p) {
-    p[0] = double(v[kx_]) - sx_ * double(v[kz_]);
-    p[1] = double(v[ky_]) - sy_ * double(v[kz_]);
-  };
   // Padded projected boxes, and the grid over their union.
   std::vector<double> box(4 * size_t(nF));
   double lo[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
@@ -58,7 +54,8 @@ CrossingColumns::CrossingColumns(const float* V, int nV, const int* F, int nF, c
       hi[a] = std::max(hi[a], b[2 + a]);
     }
   }
-  // About one column per face: each holds the few faces above and below it.
+  // Columns twice the side of one per face (one per four faces): of 1, 2, 3 and 4 times, the
+  // fastest on the bench's 5K limbs scene (at 1 each face lands in 11 columns on average).
   const double ex = hi[0] - lo[0], ey = hi[1] - lo[1];
   double h = 2 * std::sqrt(ex * ey / std::max(nF, 1));
   h = std::max({h, std::max(ex, ey) / kMaxCellsPerAxis, 1e-30});
@@ -93,6 +90,12 @@ CrossingColumns::CrossingColumns(const float* V, int nV, const int* F, int nF, c
   }
 }
 
+// P(v) of the file comment: v sheared along the direction, exactly enough in double.
+void CrossingColumns::project(const float v[3], double p[2]) const {
+  p[0] = double(v[kx_]) - sx_ * double(v[kz_]);
+  p[1] = double(v[ky_]) - sy_ * double(v[kz_]);
+}
+
 // Monotone in x and clamped into the grid, the same for the boxes' corners and the origins, so
 // an origin inside a box lands in one of the box's columns.
 int CrossingColumns::column_index(double x, int a) const {
@@ -115,8 +118,8 @@ int CrossingColumns::count(const float origin[3]) const {
       }
       return crossings;
     }
-  const double p[2] = {double(origin[kx_]) - sx_ * double(origin[kz_]),
-                       double(origin[ky_]) - sy_ * double(origin[kz_])};
+  double p[2];
+  project(origin, p);
   for (int a = 0; a < 2; ++a)
     if (!(p[a] >= lo_[a] && p[a] <= hi_[a])) return 0;  // beyond every padded box
   const size_t c = size_t(column_index(p[1], 1)) * n_[0] + column_index(p[0], 0);

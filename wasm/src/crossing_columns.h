@@ -24,6 +24,7 @@ class CrossingColumns {
   int count(const float origin[3]) const;
 
  private:
+  void project(const float v[3], double p[2]) const;
   int column_index(double x, int axis) const;
   const float* V_;
   const int* F_;
