@@ -79,4 +79,15 @@ describe.skipIf(!haveModels)('pipeline on the samples (needs models/onnx)', () =
     // The dominant joint agrees with the reference on most of the body.
     expect(agree / nV).toBeGreaterThan(0.7);  // measured 0.88 and 0.75 with the first two exports
   }, 60_000);
+
+  it('post-processings from one network run: the default is skin()\'s, a higher threshold keeps fewer influences', async () => {
+    const { mesh, reference } = await sample('humanoid');
+    const session = RigSession.create(env, mesh);
+    const [byDefault, loose, strict] = await session.skinPostprocessed(reference.skeleton,
+      [{}, { relativeThreshold: 0.2, smoothingIterations: 1 }, { relativeThreshold: 0.9, smoothingIterations: 1 }]);
+    expect(byDefault!.weights).toEqual((await skin(env, mesh, reference.skeleton)).influences.weights);
+    const influences = (w: Float32Array) => w.filter((x) => x > 0).length;
+    expect(influences(strict!.weights)).toBeLessThan(influences(loose!.weights));
+    expect(influences(strict!.weights)).toBeGreaterThanOrEqual(mesh.positions.length / 3);  // one per vertex at least
+  }, 60_000);
 });

@@ -11,7 +11,7 @@ import { loadCore } from '../core/loadCore.ts';
 import { evaluateModel, METHOD_TASKS, METHODS, type MethodName, type ModelEvaluation } from '../eval/evaluateModel.ts';
 import { formatEvalMarkdown, summariseEvaluations, type EvalReport } from '../eval/evalReport.ts';
 import { CHOSEN_ON_MODELS, DEFAULT_BANDWIDTH, DEFAULT_THRESHOLD, LEARNT_BANDWIDTH_WHEN_CHOSEN } from '../rig/clusteringDefaults.ts';
-import { SKIN_RELATIVE_THRESHOLD } from '../rig/predictSkin.ts';
+import { SKIN_CHOSEN_ON_MODELS, SKIN_RELATIVE_THRESHOLD, SKIN_SMOOTHING_ITERATIONS } from '../rig/skinningDefaults.ts';
 import { referenceRig, type ReferenceRig } from '../eval/referenceRig.ts';
 import { readBbwWeights, writeMeshDump } from './bbwExchange.ts';
 import { numberOption, UsageError, type ParsedCommand } from './cliArgs.ts';
@@ -137,7 +137,7 @@ function protocolNotes(joints: string, methods: MethodName[], bbwDir?: string): 
       : 'Reference skeleton: every joint of the file.',
     'Skinning rows are scored on the vertices the pipeline keeps after repair (vertices used by no face are left out, for every method alike).',
   ];
-  if (methods.includes('rignet')) notes.push(`rignet-web clustering: bandwidth h ${DEFAULT_BANDWIDTH ?? 'learnt'} and density threshold ${DEFAULT_THRESHOLD} (for 1,000 clustered points: scaled by 1,000 / #points), chosen on ${CHOSEN_ON_MODELS} val models by scripts/choose-clustering.ts (web/src/rig/clusteringDefaults.ts); the joint network's learnt h is ${LEARNT_BANDWIDTH_WHEN_CHOSEN}. Skinning post-processing: one-ring smoothing, then influences below ${SKIN_RELATIVE_THRESHOLD} x the vertex's largest dropped (the paper: 0.35; ours chosen on 80 val models, web/src/rig/predictSkin.ts).`);
+  if (methods.includes('rignet')) notes.push(`rignet-web clustering: bandwidth h ${DEFAULT_BANDWIDTH ?? 'learnt'} and density threshold ${DEFAULT_THRESHOLD} (for 1,000 clustered points: scaled by 1,000 / #points), chosen on ${CHOSEN_ON_MODELS} val models by scripts/choose-clustering.ts (web/src/rig/clusteringDefaults.ts); the joint network's learnt h is ${LEARNT_BANDWIDTH_WHEN_CHOSEN}. Skinning post-processing: ${SKIN_SMOOTHING_ITERATIONS} one-ring smoothing passes, then influences below ${SKIN_RELATIVE_THRESHOLD} x the vertex's largest dropped (the paper: 1 pass, 0.35; ours chosen on ${SKIN_CHOSEN_ON_MODELS} val models by scripts/choose-skinning.ts, web/src/rig/skinningDefaults.ts).`);
   if (methods.includes('rignet')) notes.push('rignet-web seconds: the whole rig() (preprocess, joints, connectivity, skinning) for the skeleton row; skin() on the reference skeleton for the skinning row; 2 shared CPU cores.');
   if (methods.includes('geometric')) notes.push('Geometric baseline: vertices pushed inward along -normal by half the first-hit ray distance, clustered by the core mean-shift (h = 0.05, density share 1e-4, symmetric; both chosen on 40 training models), root nearest the centroid, Euclidean MST (web/src/eval/geometricSkeleton.ts).');
   if (methods.includes('inverseDistance')) notes.push('Inverse-distance baseline: w ~ 1/d² to each joint\'s bone (segments to its children; a leaf: the joint), 4 largest kept, renormalised (web/src/eval/inverseDistanceSkinning.ts).');

@@ -83,6 +83,26 @@ export interface EvaluateOptions {
   externalSeconds?: Partial<Record<MethodName, number>>;
 }
 
+/**
+ * Scores #V x #J weights on reference.mesh against the reference's. Skinning is scored on the
+ * vertices the pipeline's repair keeps (the same 1e-6 weld), for every method alike.
+ */
+export function skinningScorer(core: RignetCore, reference: ReferenceRig): { score: (predicted: Float32Array) => SkinningMetrics; keptVertices: number } {
+  const { mesh, skeleton } = reference;
+  const nV = mesh.positions.length / 3, nJ = skeleton.parents.length;
+  const repair = core.repairMesh(mesh.positions, mesh.faces, 1e-6);
+  const kept: number[] = [];
+  for (let v = 0; v < nV; v++) if (repair.vertexMap[v] >= 0) kept.push(v);
+  const keptVertices = rows(scaled(mesh.positions, reference.scale), kept, 3);
+  const joints = scaled(skeleton.joints, reference.scale);
+  const referenceWeights = rows(reference.weights, kept, nJ);
+  const score = (predicted: Float32Array) => skinningMetrics({
+    vertices: keptVertices, joints, parents: skeleton.parents,
+    referenceWeights, predictedWeights: rows(predicted, kept, nJ),
+  });
+  return { score, keptVertices: kept.length };
+}
+
 /** env.nets is only needed for 'rignet' without options.rignet. */
 export async function evaluateModel(env: { core: RignetCore; nets?: RigEnvironment['nets'] }, name: string,
   reference: ReferenceRig, o: EvaluateOptions): Promise<ModelEvaluation> {
@@ -105,16 +125,7 @@ export async function evaluateModel(env: { core: RignetCore; nets?: RigEnvironme
     return skeletonMetrics({ joints: scaled(predicted.joints, s), parents: predicted.parents }, referenceScaled, d);
   };
 
-  // Skinning is scored on the vertices the pipeline's repair keeps (the same 1e-6 weld), for every method alike.
-  const repair = core.repairMesh(mesh.positions, mesh.faces, 1e-6);
-  const kept: number[] = [];
-  for (let v = 0; v < nV; v++) if (repair.vertexMap[v] >= 0) kept.push(v);
-  const keptVertices = rows(vertices, kept, 3);
-  const referenceWeights = rows(reference.weights, kept, nJ);
-  const scoreSkinning = (predicted: Float32Array): SkinningMetrics => skinningMetrics({
-    vertices: keptVertices, joints: referenceScaled.joints, parents: skeleton.parents,
-    referenceWeights, predictedWeights: rows(predicted, kept, nJ),
-  });
+  const { score: scoreSkinning, keptVertices } = skinningScorer(core, reference);
 
   const methods: ModelEvaluation['methods'] = {};
   for (const method of o.methods) {
@@ -147,7 +158,7 @@ export async function evaluateModel(env: { core: RignetCore; nets?: RigEnvironme
   }
   return {
     name, vertices: nV, faces: mesh.faces.length / 3, referenceJoints: nJ, fileJoints: reference.fileJoints,
-    droppedVertices: nV - kept.length, methods,
+    droppedVertices: nV - keptVertices, methods,
   };
 }
 

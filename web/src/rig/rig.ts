@@ -12,7 +12,7 @@ import type { Nets } from '../nets/netSession';
 import { clusterAtThresholds, clusterJoints, jointCountProblem, weightBudgetExceeded, type ClusterOptions } from './clusterJoints';
 import { DEFAULT_BANDWIDTH } from './clusteringDefaults';
 import { connectJoints } from './connectJoints';
-import { predictSkin } from './predictSkin';
+import { skinField, skinInfluences, type SkinField, type SkinPostprocessing } from './predictSkin';
 import { preprocess, type Prepared } from './preprocess';
 import type { RigResult, Skeleton, SkinInfluences, StageName, TriangleMesh } from './types';
 import { validateInfluences, validateSkeleton } from './validateRig';
@@ -104,18 +104,28 @@ export class RigSession {
 
   /** Skinning weights for a skeleton (input units) on the repaired full-resolution mesh. */
   async skin(skeleton: Skeleton): Promise<SkinInfluences> {
-    validateSkeleton(skeleton);
-    // The same memory budget rig's joints meet (clusterJoints), for a skeleton from a file or edits.
-    const tooLarge = weightBudgetExceeded(skeleton.parents.length, this.prepared.net.fullVertices);
-    if (tooLarge) throw new RigError('skinning', 'TOO_LARGE', `${tooLarge}; decimate the mesh, or use a skeleton with fewer joints`);
     this.onProgress('skinning', STAGE_SHARE.skinning[0]);
     const t = now();
-    const normalized = this.env.core.applyNormalization(skeleton.joints, this.prepared.transform);
-    const influences = await predictSkin(this.env.core, this.env.nets, this.prepared, normalized, skeleton.parents);
+    const influences = skinInfluences(this.env.core, this.prepared, await this.skinField(skeleton));
     this.seconds.skinning = now() - t;
     validateInfluences(influences, this.prepared.mesh.positions.length / 3, skeleton.parents.length);
     this.onProgress('skinning', 1);
     return influences;
+  }
+
+  /** The weights under each post-processing, from one network run. For choosing the defaults on val. */
+  async skinPostprocessed(skeleton: Skeleton, settings: readonly SkinPostprocessing[]): Promise<SkinInfluences[]> {
+    const field = await this.skinField(skeleton);
+    return settings.map((o) => skinInfluences(this.env.core, this.prepared, field, o));
+  }
+
+  private async skinField(skeleton: Skeleton): Promise<SkinField> {
+    validateSkeleton(skeleton);
+    // The same memory budget rig's joints meet (clusterJoints), for a skeleton from a file or edits.
+    const tooLarge = weightBudgetExceeded(skeleton.parents.length, this.prepared.net.fullVertices);
+    if (tooLarge) throw new RigError('skinning', 'TOO_LARGE', `${tooLarge}; decimate the mesh, or use a skeleton with fewer joints`);
+    const normalized = this.env.core.applyNormalization(skeleton.joints, this.prepared.transform);
+    return skinField(this.env.core, this.env.nets, this.prepared, normalized, skeleton.parents);
   }
 
   result(skeleton: Skeleton, influences: SkinInfluences): RigResult {

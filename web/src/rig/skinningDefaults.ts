@@ -1,0 +1,11 @@
+/**
+ * Skinning post-processing, chosen on val.txt by scripts/choose-skinning.ts: the best
+ * min(precision, recall) over 270 models, on the reference skeletons
+ * (precision 77.7%, recall 76.7%, avg L1 0.502). The paper: one pass, 0.35. Do not edit by hand: re-run it after retraining the skin network.
+ */
+/** One-ring averaging passes on the network's mesh. */
+export const SKIN_SMOOTHING_ITERATIONS = 4;
+/** Influences below this fraction of a vertex's largest weight are dropped. */
+export const SKIN_RELATIVE_THRESHOLD = 0.7;
+/** Val models the choice was made on. */
+export const SKIN_CHOSEN_ON_MODELS = 270;
