@@ -90,4 +90,20 @@ describe.skipIf(!haveModels)('pipeline on the samples (needs models/onnx)', () =
     expect(influences(strict!.weights)).toBeLessThan(influences(loose!.weights));
     expect(influences(strict!.weights)).toBeGreaterThanOrEqual(mesh.positions.length / 3);  // one per vertex at least
   }, 60_000);
+
+  it('a mesh facing sideways (+x) is turned for the networks and rigs as it does upright', async () => {
+    const { mesh } = await sample('humanoid');
+    const sideways = mesh.positions.slice();  // (x, y, z) -> (z, y, -x): the front moves from +z to +x
+    for (let i = 0; i < sideways.length; i += 3) { sideways[i] = mesh.positions[i + 2]!; sideways[i + 2] = -mesh.positions[i]!; }
+    const upright = await rig(env, mesh);
+    const turned = await rig(env, { positions: sideways, faces: mesh.faces });
+    expect(turned.warnings.join('\n')).toMatch(/facing sideways\): turned a quarter about y/);
+    expect(upright.warnings.join('\n')).not.toMatch(/turned/);
+    expect(turned.skeleton.parents).toEqual(upright.skeleton.parents);
+    const a = upright.skeleton.joints, b = turned.skeleton.joints;
+    for (let j = 0; j < a.length; j += 3) {
+      // b is in the sideways frame: its (x, y, z) is upright's (z, y, -x).
+      expect(Math.hypot(b[j]! - a[j + 2]!, b[j + 1]! - a[j + 1]!, b[j + 2]! + a[j]!)).toBeLessThan(1e-4);
+    }
+  }, 60_000);
 });

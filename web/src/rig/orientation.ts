@@ -9,8 +9,11 @@
  *   data set's train.txt by scripts/orientation-check.ts --fit) ranks the four. When another
  *   candidate beats +y by UPRIGHT_MARGIN the mesh is upside down (-y) or lying on its back or
  *   front (+z or -z).
- * Warnings only, no automatic rotation: the false alarms (docs/ROBUSTNESS.md) would turn correct
- * inputs over.
+ * One case is acted on: a mesh mirror-symmetric about z (facing +x or -x) is turned a quarter about
+ * y for the networks (preprocess.ts), its symmetry plane becoming x. That turn keeps Y up, so a false
+ * alarm (1.1% of val.txt) costs little: on those 3 models IoU 20.8 -> 22.6%; on the 15 sideways
+ * CC0 characters IoU 28.1 -> 40.2%, CD-J2J 8.56 -> 4.48%, joints 58 -> 34 per model (session 5).
+ * The other cues only warn: turning a mesh over on a false alarm would break a correct input.
  */
 import type { RignetCore } from '../core/rignetCore';
 
@@ -65,7 +68,7 @@ export function detectedUp(g: GroundMeasures, margin = UPRIGHT_MARGIN): UpDirect
   return s[best] - s['+y'] > margin ? best : null;
 }
 
-const EXPECTED = 'RigNet expects Y up, facing +Z';
+export const EXPECTED = 'RigNet expects Y up, facing +Z';
 
 /** The symmetry plane when it is clearly not x (y or z), else null. */
 export function symmetryPlane(errors: Float32Array): 'y' | 'z' | null {
@@ -75,8 +78,29 @@ export function symmetryPlane(errors: Float32Array): 'y' | 'z' | null {
   return ey === best ? 'y' : 'z';
 }
 
-export function orientationWarnings(core: RignetCore, positions: ArrayLike<number>, faces: ArrayLike<number>): string[] {
-  const plane = symmetryPlane(core.mirrorSymmetryErrors(positions, faces));
+/**
+ * A quarter turn about y: x <- -z, z <- x, so a mesh facing +x comes out facing +z (the CC0
+ * characters face +x; of the two turns, this one scored better on them: IoU 40.2 against 39.1%).
+ * `inverse` turns back.
+ */
+export function quarterTurnAboutY(points: Float32Array, inverse = false): Float32Array {
+  const out = points.slice(), s = inverse ? -1 : 1;
+  for (let i = 0; i < points.length; i += 3) {
+    out[i] = -s * points[i + 2]!;
+    out[i + 2] = s * points[i]!;
+  }
+  return out;
+}
+
+/** rn_mirror_symmetry_errors' [x, y, z] of a mesh, given as `errors`, after quarterTurnAboutY. */
+export function turnedSymmetryErrors(errors: Float32Array): Float32Array {
+  return Float32Array.of(errors[2]!, errors[1]!, errors[0]!);
+}
+
+/** errors: rn_mirror_symmetry_errors of the mesh, when already computed. */
+export function orientationWarnings(core: RignetCore, positions: ArrayLike<number>, faces: ArrayLike<number>,
+  errors: Float32Array = core.mirrorSymmetryErrors(positions, faces)): string[] {
+  const plane = symmetryPlane(errors);
   if (plane) return [`the mesh looks mirror-symmetric about ${plane}, not x: it may be lying on its side or facing sideways (${EXPECTED})`];
   // x is the symmetry plane: which way along y and z is up?
   const up = detectedUp(groundMeasures(core, positions, faces));

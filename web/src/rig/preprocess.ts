@@ -1,13 +1,16 @@
 /**
  * Stage 1, preprocess: repair the mesh, normalise it as RigNet does, bring it to the networks'
  * resolution (quadric simplification when above the training vertex budget, with every original
- * vertex mapped to a point of the simplified surface for the smooth transfer back) and compute the
- * neighbourhoods the networks read. All geometry runs in the wasm core.
+ * vertex mapped to a point of the simplified surface for the smooth transfer back), turn a mesh
+ * that faces sideways to face +z (orientation.ts), and compute the neighbourhoods the networks
+ * read. All geometry runs in the wasm core.
+ *
+ * The networks' frame is the normalised one, turned when `turned`: toNetFrame / fromNetFrame.
  */
 import type { RignetCore, Normalization, RepairReport } from '../core/rignetCore';
 import { RigError } from '../core/rigError';
 import type { FeatureConfig } from '../nets/netSession';
-import { orientationWarnings } from './orientation';
+import { EXPECTED, orientationWarnings, quarterTurnAboutY, symmetryPlane, turnedSymmetryErrors } from './orientation';
 import type { TriangleMesh } from './types';
 
 /** The network-resolution mesh, normalised, with its neighbour lists. */
@@ -27,7 +30,9 @@ export interface Prepared {
   vertexMap: Int32Array;
   report: RepairReport;
   transform: Normalization;
-  /** Repaired mesh positions in the normalised frame. */
+  /** Turned a quarter about y after normalising (the mesh faced sideways). */
+  turned: boolean;
+  /** Repaired mesh positions in the networks' frame. */
   normalized: Float32Array;
   net: NetMesh;
   /** Full-resolution vertex -> point of net mesh (face + barycentric); null when net mesh = mesh. */
@@ -48,7 +53,7 @@ export function preprocess(core: RignetCore, input: TriangleMesh, features: Feat
   const warnings = repairWarnings(repaired.report);
   const mesh = { positions: repaired.positions, faces: repaired.faces };
   const transform = c.normalization(mesh.positions);
-  const normalized = c.applyNormalization(mesh.positions, transform);
+  let normalized = c.applyNormalization(mesh.positions, transform);
 
   let netPositions = normalized, netFaces = mesh.faces, transfer: Prepared['transfer'] = null;
   const nV = normalized.length / 3;
@@ -61,7 +66,16 @@ export function preprocess(core: RignetCore, input: TriangleMesh, features: Feat
   }
   // On the network-resolution mesh: the same verdict as on the full mesh, without three closest-point
   // queries per input vertex (7 s of a 1M-vertex input's preprocessing).
-  warnings.push(...orientationWarnings(c, netPositions, netFaces));
+  let errors = c.mirrorSymmetryErrors(netPositions, netFaces);
+  const turned = symmetryPlane(errors) === 'z';
+  if (turned) {
+    // After the simplification and the closest points: both commute with a rotation.
+    normalized = quarterTurnAboutY(normalized);
+    netPositions = quarterTurnAboutY(netPositions);
+    errors = turnedSymmetryErrors(errors);
+    warnings.push(`the mesh looks mirror-symmetric about z, not x (facing sideways): turned a quarter about y for the networks, and the rig back (${EXPECTED})`);
+  }
+  warnings.push(...orientationWarnings(c, netPositions, netFaces, errors));
   const nNet = netPositions.length / 3;
   const net: NetMesh = {
     positions: netPositions,
@@ -70,7 +84,18 @@ export function preprocess(core: RignetCore, input: TriangleMesh, features: Feat
     geoNeighbors: c.geodesicNeighbors(netPositions, netFaces, features.geo_radius, features.geo_k, features.seed),
     fullVertices: nV,
   };
-  return { mesh, vertexMap: repaired.vertexMap, report: repaired.report, transform, normalized, net, transfer, warnings };
+  return { mesh, vertexMap: repaired.vertexMap, report: repaired.report, transform, turned, normalized, net, transfer, warnings };
+}
+
+/** Input-unit points -> the networks' frame. */
+export function toNetFrame(core: RignetCore, p: Prepared, points: Float32Array): Float32Array {
+  const normalized = core.applyNormalization(points, p.transform);
+  return p.turned ? quarterTurnAboutY(normalized) : normalized;
+}
+
+/** The networks' frame -> input units. */
+export function fromNetFrame(core: RignetCore, p: Prepared, points: Float32Array): Float32Array {
+  return core.applyDenormalization(p.turned ? quarterTurnAboutY(points, true) : points, p.transform);
 }
 
 function repairWarnings(r: RepairReport): string[] {

@@ -13,7 +13,7 @@ import { clusterAtThresholds, clusterJoints, jointCountProblem, weightBudgetExce
 import { DEFAULT_BANDWIDTH } from './clusteringDefaults';
 import { connectJoints } from './connectJoints';
 import { skinField, skinInfluences, type SkinField, type SkinPostprocessing } from './predictSkin';
-import { preprocess, type Prepared } from './preprocess';
+import { fromNetFrame, preprocess, toNetFrame, type Prepared } from './preprocess';
 import type { RigResult, Skeleton, SkinInfluences, StageName, TriangleMesh } from './types';
 import { validateInfluences, validateSkeleton } from './validateRig';
 
@@ -77,7 +77,7 @@ export class RigSession {
     this.clusterWarnings = [];
     const normalized = clusterJoints(this.env.core, net, this.field, o, this.clusterWarnings);
     this.seconds.joints = now() - t;
-    return this.env.core.applyDenormalization(normalized, this.prepared.transform);
+    return fromNetFrame(this.env.core, this.prepared, normalized);
   }
 
   /** Joints in input units at each density threshold (one mean-shift convergence for all), or the
@@ -86,14 +86,14 @@ export class RigSession {
     const net = this.prepared.net;
     this.field ??= await runJointNet(this.env.nets, net.positions, net.oneRing, net.geoNeighbors);
     return clusterAtThresholds(this.env.core, this.field, net, o, thresholds).map((joints) =>
-      jointCountProblem(joints.length / 3, net) ?? this.env.core.applyDenormalization(joints, this.prepared.transform));
+      jointCountProblem(joints.length / 3, net) ?? fromNetFrame(this.env.core, this.prepared, joints));
   }
 
   /** Connect joints (input units) into a skeleton. */
   async connect(joints: Float32Array, o: { symmetry?: boolean; root?: number } = {}): Promise<Skeleton> {
     this.onProgress('connectivity', STAGE_SHARE.connectivity[0]);
     const t = now();
-    const normalized = this.env.core.applyNormalization(joints, this.prepared.transform);
+    const normalized = toNetFrame(this.env.core, this.prepared, joints);
     const c = await connectJoints(this.env.core, this.env.nets, this.prepared.net, normalized, o);
     this.seconds.connectivity = now() - t;
     const nJ = c.parents.length;
@@ -124,7 +124,7 @@ export class RigSession {
     // The same memory budget rig's joints meet (clusterJoints), for a skeleton from a file or edits.
     const tooLarge = weightBudgetExceeded(skeleton.parents.length, this.prepared.net.fullVertices);
     if (tooLarge) throw new RigError('skinning', 'TOO_LARGE', `${tooLarge}; decimate the mesh, or use a skeleton with fewer joints`);
-    const normalized = this.env.core.applyNormalization(skeleton.joints, this.prepared.transform);
+    const normalized = toNetFrame(this.env.core, this.prepared, skeleton.joints);
     return skinField(this.env.core, this.env.nets, this.prepared, normalized, skeleton.parents);
   }
 
