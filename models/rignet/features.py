@@ -2,7 +2,7 @@
 geometry core (wasm/, through its ctypes binding): the browser calls the same C++ code as WebAssembly,
 so a network sees the same features in training and in the app.
 
-    python -m models.rignet.features [--ids train.txt val.txt] [--jobs 2] [--out DIR]
+    python -m models.rignet.features [--ids train.txt val.txt] [--jobs 2] [--out DIR] [--vertex-fraction F]
 
 (scripts/build-cache wraps this) writes DIR/<id>.npz, one compressed file per character, outside the
 repository (${RIGNET_CACHE:-/work/cache/rignet-v1}). It is resumable: a finished file is skipped, a
@@ -52,6 +52,8 @@ def load_core():
 class FeatureConfig:
     weld: float = 1e-6            # x bounding-box diagonal
     vertex_budget: int = 3000     # meshes above it are simplified (the app does the same)
+    vertex_fraction: float = 1.0  # < 1: simplified to this share of the vertices the networks would
+                                  # see (a coarser copy of the data set, for training on several resolutions)
     ring_k: int = 10
     geo_radius: float = 0.06
     geo_k: int = 11               # self + 10, as the paper
@@ -60,6 +62,9 @@ class FeatureConfig:
     attn_radius: float = 0.02
     skin_k: int = 5
     outside_samples: int = 10
+
+
+MIN_VERTICES = 100  # a coarser copy never goes below this (the smallest val meshes have 115)
 
 
 def carry_weights(W, vertex_map, n_out):
@@ -94,9 +99,12 @@ def compute(path, cfg: FeatureConfig = FeatureConfig()) -> dict:
     transform = core.normalization(V)
     V = core.apply_normalization(V, transform)
     J = core.apply_normalization(rig.J, transform)
-    simplified = len(V) > cfg.vertex_budget
+    budget = min(cfg.vertex_budget, len(V))
+    if cfg.vertex_fraction < 1:
+        budget = max(MIN_VERTICES, int(budget * cfg.vertex_fraction))
+    simplified = len(V) > budget
     if simplified:
-        Vs, Fs = core.simplify(V, F, cfg.vertex_budget)
+        Vs, Fs = core.simplify(V, F, budget)
         face, bary, _ = core.closest_points(V, F, Vs)
         W = carry_weights(core.interpolate_attributes(F, W, face, bary), np.arange(len(Vs)), len(Vs))
         V, F = Vs, Fs
@@ -169,6 +177,8 @@ def main(argv=None):
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", default=str(CACHE))
     ap.add_argument("--limit", type=int, default=0, help="build at most this many (0: all)")
+    ap.add_argument("--vertex-fraction", type=float, default=1.0,
+                    help="simplify every mesh to this share of its vertices (a coarser copy, for --out DIR)")
     a = ap.parse_args(argv)
     ids = []
     for item in a.ids:
@@ -177,7 +187,7 @@ def main(argv=None):
     ids = list(np.random.default_rng(0).permutation(ids))
     if a.limit:
         ids = ids[: a.limit]
-    built, failed = build_cache(ids, Path(a.out), a.jobs)
+    built, failed = build_cache(ids, Path(a.out), a.jobs, FeatureConfig(vertex_fraction=a.vertex_fraction))
     print(f"build-cache: built {built}, failed {failed}", flush=True)
 
 

@@ -70,6 +70,8 @@ class TrainConfig:
     threads: int = 1
     seed: int = 0
     init: str = ""                   # a checkpoint to start from (e.g. joint pretrain -> meanshift)
+    variants: str = ""               # comma-separated caches of coarser copies of the same ids
+                                     # (features --vertex-fraction): each step draws one of an id's copies
     run: str = ""                    # checkpoint folder name under ckpt (default: the net's name)
 
 
@@ -311,6 +313,7 @@ def train(net: str, overrides=(), log=print):
     say(f"parameters {sum(p.numel() for p in model.parameters())}")
 
     train_split = Split(cfg.cache, read_ids(cfg.train_list), net)
+    variant_splits = [Split(d, train_split.ids, net) for d in cfg.variants.split(",") if d]
     val_split = Split(cfg.cache, read_ids(cfg.val_list), net, cfg.val_limit)
     if not train_split.samples:
         raise SystemExit(f"train: no cached samples of {cfg.train_list} in {cfg.cache}")
@@ -326,8 +329,8 @@ def train(net: str, overrides=(), log=print):
     t_log, acc, n_acc, done = time.perf_counter(), {}, 0, False
     while epoch < cfg.epochs and not done:
         if order is None:
-            train_split.refresh()
-            val_split.refresh()
+            for split in (train_split, val_split, *variant_splits):
+                split.refresh()
             order = sorted(train_split.samples)
             random.Random(cfg.seed * 7919 + epoch).shuffle(order)
             pos = 0
@@ -338,7 +341,9 @@ def train(net: str, overrides=(), log=print):
                 g["lr"] = lr_at(step, total, cfg) * g.get("lr_scale", 1.0)
             opt.zero_grad(set_to_none=True)
             for mid in batch:
-                loss, parts = loss_fn(model, augment(train_split.samples[mid], cfg, rng), cfg)
+                copies = [train_split.samples[mid]] + [v.samples[mid] for v in variant_splits if mid in v.samples]
+                sample = copies[rng.randrange(len(copies))] if len(copies) > 1 else copies[0]
+                loss, parts = loss_fn(model, augment(sample, cfg, rng), cfg)
                 (loss / len(batch)).backward()
                 for k, v in {"loss": loss.item(), **parts}.items():
                     acc[k] = acc.get(k, 0.0) + v
