@@ -52,8 +52,6 @@ def load_core():
 class FeatureConfig:
     weld: float = 1e-6            # x bounding-box diagonal
     vertex_budget: int = 3000     # meshes above it are simplified (the app does the same)
-    vertex_fraction: float = 1.0  # < 1: simplified to this share of the vertices the networks would
-                                  # see (a coarser copy of the data set, for training on several resolutions)
     ring_k: int = 10
     geo_radius: float = 0.06
     geo_k: int = 11               # self + 10, as the paper
@@ -90,8 +88,10 @@ def skin_target(W, bones):
     return w.astype(np.float32)
 
 
-def compute(path, cfg: FeatureConfig = FeatureConfig()) -> dict:
-    """One rigged GLB -> the arrays listed in the module doc."""
+def compute(path, cfg: FeatureConfig = FeatureConfig(), vertex_fraction: float = 1.0) -> dict:
+    """One rigged GLB -> the arrays listed in the module doc. vertex_fraction < 1: simplified to that
+    share of the vertices the networks would see (a coarser copy of the data set, for training on
+    several resolutions; not a feature setting: the app never does it)."""
     core = load_core()
     rig = read_rig(path)
     V, F, vmap, _ = core.repair_mesh(rig.V, rig.F, cfg.weld)
@@ -100,8 +100,8 @@ def compute(path, cfg: FeatureConfig = FeatureConfig()) -> dict:
     V = core.apply_normalization(V, transform)
     J = core.apply_normalization(rig.J, transform)
     budget = min(cfg.vertex_budget, len(V))
-    if cfg.vertex_fraction < 1:
-        budget = max(MIN_VERTICES, int(budget * cfg.vertex_fraction))
+    if vertex_fraction < 1:
+        budget = max(MIN_VERTICES, int(budget * vertex_fraction))
     simplified = len(V) > budget
     if simplified:
         Vs, Fs = core.simplify(V, F, budget)
@@ -126,11 +126,11 @@ def compute(path, cfg: FeatureConfig = FeatureConfig()) -> dict:
 
 
 def _build_one(args):
-    model_id, out_dir, cfg = args
+    model_id, out_dir, cfg, vertex_fraction = args
     target = out_dir / f"{model_id}.npz"
     t0 = time.perf_counter()
     try:
-        arrays = compute(DATA / "glb" / f"{model_id}.glb", cfg)
+        arrays = compute(DATA / "glb" / f"{model_id}.glb", cfg, vertex_fraction)
         tmp = out_dir / f".{model_id}.{os.getpid()}.tmp.npz"
         np.savez_compressed(tmp, **arrays)
         os.replace(tmp, target)
@@ -142,7 +142,7 @@ def _build_one(args):
         return model_id, time.perf_counter() - t0, 0, 0, detail
 
 
-def build_cache(ids, out_dir: Path, jobs: int = 2, cfg: FeatureConfig = FeatureConfig()):
+def build_cache(ids, out_dir: Path, jobs: int = 2, cfg: FeatureConfig = FeatureConfig(), vertex_fraction: float = 1.0):
     """Compute the missing <id>.npz files with `jobs` processes; returns (built, failed) counts."""
     import multiprocessing as mp
 
@@ -154,7 +154,7 @@ def build_cache(ids, out_dir: Path, jobs: int = 2, cfg: FeatureConfig = FeatureC
     with open(out_dir / "timings.tsv", "a") as tlog, open(out_dir / "failed.tsv", "a") as flog, \
             mp.get_context("fork").Pool(jobs, maxtasksperchild=50) as pool:
         for n, (mid, dt, nsrc, nv, err) in enumerate(
-                pool.imap_unordered(_build_one, [(i, out_dir, cfg) for i in todo]), 1):
+                pool.imap_unordered(_build_one, [(i, out_dir, cfg, vertex_fraction) for i in todo]), 1):
             if err:
                 failed += 1
                 flog.write(f"{mid}\t{err}\n")
@@ -187,7 +187,7 @@ def main(argv=None):
     ids = list(np.random.default_rng(0).permutation(ids))
     if a.limit:
         ids = ids[: a.limit]
-    built, failed = build_cache(ids, Path(a.out), a.jobs, FeatureConfig(vertex_fraction=a.vertex_fraction))
+    built, failed = build_cache(ids, Path(a.out), a.jobs, vertex_fraction=a.vertex_fraction)
     print(f"build-cache: built {built}, failed {failed}", flush=True)
 
 

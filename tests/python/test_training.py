@@ -85,7 +85,7 @@ def test_features_are_consistent():
 @needs_core
 def test_a_coarser_copy_is_simplified_to_its_share():
     full = features.compute(SAMPLES / "quadruped.glb")
-    coarse = features.compute(SAMPLES / "quadruped.glb", features.FeatureConfig(vertex_fraction=0.4))
+    coarse = features.compute(SAMPLES / "quadruped.glb", vertex_fraction=0.4)
     assert len(coarse["V"]) <= 0.4 * len(full["V"]) + 1 and bool(coarse["simplified"])
     assert np.array_equal(coarse["J"], full["J"]) and np.allclose(coarse["skin_w"].sum(1), 1, atol=1e-5)
 
@@ -94,7 +94,7 @@ def test_steps_draw_from_the_coarser_copies(cache, tmp_path, monkeypatch):
     coarse = tmp_path / "coarse"
     coarse.mkdir()
     for n in NAMES:
-        np.savez_compressed(coarse / f"{n}.npz", **features.compute(SAMPLES / f"{n}.glb", features.FeatureConfig(vertex_fraction=0.4)))
+        np.savez_compressed(coarse / f"{n}.npz", **features.compute(SAMPLES / f"{n}.glb", vertex_fraction=0.4))
     seen, loss_fn = [], train.loss_fn
     monkeypatch.setattr(train, "loss_fn", lambda model, s, cfg: (seen.append(len(s["V"])), loss_fn(model, s, cfg))[1])
     train.train("joint", tiny(cache, tmp_path / "ckpt", "joint", 12, variants=coarse), log=lambda s: None)
