@@ -6,7 +6,9 @@
  * fraction of the vertex's largest weight, renormalised and cut to the 8 largest influences (the
  * passes and the fraction: skinningDefaults.ts).
  *
- * Two steps, so that post-processings can be compared on one network run (scripts/choose-skinning.ts). */
+ * Two steps, so that post-processings can be compared on one network run
+ * (scripts/choose-skinning.ts).
+ */
 import type { RignetCore } from '../core/rignetCore';
 import type { Nets } from '../nets/netSession';
 import { runSkinNet } from '../nets/skinNet';
@@ -54,4 +56,3 @@ export function skinInfluences(core: RignetCore, p: Prepared, field: SkinField, 
   const top = c.transferInfluences(p.net.faces, smooth, nJ, p.transfer, p.mesh.faces, nV, o.relativeThreshold ?? SKIN_RELATIVE_THRESHOLD, kOut);
   return { k: kOut, joints: Uint16Array.from(top.joints), weights: top.weights };
 }
-
