@@ -342,6 +342,7 @@ def train(net: str, overrides=(), log=print):
             opt.zero_grad(set_to_none=True)
             for mid in batch:
                 copies = [train_split.samples[mid]] + [v.samples[mid] for v in variant_splits if mid in v.samples]
+                # One copy: no draw, so a run without variants keeps its random stream.
                 sample = copies[rng.randrange(len(copies))] if len(copies) > 1 else copies[0]
                 loss, parts = loss_fn(model, augment(sample, cfg, rng), cfg)
                 (loss / len(batch)).backward()

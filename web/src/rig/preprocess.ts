@@ -70,8 +70,9 @@ export function preprocess(core: RignetCore, input: TriangleMesh, features: Feat
   const turned = symmetryPlane(errors) === 'z';
   if (turned) {
     // After the simplification and the closest points: both commute with a rotation.
+    const unsimplified = netPositions === normalized;
     normalized = quarterTurnAboutY(normalized);
-    netPositions = quarterTurnAboutY(netPositions);
+    netPositions = unsimplified ? normalized : quarterTurnAboutY(netPositions);
     errors = turnedSymmetryErrors(errors);
     warnings.push(`the mesh looks mirror-symmetric about z, not x (facing sideways): turned a quarter about y for the networks, and the rig back (${EXPECTED})`);
   }

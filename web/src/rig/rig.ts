@@ -104,6 +104,7 @@ export class RigSession {
 
   /** Skinning weights for a skeleton (input units) on the repaired full-resolution mesh. */
   async skin(skeleton: Skeleton): Promise<SkinInfluences> {
+    this.checkSkinnable(skeleton);
     this.onProgress('skinning', STAGE_SHARE.skinning[0]);
     const t = now();
     const influences = skinInfluences(this.env.core, this.prepared, await this.skinField(skeleton));
@@ -115,15 +116,20 @@ export class RigSession {
 
   /** The weights under each post-processing, from one network run. For choosing the defaults on val. */
   async skinPostprocessed(skeleton: Skeleton, settings: readonly SkinPostprocessing[]): Promise<SkinInfluences[]> {
+    this.checkSkinnable(skeleton);
     const field = await this.skinField(skeleton);
     return settings.map((o) => skinInfluences(this.env.core, this.prepared, field, o));
   }
 
-  private async skinField(skeleton: Skeleton): Promise<SkinField> {
+  /** Before any work (and any progress): the skeleton is valid and its weights fit in memory. */
+  private checkSkinnable(skeleton: Skeleton): void {
     validateSkeleton(skeleton);
     // The same memory budget rig's joints meet (clusterJoints), for a skeleton from a file or edits.
     const tooLarge = weightBudgetExceeded(skeleton.parents.length, this.prepared.net.fullVertices);
     if (tooLarge) throw new RigError('skinning', 'TOO_LARGE', `${tooLarge}; decimate the mesh, or use a skeleton with fewer joints`);
+  }
+
+  private async skinField(skeleton: Skeleton): Promise<SkinField> {
     const normalized = toNetFrame(this.env.core, this.prepared, skeleton.joints);
     return skinField(this.env.core, this.env.nets, this.prepared, normalized, skeleton.parents);
   }
