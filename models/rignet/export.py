@@ -21,7 +21,7 @@ import torch
 import torch.nn as nn
 
 from .features import FeatureConfig
-from .model import ModelConfig, build
+from .model import ModelConfig, build, model_config
 
 ROOT = Path(__file__).resolve().parents[2]
 OUT = ROOT / "models" / "onnx"
@@ -41,6 +41,18 @@ TENSORS = {
     "skin": ([("skin_features", "float32", ["V", "3+8*skin_k"])] + _IDX,
              [("skin_weights", "float32", ["V", "skin_k"])]),
 }
+# JointNet trained with thickness=true also takes the outward normal and inward thickness per vertex.
+SURFACE_INPUT = ("surface", "float32", ["V", 4])
+
+
+def tensors(net: str, mcfg: ModelConfig):
+    """(inputs, outputs) of net as configured."""
+    ins, outs = TENSORS[net]
+    if net == "joint" and mcfg.thickness:
+        ins = ins + [SURFACE_INPUT]
+    return ins, outs
+
+
 DESCRIPTION = {
     "joint": "displaced: v + d per vertex (normalised space); attention: sigmoid per vertex; "
              "bandwidth: the learnt mean-shift h",
@@ -83,6 +95,9 @@ def example_inputs(net: str, mcfg: ModelConfig, nV=64, nJ=6, fcfg=FeatureConfig(
     V = torch.rand(nV, 3, generator=g)
     J = torch.rand(nJ, 3, generator=g)
     if net == "joint":
+        if mcfg.thickness:
+            n = torch.nn.functional.normalize(torch.randn(nV, 3, generator=g), dim=1)
+            return (V, ring, geo, torch.cat([n, torch.rand(nV, 1, generator=g)], dim=1))
         return (V, ring, geo)
     if net == "bone":
         return (V, ring, geo, J, torch.rand(nJ, nJ, generator=g))
@@ -105,7 +120,7 @@ def export(net: str, ckpt: Path, out_dir: Path = OUT) -> Path:
     model, mcfg = model_from_config(state["config"])
     model.load_state_dict(state["model"])
     wrapped = Exported(net, model).eval()
-    inputs, outputs = TENSORS[net]
+    inputs, outputs = tensors(net, mcfg)
     dims = {}
     for name, _, shape in inputs:
         dims[name] = {i: d for i, d in enumerate(shape) if d in ("V", "J")}
@@ -139,15 +154,22 @@ def export(net: str, ckpt: Path, out_dir: Path = OUT) -> Path:
     return path
 
 
-def tensors_json() -> dict:
-    return {
-        "opset": OPSET,
-        "feature_config": asdict(FeatureConfig()),
-        "nets": {net: {"file": f"{net}.onnx", "description": DESCRIPTION[net],
-                       "inputs": [dict(name=n, dtype=d, shape=s) for n, d, s in ins],
-                       "outputs": [dict(name=n, dtype=d, shape=s) for n, d, s in outs]}
-                 for net, (ins, outs) in TENSORS.items()},
-    }
+def tensors_json(out_dir: Path = OUT) -> dict:
+    """The tensors of the networks in out_dir, each as its metadata's config builds it."""
+    import onnx
+
+    nets = {}
+    for net in TENSORS:
+        path = out_dir / f"{net}.onnx"
+        mcfg = model_config(net)
+        if path.exists():
+            meta = {p.key: p.value for p in onnx.load(str(path), load_external_data=False).metadata_props}
+            mcfg = model_from_config(json.loads(meta["config"]))[1]
+        ins, outs = tensors(net, mcfg)
+        nets[net] = {"file": f"{net}.onnx", "description": DESCRIPTION[net],
+                     "inputs": [dict(name=n, dtype=d, shape=s) for n, d, s in ins],
+                     "outputs": [dict(name=n, dtype=d, shape=s) for n, d, s in outs]}
+    return {"opset": OPSET, "feature_config": asdict(FeatureConfig()), "nets": nets}
 
 
 def main(argv=None):
@@ -176,7 +198,7 @@ def main(argv=None):
         total += p.stat().st_size
         print(f"export: {ckpt} -> {p} ({p.stat().st_size / 1e6:.2f} MB)")
     out.mkdir(parents=True, exist_ok=True)
-    (out / "tensors.json").write_text(json.dumps(tensors_json(), indent=2) + "\n")
+    (out / "tensors.json").write_text(json.dumps(tensors_json(out), indent=2) + "\n")
     print(f"export: total {total / 1e6:.2f} MB")
     if total > 20e6:
         raise SystemExit("export: the models exceed the 20 MB budget")

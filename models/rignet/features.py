@@ -60,6 +60,7 @@ class FeatureConfig:
     attn_radius: float = 0.02
     skin_k: int = 5
     outside_samples: int = 10
+    surface_max_thickness: float = 1.0  # JointNet "surface" input: thickness cap (longest side 1)
 
 
 MIN_VERTICES = 100  # a coarser copy never goes below this (the smallest val meshes have 115)
@@ -86,6 +87,14 @@ def skin_target(W, bones):
     w = np.where(s > 1e-8, w / np.maximum(s, 1e-12), 0.0)
     w[s[:, 0] <= 1e-8, 0] = 1.0
     return w.astype(np.float32)
+
+
+def surface(V, F, cfg: FeatureConfig = FeatureConfig()) -> np.ndarray:
+    """JointNet's "surface" input (model.thickness): #V x 4, the outward normal and the inward
+    thickness of each vertex (rn_vertex_thickness). Not cached: it takes milliseconds, and training
+    computes it from the cached mesh as the app does from the user's."""
+    normals, thickness = load_core().vertex_thickness(V, F, cfg.surface_max_thickness)
+    return np.concatenate([normals, thickness[:, None]], axis=1)
 
 
 def compute(path, cfg: FeatureConfig = FeatureConfig(), vertex_fraction: float = 1.0) -> dict:

@@ -35,8 +35,11 @@ class ModelConfig:
     pair: tuple = (32, 64, 128)     # BoneNet: pair-feature MLP widths
     skin_in: tuple = (64, 64)       # SkinNet: per-vertex MLP on the 43 input features
     skin_k: int = 5                 # SkinNet: bones per vertex
+    skin_derived: bool = False      # SkinNet: add bone-relative features (bone_relative_features)
     dropout: float = 0.1
     bandwidth: float = 0.04         # JointNet: initial mean-shift bandwidth h (learnable)
+    thickness: bool = False         # JointNet: also takes per vertex the outward normal and the
+                                    # inward thickness (rn_vertex_thickness), #V x 4 "surface"
 
     def __post_init__(self):
         for f in ("conv", "head", "pair", "skin_in"):
@@ -112,12 +115,16 @@ class GMEdgeNet(nn.Module):
         return per_vertex, g
 
 
+SURFACE_WIDTH = 4  # outward normal xyz, inward thickness
+
+
 class JointNet(nn.Module):
     """Vertices -> displaced points q = v + d (tanh-bounded) and attention logits, one trunk."""
 
     def __init__(self, cfg: ModelConfig):
         super().__init__()
-        self.trunk = GMEdgeNet(3, cfg.conv, cfg.glob)
+        self.thickness = cfg.thickness
+        self.trunk = GMEdgeNet(3 + (SURFACE_WIDTH if cfg.thickness else 0), cfg.conv, cfg.glob)
         self.disp = nn.Sequential(mlp((self.trunk.out_dim,) + cfg.head), nn.Dropout(cfg.dropout),
                                   nn.Linear(cfg.head[-1], 3))
         self.attn = nn.Sequential(mlp((self.trunk.out_dim,) + cfg.head), nn.Dropout(cfg.dropout),
@@ -125,8 +132,9 @@ class JointNet(nn.Module):
         # Mean-shift bandwidth, stored as its log so it stays positive when learnt in the fine-tune.
         self.log_bandwidth = nn.Parameter(torch.tensor(float(cfg.bandwidth)).log())
 
-    def forward(self, V, one_ring, geo):
-        z, _ = self.trunk(V, one_ring, geo)                 # V x D
+    def forward(self, V, one_ring, geo, surface=None):
+        x = torch.cat([V, surface], dim=1) if self.thickness else V
+        z, _ = self.trunk(x, one_ring, geo)                 # V x D
         q = V + torch.tanh(self.disp(z))                    # V x 3, displaced points
         logits = self.attn(z).squeeze(1)                    # V
         return q, logits, self.log_bandwidth.exp()
@@ -208,12 +216,43 @@ class RootNet(nn.Module):
         return self.head(f).squeeze(1)                                      # J
 
 
+DERIVED_PER_BONE = 11
+
+
+def bone_relative_features(X, k):
+    """#V x (3 + 8k) skin features -> #V x 11k, per bone: its ends relative to the vertex (6), the
+    vertex's parameter along the bone and Euclidean distance to it, log of the volumetric distance
+    D, log of D over the nearest bone's D, and log of Euclidean over volumetric distance.
+
+    Why: the raw row gives absolute coordinates and 1/D, which is unbounded (1e6 at D = 1e-6) and
+    leaves the network to learn products and ratios; these are the quantities skinning depends on,
+    in a range a Linear layer can use. Computed inside the network, so the ONNX input is unchanged.
+    """
+    v = X[:, 0:3]
+    log_d0 = None
+    out = []
+    for i in range(k):
+        f = X[:, 3 + 8 * i: 3 + 8 * (i + 1)]
+        s, e = f[:, 0:3], f[:, 3:6]
+        seg = e - s
+        t = (((v - s) * seg).sum(1) / (seg * seg).sum(1).clamp_min(1e-8)).clamp(0.0, 1.0)
+        r = (v - (s + t.unsqueeze(1) * seg)).norm(dim=1)
+        log_d = torch.log(1.0 / f[:, 6].clamp_min(1e-6)).clamp(-9.0, 3.0)
+        if log_d0 is None:
+            log_d0 = log_d
+        ratio = (torch.log(r.clamp_min(1e-4)) - log_d).clamp(-5.0, 1.0)
+        out += [s - v, e - v, t.unsqueeze(1), r.unsqueeze(1), log_d.unsqueeze(1),
+                (log_d - log_d0).unsqueeze(1), ratio.unsqueeze(1)]
+    return torch.cat(out, dim=1)
+
+
 class SkinNet(nn.Module):
     """43 features per vertex (xyz + 5 nearest bones x 8) -> logits over those 5 bones."""
 
     def __init__(self, cfg: ModelConfig):
         super().__init__()
-        cin = 3 + 8 * cfg.skin_k
+        self.k, self.derived = cfg.skin_k, cfg.skin_derived
+        cin = 3 + 8 * cfg.skin_k + (DERIVED_PER_BONE * cfg.skin_k if cfg.skin_derived else 0)
         self.inp = mlp((cin,) + cfg.skin_in)
         c_a, c_b = cfg.conv[0], cfg.conv[-1]               # paper: 512, 256
         self.conv1 = GMEdgeConv(cfg.skin_in[-1], c_a)
@@ -223,6 +262,8 @@ class SkinNet(nn.Module):
                                   nn.Linear(cfg.head[-1], cfg.skin_k))
 
     def forward(self, X, one_ring, geo):
+        if self.derived:
+            X = torch.cat([X, bone_relative_features(X, self.k)], dim=1)
         h = self.conv1(self.inp(X), one_ring, geo)          # V x c_a
         g = self.glob(h).amax(dim=0)                        # glob
         local = self.conv2(h, one_ring, geo)                # V x c_b

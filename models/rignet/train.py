@@ -31,6 +31,7 @@ import numpy as np
 import torch
 import torch.nn.functional as Fn
 
+from .features import surface
 from .model import ModelConfig, build, model_config
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -114,6 +115,7 @@ def load_sample(path: Path, net: str) -> dict:
     parents = z["parents"].astype(np.int64)
     if net == "joint":
         s["mask"] = t("attn_mask")
+        s["S"] = torch.from_numpy(surface(z["V"], z["F"]))
     elif net == "bone":
         A = torch.zeros(len(parents), len(parents))
         child = np.nonzero(parents >= 0)[0]
@@ -165,6 +167,8 @@ def augment(s: dict, cfg: TrainConfig, rng: random.Random) -> dict:
         s["X"] = X
         return s
     s["V"] = (s["V"] @ R) * k
+    if "S" in s:  # normals turn with the mesh; thickness scales with it
+        s["S"] = torch.cat([s["S"][:, :3] @ R, s["S"][:, 3:] * k], dim=1)
     s["J"] = (s["J"] @ R) * k
     if cfg.net in ("bone", "root") and cfg.joint_jitter > 0:
         s["J"] = s["J"] + cfg.joint_jitter * torch.randn_like(s["J"])
@@ -194,7 +198,7 @@ def soft_mean_shift(q, w, h, iters, step):
 def loss_fn(model, s: dict, cfg: TrainConfig):
     """-> (loss, {name: float}) for one mesh."""
     if cfg.net == "joint":
-        q, logits, h = model(s["V"], s["one_ring"], s["geo"])
+        q, logits, h = model(s["V"], s["one_ring"], s["geo"], s["S"])
         l_disp = chamfer(q, s["J"])
         l_attn = Fn.binary_cross_entropy_with_logits(logits, s["mask"].float())
         loss = l_disp + cfg.attn_weight * l_attn
@@ -246,6 +250,23 @@ def save(path: Path, **state):
     tmp = path.with_suffix(".tmp")
     torch.save(state, tmp)
     os.replace(tmp, path)
+
+
+def widen_inputs(init: dict, target: dict) -> list:
+    """Let a checkpoint start a network with more input columns (skin_derived=true, thickness=true):
+    a 2-d weight whose input axis grew gets zero columns, so the network starts as the same function
+    and learns to use the new inputs. The new columns go right after the old network input, whose
+    width is the smallest grown input axis (a first layer sees only it; a later layer that also
+    takes the raw input, like JointNet's heads, sees it first). Edits init in place; -> the keys."""
+    grown = [k for k, w in init.items() if k in target and w.dim() == 2 and target[k].dim() == 2
+             and w.shape[0] == target[k].shape[0] and w.shape[1] < target[k].shape[1]]
+    if grown:
+        at = min(init[k].shape[1] for k in grown)
+        for k in grown:
+            w = init[k]
+            zeros = w.new_zeros(w.shape[0], target[k].shape[1] - w.shape[1])
+            init[k] = torch.cat([w[:, :at], zeros, w[:, at:]], dim=1)
+    return grown
 
 
 def config_dict(cfg: TrainConfig, mcfg: ModelConfig):
@@ -307,8 +328,9 @@ def train(net: str, overrides=(), log=print):
         say(f"resumed {latest} at step {step}, epoch {epoch}, position {pos}")
     elif cfg.init:
         init = torch.load(cfg.init, weights_only=False)
+        grown = widen_inputs(init["model"], model.state_dict())
         missing = model.load_state_dict(init["model"], strict=False)
-        say(f"initialised from {cfg.init} ({missing})")
+        say(f"initialised from {cfg.init} ({missing}; inputs widened: {grown})")
     say(f"config {json.dumps(config_dict(cfg, mcfg))}")
     say(f"parameters {sum(p.numel() for p in model.parameters())}")
 

@@ -38,11 +38,11 @@ def sample():
     return features.compute(path)
 
 
-def real_inputs(net, a):
+def real_inputs(net, a, mcfg):
     """The inputs the app passes, from the cached features of one character."""
     V, ring, geo, J = a["V"], a["one_ring"], a["geo"], a["J"]
     if net == "joint":
-        return (V, ring, geo)
+        return (V, ring, geo, features.surface(V, a["F"])) if mcfg.thickness else (V, ring, geo)
     if net == "bone":
         return (V, ring, geo, J, a["outside"])
     if net == "root":
@@ -50,27 +50,28 @@ def real_inputs(net, a):
     return (a["skin_x"], ring, geo)
 
 
-def run_both(net, model, inputs, path):
+def run_both(net, model, mcfg, inputs, path):
     wrapped = export.Exported(net, model).eval()
     with torch.no_grad():
         ref = wrapped(*(torch.from_numpy(np.ascontiguousarray(x)) for x in inputs))
     ref = ref if isinstance(ref, tuple) else (ref,)
-    names = [n for n, _, _ in export.TENSORS[net][0]]
+    names = [n for n, _, _ in export.tensors(net, mcfg)[0]]
     sess = ort.InferenceSession(str(path), providers=["CPUExecutionProvider"])
     out = sess.run(None, {n: np.ascontiguousarray(x) for n, x in zip(names, inputs)})
     return [r.numpy() for r in ref], out
 
 
-@pytest.mark.parametrize("net", ["joint", "bone", "root", "skin"])
-def test_onnx_round_trip_matches_pytorch(net, sample, tmp_path):
+@pytest.mark.parametrize("net,extra", [("joint", {}), ("joint", dict(thickness=True)), ("bone", {}),
+                                       ("root", {}), ("skin", {}), ("skin", dict(skin_derived=True))])
+def test_onnx_round_trip_matches_pytorch(net, extra, sample, tmp_path):
     torch.manual_seed(1)
-    cfg = model_config(net, **TINY)
+    cfg = model_config(net, **TINY, **extra)
     model = build(cfg)
     ckpt = tmp_path / "tiny.pt"
     torch.save(dict(model=model.state_dict(), config=dict(model=cfg.__dict__), step=7, epoch=1,
                     val_loss=0.5), ckpt)
     path = export.export(net, ckpt, tmp_path)
-    ref, out = run_both(net, model, real_inputs(net, sample), path)
+    ref, out = run_both(net, model, cfg, real_inputs(net, sample, cfg), path)
     for r, o in zip(ref, out):
         assert r.shape == o.shape
         np.testing.assert_allclose(o, r, atol=1e-4, rtol=1e-4)
@@ -91,15 +92,16 @@ def test_tensors_json_is_current():
 def test_committed_model_is_the_definition_in_the_repo(path, sample):
     m = onnx.load(str(path))
     meta = {p.key: p.value for p in m.metadata_props}
-    model, _ = export.model_from_config(json.loads(meta["config"]))
+    model, mcfg = export.model_from_config(json.loads(meta["config"]))
     init = {i.name: numpy_helper.to_array(i) for i in m.graph.initializer if i.name.startswith("net.")}
     params = {"net." + k: v for k, v in model.state_dict().items()}
     assert {k: v.shape for k, v in init.items()} == {k: tuple(v.shape) for k, v in params.items()}
     net = path.stem
-    assert [i.name for i in m.graph.input] == [n for n, _, _ in export.TENSORS[net][0]]
-    assert [o.name for o in m.graph.output] == [n for n, _, _ in export.TENSORS[net][1]]
+    ins, outs = export.tensors(net, mcfg)
+    assert [i.name for i in m.graph.input] == [n for n, _, _ in ins]
+    assert [o.name for o in m.graph.output] == [n for n, _, _ in outs]
     # The rebuilt network with the ONNX weights computes what onnxruntime computes.
     model.load_state_dict({k[4:]: torch.from_numpy(v.copy()) for k, v in init.items()})
-    ref, out = run_both(net, model, real_inputs(net, sample), path)
+    ref, out = run_both(net, model, mcfg, real_inputs(net, sample, mcfg), path)
     for r, o in zip(ref, out):
         np.testing.assert_allclose(o, r, atol=1e-4, rtol=1e-4)

@@ -137,6 +137,22 @@ def test_training_resumes_from_latest(cache, tmp_path):
     assert torch.load(tmp_path / "root" / "latest.pt", weights_only=False)["step"] == 5
 
 
+@pytest.mark.parametrize("net,extra", [("joint", "thickness=true"), ("skin", "skin_derived=true")])
+def test_a_checkpoint_starts_a_wider_input_as_the_same_function(net, extra, cache, tmp_path):
+    # init= from a run without the extra inputs: their weights start at zero, so before any step
+    # the widened network computes what the checkpoint does, and then it trains.
+    model, cfg, _ = train.train(net, tiny(cache, tmp_path, net, 3), log=lambda s: None)
+    run = f"run={net}-wide"
+    init = f"init={tmp_path / net / 'latest.pt'}"
+    lines = []
+    over = tiny(cache, tmp_path, net, 1, **dict([extra.split("=")])) + [run, init, "lr=0"]
+    wide, wcfg, _ = train.train(net, over, log=lines.append)
+    assert any("inputs widened: [" in l and "weight" in l for l in lines)
+    split = train.Split(cache, train.read_ids(cache / "ids.txt"), net)
+    a, b = train.evaluate(model, split, cfg)[0], train.evaluate(wide, split, wcfg)[0]
+    assert abs(a - b) < 1e-5 * max(1.0, abs(a)), (a, b)
+
+
 def test_differentiable_mean_shift_collapses_clusters():
     g = torch.Generator().manual_seed(0)
     centres = torch.tensor([[0.0, 0.5, 0.0], [0.3, 0.5, 0.0]])

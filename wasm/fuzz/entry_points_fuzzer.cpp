@@ -29,6 +29,8 @@ static void exercise(const float* V, int nV, const int* F, int nF, const FuzzMes
   rn_attention_mask(V, nV, F, nF, J.data(), parents.data(), nJ, 14, 0.02f, mask.data());
   rn_local_shape_diameter(V, nV, F, nF, J.data(), parents.data(), nJ, 14, diam.data());
   rn_inside(V, nV, F, nF, J.data(), nJ, inside.data());
+  std::vector<float> normals(3 * size_t(nV)), thickness(nV);
+  rn_vertex_thickness(V, nV, F, nF, 1.0f, normals.data(), thickness.data());
   std::vector<float> frac(nJ);
   std::vector<float> J2(J.rbegin(), J.rend());  // a second point set of the same size
   rn_segment_outside_fraction(V, nV, F, nF, J.data(), J2.data(), nJ, 5, frac.data());

@@ -218,6 +218,13 @@ int rn_attention_mask(const float* V, int nV, const int* F, int nF, const float*
 int rn_local_shape_diameter(const float* V, int nV, const int* F, int nF, const float* J,
                             const int* parents, int nJ, int n_rays, float* diam_out);
 
+/* Joint-network inputs beside the positions: normal_out #V x 3, area-weighted vertex normals,
+ * flipped per connected component whose signed volume is negative (so they point outwards);
+ * thickness_out #V, the distance along -normal to the first face not incident to the vertex,
+ * capped at max_thickness (> 0); 0 when that ray hits nothing or the normal is zero. */
+int rn_vertex_thickness(const float* V, int nV, const int* F, int nF, float max_thickness,
+                        float* normal_out, float* thickness_out);
+
 /* ------------------------------------------------------------------------------------------ */
 /* 7. Joints by attention-weighted mean-shift                                                  */
 /* ------------------------------------------------------------------------------------------ */

@@ -52,6 +52,7 @@ _SIGNATURES = {
     "rn_volumetric_geodesic": [_f32p, _int, _i32p, _int, _f32p, _i32p, _int, _f32p],
     "rn_attention_mask": [_f32p, _int, _i32p, _int, _f32p, _i32p, _int, _int, _float, _u8p],
     "rn_local_shape_diameter": [_f32p, _int, _i32p, _int, _f32p, _i32p, _int, _int, _f32p],
+    "rn_vertex_thickness": [_f32p, _int, _i32p, _int, _float, _f32p, _f32p],
     "rn_mean_shift": [_f32p, _f32p, _int, _float, _float, _int, _float, _int, _f32p, _f32p, _i32ref],
     "rn_minimum_spanning_tree": [_f32p, _int, _int, _f32p, _int, _i32p],
     "rn_skin_features": [_f32p, _int, _f32p, _i32p, _int, _f32p, _int, _i32p, _f32p],
@@ -308,6 +309,15 @@ def local_shape_diameter(V, F, J, parents, n_rays: int = 14) -> np.ndarray:
     out = np.zeros(max(len(J), 1), np.float32)
     _call("rn_local_shape_diameter", V, len(V), F, len(F), J, parents, len(J), n_rays, out)
     return out[: len(J)]
+
+
+def vertex_thickness(V, F, max_thickness: float = 1.0):
+    """-> (normals #V x 3, outward; thickness #V, along -normal to the far side, 0 when open)."""
+    V, F = _points(V), _faces(F)
+    normals = np.zeros((max(len(V), 1), 3), np.float32)
+    thickness = np.zeros(max(len(V), 1), np.float32)
+    _call("rn_vertex_thickness", V, len(V), F, len(F), max_thickness, normals, thickness)
+    return normals[: len(V)], thickness[: len(V)]
 
 
 # ---- 7. mean shift ------------------------------------------------------------------------------

@@ -256,6 +256,13 @@ int main() {
     mix(diam);
   }
   print("rn_local_shape_diameter");
+  {
+    std::vector<float> normals(3 * size_t(nV)), thickness(nV);
+    mix(rn_vertex_thickness(V, nV, F, nF, 1.0f, normals.data(), thickness.data()));
+    mix(normals);
+    mix(thickness);
+  }
+  print("rn_vertex_thickness");
 
   // 7. Mean-shift: spread points (the normalised vertices, symmetric and not), collapsed
   // clusters, and h = 0.

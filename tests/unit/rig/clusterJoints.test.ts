@@ -13,7 +13,7 @@ describe('clusterJoints: the default density threshold falls back when it leaves
   // the density (rn_mean_shift: sum over its seeds of their densities), 20 / 4e6 = 5e-6, is below
   // the default threshold.
   const b = box([-0.5, 0, -0.5], [0.5, 1, 0.5]);
-  const net = { positions: b.positions, faces: b.faces, oneRing: new Int32Array(0), geoNeighbors: new Int32Array(0), fullVertices: 1000 };
+  const net = { positions: b.positions, faces: b.faces, oneRing: new Int32Array(0), geoNeighbors: new Int32Array(0), surface: new Float32Array(0), fullVertices: 1000 };
   const displaced: number[] = [], attention: number[] = [];
   for (let i = 0; i < 2000; i++) { displaced.push(0, 0.5, 0); attention.push(1); }
   for (let i = 0; i < 20; i++) { displaced.push(0.3, 0.5, 0); attention.push(0.05); }

@@ -81,7 +81,7 @@ describe('the skinning memory budget (no networks)', () => {
       displaced.push(-0.4 + 0.2 * (k % side), 0.1 + 0.2 * (Math.floor(k / side) % side) - 0.001 * r, -0.4 + 0.2 * Math.floor(k / 25));
     }
     const n = displaced.length / 3;
-    const net = { positions: b.positions, faces: b.faces, oneRing: new Int32Array(0), geoNeighbors: new Int32Array(0), fullVertices: 2_000_000 };
+    const net = { positions: b.positions, faces: b.faces, oneRing: new Int32Array(0), geoNeighbors: new Int32Array(0), surface: new Float32Array(0), fullVertices: 2_000_000 };
     const field = { displaced: Float32Array.from(displaced), attention: new Float32Array(n).fill(1), bandwidth: 0.02 };
     expect(clusterJoints(core, { ...net, fullVertices: 1000 }, field, { symmetry: false })).toHaveLength(70 * 3);
     expect(() => clusterJoints(core, net, field, { symmetry: false })).toThrow(

@@ -86,4 +86,23 @@ describe('rignet core (wasm in Node)', () => {
     const inside = core.inside(r.positions, r.faces, Float32Array.of(0.5, 0.5, 0.5, 1.5, 0.5, 0.5, 0.1, 0.9, 0.2));
     expect(Array.from(inside)).toEqual([1, 0, 1]);
   });
+
+  it('gives a closed cube outward normals and a thickness through it; an inside-out one the same', async () => {
+    const core = await loadCore();
+    const { positions, faces } = splitCube();
+    const cube = core.repairMesh(positions, faces, 1e-6);
+    const flipped = cube.faces.slice();
+    for (let f = 0; f < flipped.length; f += 3) [flipped[f + 1], flipped[f + 2]] = [flipped[f + 2]!, flipped[f + 1]!];
+    const a = core.vertexThickness(cube.positions, cube.faces);
+    const b = core.vertexThickness(cube.positions, flipped);
+    for (let v = 0; v < 8; v++) {
+      const out = [0, 1, 2].reduce((s, c) => s + a.normals[3 * v + c]! * (cube.positions[3 * v + c]! - 0.5), 0);
+      expect(out).toBeGreaterThan(0.3);
+      expect(a.thickness[v]).toBeGreaterThan(0.9);
+      expect(a.thickness[v]).toBeLessThanOrEqual(1);  // the default cap
+    }
+    expect(Array.from(b.normals)).toEqual(Array.from(a.normals));
+    expect(Array.from(b.thickness)).toEqual(Array.from(a.thickness));
+    expect(() => core.vertexThickness(cube.positions, cube.faces, 0)).toThrow(RigError);
+  });
 });

@@ -319,6 +319,17 @@ export class RignetCore {
     });
   }
 
+  /** Outward vertex normals (#V x 3) and the thickness along -normal (#V; 0 where the ray leaves
+   * the mesh), the joint network's extra inputs. */
+  vertexThickness(positions: ArrayLike<number>, faces: ArrayLike<number>, maxThickness = 1): { normals: Float32Array; thickness: Float32Array } {
+    const nV = positions.length / 3;
+    return this.meshCall('rn_vertex_thickness', positions, faces, (h, call, mesh) => {
+      const normals = h.alloc(nV * 12), thickness = h.alloc(nV * 4);
+      call('rn_vertex_thickness', ...mesh, maxThickness, normals, thickness);
+      return { normals: h.read(Float32Array, normals, 3 * nV), thickness: h.read(Float32Array, thickness, nV) };
+    });
+  }
+
   // ---- 7. mean shift -------------------------------------------------------------------------
 
   meanShift(points: ArrayLike<number>, weights: ArrayLike<number>, o: MeanShiftOptions & { densityThreshold?: number }): MeanShiftModes {

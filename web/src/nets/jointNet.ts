@@ -11,13 +11,24 @@ export interface JointField {
   bandwidth: number;
 }
 
-/** vertices #V x 3, oneRing #V x ring_k, geoNeighbors #V x geo_k. */
-export async function runJointNet(nets: Nets, vertices: Float32Array, oneRing: Int32Array, geoNeighbors: Int32Array): Promise<JointField> {
-  const nV = vertices.length / 3;
-  const out = await runNet(nets, 'joint', {
-    vertices: { data: vertices, dims: [nV, 3] },
-    one_ring: { data: oneRing, dims: [nV, oneRing.length / nV] },
-    geo_neighbors: { data: geoNeighbors, dims: [nV, geoNeighbors.length / nV] },
-  });
+export interface JointNetInput {
+  /** #V x 3 normalised vertices. */
+  positions: Float32Array;
+  /** #V x ring_k and #V x geo_k neighbour lists. */
+  oneRing: Int32Array;
+  geoNeighbors: Int32Array;
+  /** #V x 4 outward normal and inward thickness; fed only to a network trained with them. */
+  surface: Float32Array;
+}
+
+export async function runJointNet(nets: Nets, m: JointNetInput): Promise<JointField> {
+  const nV = m.positions.length / 3;
+  const inputs: Parameters<typeof runNet>[2] = {
+    vertices: { data: m.positions, dims: [nV, 3] },
+    one_ring: { data: m.oneRing, dims: [nV, m.oneRing.length / nV] },
+    geo_neighbors: { data: m.geoNeighbors, dims: [nV, m.geoNeighbors.length / nV] },
+  };
+  if (nets.sessions.joint.inputNames.includes('surface')) inputs.surface = { data: m.surface, dims: [nV, 4] };
+  const out = await runNet(nets, 'joint', inputs);
   return { displaced: out.displaced, attention: out.attention, bandwidth: out.bandwidth[0] };
 }

@@ -23,11 +23,13 @@ export interface FeatureConfig {
   attn_radius: number;
   skin_k: number;
   outside_samples: number;
+  surface_max_thickness: number;
 }
 
 export const DEFAULT_FEATURES: FeatureConfig = {
   vertex_budget: 3000, ring_k: 10, geo_radius: 0.06, geo_k: 11, seed: 0,
   attn_rays: 14, attn_radius: 0.02, skin_k: 5, outside_samples: 10,
+  surface_max_thickness: 1,
 };
 
 export interface Nets {

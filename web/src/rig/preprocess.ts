@@ -19,6 +19,9 @@ export interface NetMesh {
   faces: Int32Array;
   oneRing: Int32Array;
   geoNeighbors: Int32Array;
+  /** #V x 4: outward normal and inward thickness per vertex (rn_vertex_thickness), the joint
+   * network's extra input when it was trained with one. */
+  surface: Float32Array;
   /** #V of the full-resolution mesh the skinning weights are carried back to (memory budget). */
   fullVertices: number;
 }
@@ -83,9 +86,21 @@ export function preprocess(core: RignetCore, input: TriangleMesh, features: Feat
     faces: netFaces,
     oneRing: c.oneRing(netFaces, nNet, features.ring_k),
     geoNeighbors: c.geodesicNeighbors(netPositions, netFaces, features.geo_radius, features.geo_k, features.seed),
+    surface: surfaceOf(c, netPositions, netFaces, features.surface_max_thickness),
     fullVertices: nV,
   };
   return { mesh, vertexMap: repaired.vertexMap, report: repaired.report, transform, turned, normalized, net, transfer, warnings };
+}
+
+/** #V x 4 rows [normal xyz, thickness], as models/rignet/features.py surface() builds them. */
+function surfaceOf(c: RignetCore, positions: Float32Array, faces: Int32Array, maxThickness: number): Float32Array {
+  const { normals, thickness } = c.vertexThickness(positions, faces, maxThickness);
+  const out = new Float32Array(thickness.length * 4);
+  for (let v = 0; v < thickness.length; v++) {
+    out.set(normals.subarray(3 * v, 3 * v + 3), 4 * v);
+    out[4 * v + 3] = thickness[v]!;
+  }
+  return out;
 }
 
 /** Input-unit points -> the networks' frame. */

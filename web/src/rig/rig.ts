@@ -73,7 +73,7 @@ export class RigSession {
     this.onProgress('joints', STAGE_SHARE.joints[0]);
     const t = now();
     const net = this.prepared.net;
-    this.field ??= await runJointNet(this.env.nets, net.positions, net.oneRing, net.geoNeighbors);
+    this.field ??= await runJointNet(this.env.nets, net);
     this.clusterWarnings = [];
     const normalized = clusterJoints(this.env.core, net, this.field, o, this.clusterWarnings);
     this.seconds.joints = now() - t;
@@ -84,7 +84,7 @@ export class RigSession {
    * error joints() would throw at that threshold; no fallback. For choosing the defaults on val. */
   async jointsAtThresholds(o: Omit<ClusterOptions, 'threshold'>, thresholds: readonly number[]): Promise<(Float32Array | RigError)[]> {
     const net = this.prepared.net;
-    this.field ??= await runJointNet(this.env.nets, net.positions, net.oneRing, net.geoNeighbors);
+    this.field ??= await runJointNet(this.env.nets, net);
     return clusterAtThresholds(this.env.core, this.field, net, o, thresholds).map((joints) =>
       jointCountProblem(joints.length / 3, net) ?? fromNetFrame(this.env.core, this.prepared, joints));
   }
