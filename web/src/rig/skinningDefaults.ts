@@ -1,7 +1,7 @@
 /**
  * Skinning post-processing, chosen on val.txt by scripts/choose-skinning.ts: the best
  * min(precision, recall) over 270 models, on the reference skeletons
- * (precision 77.7%, recall 76.7%, avg L1 0.502). The paper: one pass, 0.35. Do not edit by hand: re-run it after retraining the skin network.
+ * (precision 78.2%, recall 76.5%, avg L1 0.496). The paper: one pass, 0.35. Do not edit by hand: re-run it after retraining the skin network.
  */
 /** One-ring averaging passes on the network's mesh. */
 export const SKIN_SMOOTHING_ITERATIONS = 4;
