@@ -410,6 +410,16 @@ describe.skipIf(!existsSync(SAMPLE))('rigging requests, with stand-in workers', 
     expect(await page.textContent('#threshold-value')).not.toMatch(/default/);
   });
 
+  it('rigs again when the up axis changes, and sends it with every fresh rig', async () => {
+    const page = await freshPage('chain');
+    await page.selectOption('#up-axis', '+z'); // nothing rigged yet: no request
+    await page.click('#rig-run');
+    await page.waitForFunction(() => document.body.dataset.rig === 'ready');
+    expect(await dataset(page, 'joints')).toBe('6'); // 4, and 2 for an up axis other than +y
+    await page.selectOption('#up-axis', '+y');
+    await page.waitForFunction(() => document.body.dataset.rig === 'ready' && document.body.dataset.joints === '4');
+  });
+
   it('rigs, re-clusters from the level-of-detail slider, and updates the rig after an edit', async () => {
     const page = await freshPage('chain');
     await page.click('#rig-run');

@@ -45,9 +45,10 @@ self.onmessage = (e) => {
   else if (r.type === 'reconnect') {
     const count = r.joints.length / 3;
     skeleton = { joints: r.joints, parents: new Int32Array(count).map((_, j) => j - 1), names: Array.from({ length: count }, (_, j) => 'joint_' + j), root: 0 };
-  } else {  // an explicit density threshold adds a joint, so tests can tell it from the default
+  } else {  // an explicit density threshold adds a joint, an up axis other than +y two, so tests can tell them apart
     const explicit = r.options && r.options.threshold !== undefined ? 1 : 0;
-    skeleton = chain(Math.max(2, Math.round(0.2 / ((r.options && r.options.bandwidth) || 0.05))) + explicit);
+    const turned = r.options && r.options.up && r.options.up !== '+y' ? 2 : 0;
+    skeleton = chain(Math.max(2, Math.round(0.2 / ((r.options && r.options.bandwidth) || 0.05))) + explicit + turned);
   }
   const n = mesh.positions.length / 3;
   const result = {

@@ -106,4 +106,20 @@ describe.skipIf(!haveModels)('pipeline on the samples (needs models/onnx)', () =
       expect(Math.hypot(b[j]! - a[j + 2]!, b[j + 1]! - a[j + 1]!, b[j + 2]! + a[j]!)).toBeLessThan(1e-4);
     }
   }, 60_000);
+
+  it('a mesh lying on its back rigs as it does upright when told its up axis, and the rig comes back lying', async () => {
+    const { mesh } = await sample('humanoid');
+    const lying = mesh.positions.slice();  // (x, y, z) -> (x, -z, y): up +y becomes +z, the front +z becomes -y
+    for (let i = 0; i < lying.length; i += 3) { lying[i + 1] = -mesh.positions[i + 2]!; lying[i + 2] = mesh.positions[i + 1]!; }
+    const upright = await rig(env, mesh);
+    const told = await rig(env, { positions: lying, faces: mesh.faces }, { up: '+z' });
+    const untold = await rig(env, { positions: lying, faces: mesh.faces });
+    expect(untold.warnings.join('\n')).toMatch(/set the up axis to \+z/);
+    expect(told.warnings.join('\n')).not.toMatch(/up axis/);
+    expect(told.skeleton.parents).toEqual(upright.skeleton.parents);
+    const a = upright.skeleton.joints, b = told.skeleton.joints;
+    for (let j = 0; j < a.length; j += 3) {
+      expect(Math.hypot(b[j]! - a[j]!, b[j + 1]! + a[j + 2]!, b[j + 2]! - a[j + 1]!)).toBeLessThan(1e-4);
+    }
+  }, 60_000);
 });

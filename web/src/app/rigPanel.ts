@@ -3,14 +3,17 @@
  * stage, the message line (errors name the stage and the problem), the "file's own rig" button, and
  * the joint detection controls that re-cluster without re-running the networks: level of detail
  * (mean-shift bandwidth h, normalised units, starting at the network's learnt h), density threshold
- * (a log slider, 1e-6 .. 1e-2) and left/right symmetry. It only shows state and reports clicks.
+ * (a log slider, 1e-6 .. 1e-2) and left/right symmetry; and the model's up axis, which changes what
+ * the networks see, so changing it after a rig rigs again. It only shows state and reports clicks.
  */
 import type { ClusterOptions } from '../rig/clusterJoints.ts';
 import { DEFAULT_THRESHOLD } from '../rig/clusteringDefaults.ts';
+import type { UpAxis } from '../rig/orientation.ts';
+import type { RigOptions } from '../rig/rig.ts';
 import type { StageName } from '../rig/types.ts';
 
 export interface RigPanelEvents {
-  rig(options: ClusterOptions): void;
+  rig(options: RigOptions): void;
   cancel(): void;
   showFileRig(): void;
   /** A detection control was released: re-cluster with these options. */
@@ -42,6 +45,7 @@ export class RigPanel {
   private readonly threshold = byId<HTMLInputElement>('threshold');
   private readonly thresholdValue = byId<HTMLOutputElement>('threshold-value');
   private readonly symmetry = byId<HTMLInputElement>('symmetry');
+  private readonly up = byId<HTMLSelectElement>('up-axis');
   private readonly stageList = byId<HTMLOListElement>('rig-stages');
   private readonly stageRows = new Map<StageName, HTMLElement>();
   /** The learnt bandwidth of the current network rig, if any: the detail slider starts there. */
@@ -49,7 +53,9 @@ export class RigPanel {
 
   constructor(events: RigPanelEvents) {
     for (const stage of STAGES) this.stageRows.set(stage, document.querySelector<HTMLElement>(`#rig-stages [data-stage="${stage}"]`)!);
-    this.run.addEventListener('click', () => events.rig(this.clusterOptions(false)));
+    this.run.addEventListener('click', () => events.rig(this.rigOptions()));
+    // A network rig on show was made for the old up axis: make it again. Otherwise the next Rig uses it.
+    this.up.addEventListener('change', () => { if (this.learnt !== undefined && !this.run.disabled) events.rig(this.rigOptions()); });
     this.cancelButton.addEventListener('click', () => events.cancel());
     this.fileRig.addEventListener('click', () => events.showFileRig());
     for (const input of [this.bandwidth, this.threshold]) {
@@ -142,6 +148,11 @@ export class RigPanel {
     this.message.classList.toggle('is-error', kind === 'error');
     this.message.classList.toggle('is-warning', kind === 'warning');
     this.message.setAttribute('role', kind === 'error' ? 'alert' : 'status');
+  }
+
+  /** A fresh rig: h left to the network, the chosen up axis. */
+  private rigOptions(): RigOptions {
+    return { ...this.clusterOptions(false), up: this.up.value as UpAxis };
   }
 
   /** The options of the controls; `withBandwidth` false leaves h to the network (a fresh rig). */

@@ -19,6 +19,7 @@ import { extractMesh, type ExtractedMesh } from '../load/extractMesh.ts';
 import type { LoadedModel } from '../load/loadModel.ts';
 import { readSkeleton } from '../load/readSkeleton.ts';
 import type { ClusterOptions } from '../rig/clusterJoints.ts';
+import type { RigOptions } from '../rig/rig.ts';
 import type { RigResult, Skeleton, StageName, TriangleMesh } from '../rig/types.ts';
 import { JointEditor } from '../view/jointEditor.ts';
 import { PosePreview, samePose } from '../view/posePreview.ts';
@@ -196,7 +197,7 @@ export class RigWorkspace {
 
   // ---------------------------------------------------------------- requests to the worker
 
-  private rigWithNetworks(options: ClusterOptions): void {
+  private rigWithNetworks(options: RigOptions): void {
     const mesh = this.mesh;
     if (!mesh) return;
     void this.request('Rigging', ['preprocess', 'joints', 'connectivity', 'skinning'], (c, p) => c.rig(mesh, options, p), (r) => {

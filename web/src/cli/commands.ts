@@ -7,6 +7,7 @@ import { BENCH_DETAILS, BENCH_OPTIONS, runBench } from './benchCommand.ts';
 import { EVAL_DETAILS, EVAL_OPTIONS, runEval } from './evalCommand.ts';
 import { runRig, runSkin } from './rigCommand.ts';
 import { DEFAULT_BANDWIDTH, DEFAULT_THRESHOLD } from '../rig/clusteringDefaults.ts';
+import { UP_AXES } from '../rig/orientation.ts';
 
 export interface Command {
   name: string;
@@ -52,6 +53,7 @@ export const COMMANDS: Command[] = [
       `  --bandwidth H         mean-shift bandwidth (level of detail; default ${DEFAULT_BANDWIDTH ?? 'the learnt one'}, chosen on val)`,
       `  --threshold T         joint density threshold, for 1,000 clustered points (default ${DEFAULT_THRESHOLD}, chosen on val)`,
       '  --no-symmetry         do not mirror joints and bones across x = 0',
+      `  --up AXIS             which axis of the model is up: ${UP_AXES.join(' ')} (default +y)`,
       '  --json FILE           write a summary: vertex and joint counts, seconds per stage',
       ...PROFILE_DETAILS,
     ],
@@ -61,6 +63,7 @@ export const COMMANDS: Command[] = [
       bandwidth: { type: 'string' },
       threshold: { type: 'string' },
       'no-symmetry': { type: 'boolean' },
+      up: { type: 'string' },
       json: { type: 'string' },
       ...PROFILE_OPTIONS,
     },

@@ -17,6 +17,7 @@ import { formatIssues, validateGlb } from '../export/validateGlb.ts';
 import { extractMesh } from '../load/extractMesh.ts';
 import { readSkeleton } from '../load/readSkeleton.ts';
 import { rig, skin, type RigOptions } from '../rig/rig.ts';
+import { UP_AXES, type UpAxis } from '../rig/orientation.ts';
 import type { RigResult, TriangleMesh } from '../rig/types.ts';
 import { numberOption, UsageError, type ParsedCommand } from './cliArgs.ts';
 import { readModel, writeOutput } from './modelFiles.ts';
@@ -79,7 +80,14 @@ function rigOptions(args: ParsedCommand): RigOptions {
     bandwidth: v.bandwidth === undefined ? undefined : numberOption('rig', 'bandwidth', v.bandwidth, 0, 0, 1),
     threshold: v.threshold === undefined ? undefined : numberOption('rig', 'threshold', v.threshold, 0, 0, 1),
     symmetry: !v['no-symmetry'],
+    up: upOption(v.up),
   };
+}
+
+function upOption(up: unknown): UpAxis | undefined {
+  if (up === undefined) return undefined;
+  if (!(UP_AXES as readonly unknown[]).includes(up)) throw new UsageError(`rig: --up must be one of ${UP_AXES.join(', ')}, got ${String(up)}`);
+  return up as UpAxis;
 }
 
 function triangleMesh(e: ReturnType<typeof extractMesh>): TriangleMesh {

@@ -4,7 +4,7 @@
  * Worker (RigClient; rig() or the `auto-rig` attribute), draws the skeleton overlay over the
  * rigged model, and writes the rig as a GLB (exportGlb()).
  *
- * Attributes: src, auto-rig, bandwidth, threshold, symmetry ("off" disables it). They are read when
+ * Attributes: src, auto-rig, bandwidth, threshold, symmetry ("off" disables it), up (+y -y +z -z +x -x). They are read when
  * a load or a rig starts; changing `src` loads the new model.
  * Events (bubbling, composed): rignet-progress {stage, fraction}, rignet-rigged {result},
  * rignet-error {stage, code, message}. Every failure of a method is also its promise's rejection.
@@ -16,6 +16,7 @@ import { buildSkinnedObject, type RiggedObject } from '../export/buildSkinnedObj
 import { exportGlb, type ExportGlbOptions } from '../export/exportGlb.ts';
 import { extractMesh, type ExtractedMesh } from '../load/extractMesh.ts';
 import { LoadError, parseModel, type LoadedModel, type ModelFile } from '../load/loadModel.ts';
+import { UP_AXES, type UpAxis } from '../rig/orientation.ts';
 import type { RigOptions } from '../rig/rig.ts';
 import type { RigResult, StageName, TriangleMesh } from '../rig/types.ts';
 import { SkeletonOverlay } from '../view/skeletonOverlay.ts';
@@ -190,7 +191,7 @@ export class RignetViewerElement extends ElementBase {
     return this.viewer;
   }
 
-  /** bandwidth, threshold and symmetry from the attributes; missing or unreadable ones are left to the defaults. */
+  /** bandwidth, threshold, symmetry and up from the attributes; missing or unreadable ones are left to the defaults. */
   private attributeOptions(): RigOptions {
     const options: RigOptions = {};
     const bandwidth = Number.parseFloat(this.getAttribute('bandwidth') ?? '');
@@ -199,6 +200,8 @@ export class RignetViewerElement extends ElementBase {
     if (threshold > 0) options.threshold = threshold;
     const symmetry = this.getAttribute('symmetry');
     if (symmetry !== null) options.symmetry = symmetry.trim().toLowerCase() !== 'off';
+    const up = this.getAttribute('up')?.trim().toLowerCase();
+    if ((UP_AXES as readonly (string | undefined)[]).includes(up)) options.up = up as UpAxis;
     return options;
   }
 

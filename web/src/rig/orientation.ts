@@ -92,6 +92,37 @@ export function quarterTurnAboutY(points: Float32Array, inverse = false): Float3
   return out;
 }
 
+/** Which direction of the input is up, when the user says so (a Z-up export, a mesh lying down). */
+export const UP_AXES = ['+y', '-y', '+z', '-z', '+x', '-x'] as const;
+export type UpAxis = (typeof UP_AXES)[number];
+
+/** Row-major rotations taking each up axis to +y. -y turns about z and +-z about x, so a
+ * character keeps facing +z when it is upside down, and a Z-up one facing -y (Blender's front)
+ * comes out facing +z. */
+const TO_Y_UP: Record<UpAxis, readonly number[]> = {
+  '+y': [1, 0, 0, 0, 1, 0, 0, 0, 1],
+  '-y': [-1, 0, 0, 0, -1, 0, 0, 0, 1],
+  '+z': [1, 0, 0, 0, 0, 1, 0, -1, 0],
+  '-z': [1, 0, 0, 0, 0, -1, 0, 1, 0],
+  '+x': [0, -1, 0, 1, 0, 0, 0, 0, 1],
+  '-x': [0, 1, 0, -1, 0, 0, 0, 0, 1],
+};
+
+/** points (#P x 3) turned so that `up` becomes +y; `inverse` turns back. */
+export function turnUpToY(points: Float32Array, up: UpAxis, inverse = false): Float32Array {
+  if (up === '+y') return points;
+  const m = TO_Y_UP[up], out = new Float32Array(points.length);
+  for (let i = 0; i < points.length; i += 3) {
+    for (let r = 0; r < 3; r++) {
+      // inverse: the transpose (a rotation's inverse)
+      out[i + r] = inverse
+        ? m[r]! * points[i]! + m[3 + r]! * points[i + 1]! + m[6 + r]! * points[i + 2]!
+        : m[3 * r]! * points[i]! + m[3 * r + 1]! * points[i + 1]! + m[3 * r + 2]! * points[i + 2]!;
+    }
+  }
+  return out;
+}
+
 /** rn_mirror_symmetry_errors' [x, y, z] of a mesh, given as `errors`, after quarterTurnAboutY. */
 export function turnedSymmetryErrors(errors: Float32Array): Float32Array {
   return Float32Array.of(errors[2]!, errors[1]!, errors[0]!);
@@ -104,7 +135,7 @@ export function orientationWarnings(core: RignetCore, positions: ArrayLike<numbe
   if (plane) return [`the mesh looks mirror-symmetric about ${plane}, not x: it may be lying on its side or facing sideways (${EXPECTED})`];
   // x is the symmetry plane: which way along y and z is up?
   const up = detectedUp(groundMeasures(core, positions, faces));
-  if (up === '-y') return [`the mesh looks upside down (its up looks like -y: the flat, wide base it would stand on is at the top) (${EXPECTED})`];
-  if (up) return [`the mesh looks like it is lying on its back or front (its up looks like ${up}, its base at ${up === '+z' ? '-z' : '+z'}) (${EXPECTED})`];
+  if (up === '-y') return [`the mesh looks upside down (its up looks like -y: the flat, wide base it would stand on is at the top) (${EXPECTED}; if so, set the up axis to -y)`];
+  if (up) return [`the mesh looks like it is lying on its back or front (its up looks like ${up}, its base at ${up === '+z' ? '-z' : '+z'}) (${EXPECTED}; if so, set the up axis to ${up})`];
   return [];
 }

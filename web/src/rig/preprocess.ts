@@ -10,7 +10,7 @@
 import type { RignetCore, Normalization, RepairReport } from '../core/rignetCore';
 import { RigError } from '../core/rigError';
 import type { FeatureConfig } from '../nets/netSession';
-import { EXPECTED, orientationWarnings, quarterTurnAboutY, symmetryPlane, turnedSymmetryErrors } from './orientation';
+import { EXPECTED, orientationWarnings, quarterTurnAboutY, symmetryPlane, turnedSymmetryErrors, turnUpToY, type UpAxis } from './orientation';
 import type { TriangleMesh } from './types';
 
 /** The network-resolution mesh, normalised, with its neighbour lists. */
@@ -32,6 +32,8 @@ export interface Prepared {
   /** Input vertex -> repaired vertex (-1: dropped). */
   vertexMap: Int32Array;
   report: RepairReport;
+  /** The input's up axis (the caller's word), turned to +y before normalising. */
+  up: UpAxis;
   transform: Normalization;
   /** Turned a quarter about y after normalising (the mesh faced sideways). */
   turned: boolean;
@@ -46,7 +48,8 @@ export interface Prepared {
 /** Above this the input is refused before any work: simplification alone would take too long. */
 export const MAX_INPUT_VERTICES = 2_000_000;
 
-export function preprocess(core: RignetCore, input: TriangleMesh, features: FeatureConfig): Prepared {
+/** up: which axis of the input is up (RigNet expects +y); the rig comes back in the input's frame. */
+export function preprocess(core: RignetCore, input: TriangleMesh, features: FeatureConfig, up: UpAxis = '+y'): Prepared {
   const c = core.forStage('preprocess');
   const nIn = input.positions.length / 3;
   if (nIn > MAX_INPUT_VERTICES) {
@@ -55,8 +58,9 @@ export function preprocess(core: RignetCore, input: TriangleMesh, features: Feat
   const repaired = c.repairMesh(input.positions, input.faces, 1e-6);
   const warnings = repairWarnings(repaired.report);
   const mesh = { positions: repaired.positions, faces: repaired.faces };
-  const transform = c.normalization(mesh.positions);
-  let normalized = c.applyNormalization(mesh.positions, transform);
+  const upright = turnUpToY(mesh.positions, up);
+  const transform = c.normalization(upright);
+  let normalized = c.applyNormalization(upright, transform);
 
   let netPositions = normalized, netFaces = mesh.faces, transfer: Prepared['transfer'] = null;
   const nV = normalized.length / 3;
@@ -89,7 +93,7 @@ export function preprocess(core: RignetCore, input: TriangleMesh, features: Feat
     surface: surfaceOf(c, netPositions, netFaces, features.surface_max_thickness),
     fullVertices: nV,
   };
-  return { mesh, vertexMap: repaired.vertexMap, report: repaired.report, transform, turned, normalized, net, transfer, warnings };
+  return { mesh, vertexMap: repaired.vertexMap, report: repaired.report, up, transform, turned, normalized, net, transfer, warnings };
 }
 
 /** #V x 4 rows [normal xyz, thickness], as models/rignet/features.py surface() builds them. */
@@ -105,13 +109,13 @@ function surfaceOf(c: RignetCore, positions: Float32Array, faces: Int32Array, ma
 
 /** Input-unit points -> the networks' frame. */
 export function toNetFrame(core: RignetCore, p: Prepared, points: Float32Array): Float32Array {
-  const normalized = core.applyNormalization(points, p.transform);
+  const normalized = core.applyNormalization(turnUpToY(points, p.up), p.transform);
   return p.turned ? quarterTurnAboutY(normalized) : normalized;
 }
 
 /** The networks' frame -> input units. */
 export function fromNetFrame(core: RignetCore, p: Prepared, points: Float32Array): Float32Array {
-  return core.applyDenormalization(p.turned ? quarterTurnAboutY(points, true) : points, p.transform);
+  return turnUpToY(core.applyDenormalization(p.turned ? quarterTurnAboutY(points, true) : points, p.transform), p.up, true);
 }
 
 function repairWarnings(r: RepairReport): string[] {

@@ -14,6 +14,7 @@ import { DEFAULT_BANDWIDTH } from './clusteringDefaults';
 import { connectJoints } from './connectJoints';
 import { skinField, skinInfluences, type SkinField, type SkinPostprocessing } from './predictSkin';
 import { fromNetFrame, preprocess, toNetFrame, type Prepared } from './preprocess';
+import type { UpAxis } from './orientation';
 import type { RigResult, Skeleton, SkinInfluences, StageName, TriangleMesh } from './types';
 import { validateInfluences, validateSkeleton } from './validateRig';
 
@@ -25,6 +26,9 @@ export interface RigEnvironment {
 export interface RigOptions extends ClusterOptions {
   /** Joint index to use as root instead of RootNet's choice (corrections). */
   root?: number;
+  /** Which axis of the input is up (default +y, as RigNet expects): a Z-up export, a mesh lying
+   * on its back or upside down. The rig comes back in the input's frame. */
+  up?: UpAxis;
 }
 
 /** stage, and the fraction of the whole run done when it starts (0..1). */
@@ -48,10 +52,10 @@ export class RigSession {
   private constructor(private readonly env: RigEnvironment, readonly prepared: Prepared,
     public onProgress: ProgressCallback) {}
 
-  static create(env: RigEnvironment, mesh: TriangleMesh, onProgress: ProgressCallback = () => {}): RigSession {
+  static create(env: RigEnvironment, mesh: TriangleMesh, onProgress: ProgressCallback = () => {}, up: UpAxis = '+y'): RigSession {
     onProgress('preprocess', STAGE_SHARE.preprocess[0]);
     const t = now();
-    const prepared = preprocess(env.core, mesh, env.nets.features);
+    const prepared = preprocess(env.core, mesh, env.nets.features, up);
     const s = new RigSession(env, prepared, onProgress);
     s.seconds.preprocess = now() - t;
     return s;
@@ -149,7 +153,7 @@ export class RigSession {
 /** Rig a mesh end to end: joints, hierarchy, root and weights for the full-resolution mesh. */
 export async function rig(env: RigEnvironment, mesh: TriangleMesh, options: RigOptions = {},
   onProgress?: ProgressCallback): Promise<RigResult> {
-  const session = RigSession.create(env, mesh, onProgress);
+  const session = RigSession.create(env, mesh, onProgress, options.up);
   const joints = await session.joints(options);
   const skeleton = await session.connect(joints, { symmetry: options.symmetry, root: options.root });
   return session.result(skeleton, await session.skin(skeleton));
@@ -157,8 +161,8 @@ export async function rig(env: RigEnvironment, mesh: TriangleMesh, options: RigO
 
 /** Predict weights for a given skeleton (input units), e.g. the one already in a rigged file. */
 export async function skin(env: RigEnvironment, mesh: TriangleMesh, skeleton: Skeleton,
-  onProgress?: ProgressCallback): Promise<RigResult> {
+  onProgress?: ProgressCallback, up: UpAxis = '+y'): Promise<RigResult> {
   if (skeleton.parents.length === 0) throw new RigError('skinning', 'NO_JOINTS', 'the skeleton has no joints');
-  const session = RigSession.create(env, mesh, onProgress);
+  const session = RigSession.create(env, mesh, onProgress, up);
   return session.result(skeleton, await session.skin(skeleton));
 }

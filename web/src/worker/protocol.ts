@@ -4,6 +4,7 @@
  * Large arrays travel as transferred buffers, never copied.
  */
 import type { RigStage } from '../core/rigError';
+import type { UpAxis } from '../rig/orientation';
 import type { RigOptions } from '../rig/rig';
 import type { RigResult, Skeleton, StageName, TriangleMesh } from '../rig/types';
 
@@ -17,7 +18,7 @@ export type RigRequest =
   /** Skin an edited skeleton as it is. */
   | { type: 'reskin'; id: number; skeleton: Skeleton }
   /** Predict weights for a given skeleton on a new mesh. */
-  | { type: 'skin'; id: number; mesh: TriangleMesh; skeleton: Skeleton };
+  | { type: 'skin'; id: number; mesh: TriangleMesh; skeleton: Skeleton; up?: UpAxis };
 
 export interface WireError {
   stage: RigStage;

@@ -35,8 +35,10 @@ async function handle(req: RigRequest): Promise<RigReply> {
   const progress = (stage: StageName, fraction: number) => post({ type: 'progress', id: req.id, stage, fraction });
   switch (req.type) {
     case 'rig':
+      session = RigSession.create(e, req.mesh, progress, req.options.up);
+      break;
     case 'skin':
-      session = RigSession.create(e, req.mesh, progress);
+      session = RigSession.create(e, req.mesh, progress, req.up);
       break;
     default:
       if (!session) throw new RigError('load', 'NO_SESSION', 'no mesh has been rigged yet');
