@@ -11,7 +11,7 @@ import { preprocess } from '../../../web/src/rig/preprocess.ts';
 import { mapPositions, sampleMesh } from '../../fixtures/badInputs.ts';
 
 type Turn = (x: number, y: number, z: number) => [number, number, number];
-const EXPECTS = /\(RigNet expects Y up, facing \+Z\)$/;
+const EXPECTS = /\(RigNet expects Y up, facing \+Z(; if so, set the up axis to [+-][xyz])?\)$/;
 const ORIENTATION = /upside down|lying|mirror-symmetric/;
 
 let core: RignetCore;
@@ -28,10 +28,10 @@ describe('orientation warnings on the samples', () => {
   });
 
   const humanoidCases: [string, Turn, RegExp][] = [
-    ['rotated 180 degrees about x: upside down', (x, y, z) => [x, -y, -z], /^the mesh looks upside down \(its up looks like -y: the flat, wide base it would stand on is at the top\)/],
+    ['rotated 180 degrees about x: upside down', (x, y, z) => [x, -y, -z], /^the mesh looks upside down \(its up looks like -y: the flat, wide base it would stand on is at the top\) \(.*set the up axis to -y\)$/],
     ['rotated 180 degrees about z: upside down', (x, y, z) => [-x, -y, z], /^the mesh looks upside down/],
-    ['rotated 90 degrees about x: lying on its front', (x, y, z) => [x, -z, y], /^the mesh looks like it is lying on its back or front \(its up looks like \+z, its base at -z\)/],
-    ['rotated -90 degrees about x: lying on its back', (x, y, z) => [x, z, -y], /^the mesh looks like it is lying on its back or front \(its up looks like -z, its base at \+z\)/],
+    ['rotated 90 degrees about x: lying on its front', (x, y, z) => [x, -z, y], /^the mesh looks like it is lying on its back or front \(its up looks like \+z, its base at -z\) \(.*set the up axis to \+z\)$/],
+    ['rotated -90 degrees about x: lying on its back', (x, y, z) => [x, z, -y], /^the mesh looks like it is lying on its back or front \(its up looks like -z, its base at \+z\) \(.*set the up axis to -z\)$/],
     ['rotated 90 degrees about z: lying on its side', (x, y, z) => [y, -x, z], /^the mesh looks mirror-symmetric about y, not x/],
     ['rotated 90 degrees about y: facing sideways', (x, y, z) => [z, y, -x], /^the mesh looks mirror-symmetric about z, not x/],
   ];
