@@ -15,6 +15,9 @@ What differs from the paper, and why (docs/TRAINING.md has the measurements):
 - The first edge layer W [x_v, x_u - x_v] is computed as A x_v + B x_u (the same function family,
   A = W1 - W2, B = W2) on vertices before the gather: K times fewer multiply-adds.
 - JointNet shares one trunk between the displacement and attention heads (the paper trains two).
+- JointNet (thickness=true) also takes each vertex's outward normal and inward thickness: its
+  neighbourhoods are local, and the skeleton lies halfway through the shape.
+- SkinNet (skin_derived=true) adds bone-relative features computed in the network from its 43 inputs.
 """
 from __future__ import annotations
 
