@@ -114,6 +114,7 @@ describe.skipIf(!haveModels)('pipeline on the samples (needs models/onnx)', () =
     const upright = await rig(env, mesh);
     const told = await rig(env, { positions: lying, faces: mesh.faces }, { up: '+z' });
     const untold = await rig(env, { positions: lying, faces: mesh.faces });
+    await expect(rig(env, mesh, { up: 'z' as never })).rejects.toThrow(/up axis must be one of \+y, -y, \+z, -z, \+x, -x, got z/);
     expect(untold.warnings.join('\n')).toMatch(/set the up axis to \+z/);
     expect(told.warnings.join('\n')).not.toMatch(/up axis/);
     expect(told.skeleton.parents).toEqual(upright.skeleton.parents);

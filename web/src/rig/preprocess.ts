@@ -10,7 +10,7 @@
 import type { RignetCore, Normalization, RepairReport } from '../core/rignetCore';
 import { RigError } from '../core/rigError';
 import type { FeatureConfig } from '../nets/netSession';
-import { EXPECTED, orientationWarnings, quarterTurnAboutY, symmetryPlane, turnedSymmetryErrors, turnUpToY, type UpAxis } from './orientation';
+import { EXPECTED, orientationWarnings, quarterTurnAboutY, symmetryPlane, turnedSymmetryErrors, turnUpToY, UP_AXES, type UpAxis } from './orientation';
 import type { TriangleMesh } from './types';
 
 /** The network-resolution mesh, normalised, with its neighbour lists. */
@@ -51,6 +51,9 @@ export const MAX_INPUT_VERTICES = 2_000_000;
 /** up: which axis of the input is up (RigNet expects +y); the rig comes back in the input's frame. */
 export function preprocess(core: RignetCore, input: TriangleMesh, features: FeatureConfig, up: UpAxis = '+y'): Prepared {
   const c = core.forStage('preprocess');
+  if (!(UP_AXES as readonly string[]).includes(up)) {
+    throw new RigError('preprocess', 'BAD_UP_AXIS', `the up axis must be one of ${UP_AXES.join(', ')}, got ${String(up)}`);
+  }
   const nIn = input.positions.length / 3;
   if (nIn > MAX_INPUT_VERTICES) {
     throw new RigError('preprocess', 'TOO_LARGE', `the mesh has ${nIn.toLocaleString('en')} vertices; at most ${MAX_INPUT_VERTICES.toLocaleString('en')} are accepted (decimate it first)`);
