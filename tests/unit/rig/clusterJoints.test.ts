@@ -31,7 +31,10 @@ describe('clusterJoints: the default density threshold falls back when it leaves
     expect(joints).toHaveLength(6);
     expect(Math.max(Math.abs(joints[0]!), Math.abs(joints[3]!))).toBeCloseTo(0.3, 2);
     expect(warnings).toHaveLength(1);
-    expect(warnings[0]).toMatch(/^1 joint at the default density threshold .*: lowered it to \de-\d+ for 2 /);
+    const lowered = Number(/: lowered it to ([0-9.e-]+) for 2 /.exec(warnings[0]!)?.[1]);
+    expect(lowered).toBeLessThan(DEFAULT_THRESHOLD);
+    expect(warnings[0]).toMatch(/^1 joint at the default density threshold /);
+    expect(clusterJoints(core, net, field, { symmetry: false, threshold: lowered })).toHaveLength(6);  // the rung it names
   });
 
   // 250 separate spots inside the box (more than MAX_JOINTS), 5 points each: 150 of attention 1,
@@ -51,8 +54,10 @@ describe('clusterJoints: the default density threshold falls back when it leaves
     const joints = clusterJoints(core, net, many, { symmetry: false, bandwidth: 0.04 }, warnings);
     expect(joints.length / 3).toBe(150);
     expect(warnings).toHaveLength(1);
-    const raised = (DEFAULT_THRESHOLD * 10).toExponential(0);  // one tenfold step
-    expect(warnings[0]).toMatch(new RegExp(`^250 joints at the default density threshold .*: raised it to ${raised} for 150 \\(at most 200;`));
+    expect(warnings[0]).toMatch(/^250 joints at the default density threshold [0-9.e-]+: raised it to [0-9.e-]+ for 150 \(at most 200;/);
+    const raised = Number(/raised it to ([0-9.e-]+) /.exec(warnings[0]!)![1]);
+    expect(raised).toBeGreaterThan(DEFAULT_THRESHOLD);
+    expect(clusterJoints(core, net, many, { symmetry: false, bandwidth: 0.04, threshold: raised })).toHaveLength(450);  // the rung it names
     expect(() => clusterJoints(core, net, many, { symmetry: false, bandwidth: 0.04, threshold: DEFAULT_THRESHOLD })).toThrow(/250 joints found \(at most 200\)/);
   });
 

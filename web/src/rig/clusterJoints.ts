@@ -39,18 +39,22 @@ export function weightBudgetExceeded(nJ: number, nV: number): string | null {
 
 /** With the default threshold, a mesh unlike the training data can leave one dominant mode (a
  * T-posed CC0 character: 1 joint at 3e-5, 15 at 1e-5). Below this many joints the default is
- * lowered tenfold at a time, down to MIN_THRESHOLD, with a warning; an explicit threshold is kept. */
+ * lowered LADDER_STEP-fold at a time, down to MIN_THRESHOLD, with a warning; an explicit threshold
+ * is kept. */
 const MIN_DEFAULT_JOINTS = 2;
 const MIN_THRESHOLD = 1e-8;
-/** Likewise above MAX_JOINTS the default is raised tenfold at a time, up to MAX_THRESHOLD (a blob
- * of a character, Slime: 240 joints at 3e-5), so the user gets a rig to correct rather than an error. */
+/** Likewise above MAX_JOINTS the default is raised, up to MAX_THRESHOLD (a blob of a character,
+ * Slime: 240 joints at 3e-5), so the user gets a rig to correct rather than an error. */
 const MAX_THRESHOLD = 0.1;
+/** Twofold rungs: tenfold ones jumped from too many joints to none (500 separate boxes: 212 joints
+ * at 10x the default, 0 at 100x). All rungs come from one mean-shift convergence, so they are cheap. */
+const LADDER_STEP = 2;
 
-/** t, then t / 10, t / 100 ... down to MIN_THRESHOLD, then t x 10 ... up to MAX_THRESHOLD. */
+/** t, then t / 2, t / 4 ... down to MIN_THRESHOLD, then t x 2 ... up to MAX_THRESHOLD. */
 function thresholdLadder(t: number): number[] {
   const ladder = [t];
-  for (let x = t / 10; x >= MIN_THRESHOLD; x /= 10) ladder.push(x);
-  for (let x = t * 10; x <= MAX_THRESHOLD; x *= 10) ladder.push(x);
+  for (let x = t / LADDER_STEP; x >= MIN_THRESHOLD; x /= LADDER_STEP) ladder.push(x);
+  for (let x = t * LADDER_STEP; x <= MAX_THRESHOLD; x *= LADDER_STEP) ladder.push(x);
   return ladder;
 }
 
@@ -101,17 +105,20 @@ export function clusterJoints(core: RignetCore, net: NetMesh, field: JointField,
   const results = clusterAtThresholds(core, field, net, o, ladder);
   let threshold = ladder[0]!, joints = results[0]!;
   const found = joints.length / 3;
-  // Only the default moves: tenfold at a time towards the allowed joint count, within its bounds.
+  // Only the default moves: a rung at a time towards the allowed joint count, within its bounds,
+  // and never past it into the other problem (too many -> too few, or the reverse).
   const lower = found < MIN_DEFAULT_JOINTS, raise = found > MAX_JOINTS;
   if (lower || raise) {
-    const outside = (j: Float32Array) => (lower ? j.length / 3 < MIN_DEFAULT_JOINTS : j.length / 3 > MAX_JOINTS);
+    const tooFew = (j: Float32Array) => j.length / 3 < MIN_DEFAULT_JOINTS, tooMany = (j: Float32Array) => j.length / 3 > MAX_JOINTS;
+    const outside = lower ? tooFew : tooMany, overshot = lower ? tooMany : tooFew;
     for (let t = 1; t < ladder.length && outside(joints); t++) {
       if (lower !== ladder[t]! < ladder[0]!) continue;  // the other direction's rungs
+      if (overshot(results[t]!)) break;
       threshold = ladder[t]!;
       joints = results[t]!;
     }
     if (joints.length / 3 !== found) {
-      warnings.push(`${found} joint${found === 1 ? '' : 's'} at the default density threshold ${DEFAULT_THRESHOLD}: ${lower ? 'lowered' : 'raised'} it to ${threshold.toExponential(0)} for ${joints.length / 3} (${raise ? `at most ${MAX_JOINTS}; ` : ''}the mesh may be unlike the training data: check the skeleton)`);
+      warnings.push(`${found} joint${found === 1 ? '' : 's'} at the default density threshold ${DEFAULT_THRESHOLD}: ${lower ? 'lowered' : 'raised'} it to ${Number(threshold.toPrecision(2))} for ${joints.length / 3} (${raise ? `at most ${MAX_JOINTS}; ` : ''}the mesh may be unlike the training data: check the skeleton)`);
     }
   }
   const problem = jointCountProblem(joints.length / 3, net);
