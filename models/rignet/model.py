@@ -229,24 +229,19 @@ def bone_relative_features(X, k):
 
     Why: the raw row gives absolute coordinates and 1/D, which is unbounded (1e6 at D = 1e-6) and
     leaves the network to learn products and ratios; these are the quantities skinning depends on,
-    in a range a Linear layer can use. Computed inside the network, so the ONNX input is unchanged.
+    in a range a Linear layer can use. Computed inside the network, so the ONNX input is unchanged;
+    all bones at once (V x k x 8), so the exported graph stays small.
     """
-    v = X[:, 0:3]
-    log_d0 = None
-    out = []
-    for i in range(k):
-        f = X[:, 3 + 8 * i: 3 + 8 * (i + 1)]
-        s, e = f[:, 0:3], f[:, 3:6]
-        seg = e - s
-        t = (((v - s) * seg).sum(1) / (seg * seg).sum(1).clamp_min(1e-8)).clamp(0.0, 1.0)
-        r = (v - (s + t.unsqueeze(1) * seg)).norm(dim=1)
-        log_d = torch.log(1.0 / f[:, 6].clamp_min(1e-6)).clamp(-9.0, 3.0)
-        if log_d0 is None:
-            log_d0 = log_d
-        ratio = (torch.log(r.clamp_min(1e-4)) - log_d).clamp(-5.0, 1.0)
-        out += [s - v, e - v, t.unsqueeze(1), r.unsqueeze(1), log_d.unsqueeze(1),
-                (log_d - log_d0).unsqueeze(1), ratio.unsqueeze(1)]
-    return torch.cat(out, dim=1)
+    v = X[:, 0:3].unsqueeze(1)                                        # V x 1 x 3
+    f = X[:, 3:3 + 8 * k].reshape(X.shape[0], k, 8)                   # V x k x 8
+    s, e = f[:, :, 0:3], f[:, :, 3:6]
+    seg = e - s
+    t = (((v - s) * seg).sum(2, keepdim=True) / (seg * seg).sum(2, keepdim=True).clamp_min(1e-8)).clamp(0.0, 1.0)
+    r = (v - (s + t * seg)).norm(dim=2, keepdim=True)
+    log_d = torch.log(1.0 / f[:, :, 6:7].clamp_min(1e-6)).clamp(-9.0, 3.0)
+    ratio = (torch.log(r.clamp_min(1e-4)) - log_d).clamp(-5.0, 1.0)
+    out = torch.cat([s - v, e - v, t, r, log_d, log_d - log_d[:, 0:1], ratio], dim=2)  # V x k x 11
+    return out.reshape(X.shape[0], k * DERIVED_PER_BONE)
 
 
 class SkinNet(nn.Module):
