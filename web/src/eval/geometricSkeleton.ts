@@ -4,9 +4,9 @@
  *
  * 1. Repair and normalise the mesh as the pipeline does (longest side 1), simplified to the
  *    networks' vertex budget when larger (rn_simplify).
- * 2. Push every vertex inward along its negative (area-weighted) normal by half the distance to the
- *    first surface hit of a ray cast that way: a point near the medial axis (the local shape
- *    diameter's midpoint). Vertices whose ray hits nothing (open or inverted surfaces) are left out.
+ * 2. Push every vertex inward along its outward normal's opposite by half its thickness
+ *    (rn_vertex_thickness, the joint network's surface input): a point near the medial axis (the
+ *    local shape diameter's midpoint). Vertices whose ray hits nothing (open surfaces) are left out.
  * 3. Cluster those points with the core's mean-shift (unit weights, RigNet's step and iteration
  *    count, symmetric about x = 0 like the pipeline).
  * 4. Root: the joint nearest the mesh centroid; bones: the minimum spanning tree of the joints on
@@ -32,8 +32,8 @@ export const GEOMETRIC_SKELETON_DEFAULTS: Required<GeometricSkeletonOptions> = {
   vertexBudget: 3000,
 };
 
-/** Offset of the ray origin below the surface, normalised units, so a ray never hits its own face. */
-const RAY_OFFSET = 1e-4;
+/** Thickness cap above any distance inside the normalised mesh (longest side 1): no ray is cut short. */
+const NO_CAP = 2;
 
 /** mesh in input units -> a skeleton in input units. Throws (RigError) when no point is found. */
 export function geometricSkeleton(core: RignetCore, mesh: TriangleMesh, options: GeometricSkeletonOptions = {}): Skeleton {
@@ -44,22 +44,13 @@ export function geometricSkeleton(core: RignetCore, mesh: TriangleMesh, options:
   let faces = repaired.faces;
   if (positions.length / 3 > o.vertexBudget) ({ positions, faces } = core.simplify(positions, faces, o.vertexBudget));
 
-  const normals = vertexNormals(positions, faces);
-  const nV = positions.length / 3;
-  const origins = new Float32Array(3 * nV), dirs = new Float32Array(3 * nV);
-  for (let i = 0; i < 3 * nV; i++) {
-    dirs[i] = -normals[i];
-    origins[i] = positions[i] + RAY_OFFSET * dirs[i];
-  }
-  const hits = core.rayCast(positions, faces, origins, dirs);
+  const { normals, thickness } = core.vertexThickness(positions, faces, NO_CAP);
   const medial: number[] = [];
-  for (let v = 0; v < nV; v++) {
-    const t = hits.t[v];
-    if (hits.face[v] < 0 || !Number.isFinite(t)) continue;
-    const half = (t + RAY_OFFSET) / 2;
-    for (let c = 0; c < 3; c++) medial.push(positions[3 * v + c] + half * dirs[3 * v + c]);
+  for (let v = 0; v < thickness.length; v++) {
+    if (!(thickness[v] > 0)) continue;
+    for (let c = 0; c < 3; c++) medial.push(positions[3 * v + c] - (thickness[v] / 2) * normals[3 * v + c]);
   }
-  if (medial.length === 0) throw new Error('geometricSkeleton: no inward ray hit the surface (open or inverted mesh)');
+  if (medial.length === 0) throw new Error('geometricSkeleton: no inward ray hit the surface (open mesh)');
 
   const points = new Float32Array(medial);
   const { joints } = core.meanShift(points, new Float32Array(points.length / 3).fill(1), {
@@ -82,28 +73,6 @@ export function geometricSkeleton(core: RignetCore, mesh: TriangleMesh, options:
     root,
     names: Array.from({ length: nJ }, (_, j) => `joint_${j}`),
   };
-}
-
-/** #V x 3 unit vertex normals: the sum of the incident faces' area-weighted normals. */
-export function vertexNormals(positions: Float32Array, faces: Int32Array): Float32Array {
-  const n = new Float32Array(positions.length);
-  for (let f = 0; f < faces.length; f += 3) {
-    const a = 3 * faces[f], b = 3 * faces[f + 1], c = 3 * faces[f + 2];
-    const ux = positions[b] - positions[a], uy = positions[b + 1] - positions[a + 1], uz = positions[b + 2] - positions[a + 2];
-    const vx = positions[c] - positions[a], vy = positions[c + 1] - positions[a + 1], vz = positions[c + 2] - positions[a + 2];
-    // The cross product's length is twice the area: summing it weights each face by its area.
-    const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-    for (const v of [a, b, c]) {
-      n[v] += nx;
-      n[v + 1] += ny;
-      n[v + 2] += nz;
-    }
-  }
-  for (let v = 0; v < n.length; v += 3) {
-    const l = Math.hypot(n[v], n[v + 1], n[v + 2]);
-    if (l > 0) for (let c = 0; c < 3; c++) n[v + c] /= l;
-  }
-  return n;
 }
 
 function centroid(positions: Float32Array): [number, number, number] {
