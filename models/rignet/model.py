@@ -39,6 +39,7 @@ class ModelConfig:
     skin_in: tuple = (64, 64)       # SkinNet: per-vertex MLP on the 43 input features
     skin_k: int = 5                 # SkinNet: bones per vertex
     skin_derived: bool = False      # SkinNet: add bone-relative features (bone_relative_features)
+    skin_pairs: bool = False        # SkinNet: add how the k bones meet each other (bone_pair_features)
     dropout: float = 0.1
     bandwidth: float = 0.04         # JointNet: initial mean-shift bandwidth h (learnable)
     thickness: bool = False         # JointNet: also takes per vertex the outward normal and the
@@ -244,13 +245,35 @@ def bone_relative_features(X, k):
     return out.reshape(X.shape[0], k * DERIVED_PER_BONE)
 
 
+PAIR_FEATURES = 2  # per ordered pair of a vertex's bones
+
+
+def bone_pair_features(X, k):
+    """#V x (3 + 8k) skin features -> #V x 2k(k - 1): for each ordered pair (a, b) of a vertex's k
+    bones, the log distance from a's start to b's end (near 0: b is a's parent, a its first child)
+    and from a's start to b's start (near 0: the same joint, repeated when #J < k).
+
+    Why: which candidates form a chain through a joint decides where a weight boundary falls, and the
+    row lists the bones without their hierarchy; an MLP on absolute coordinates approximates these
+    equalities poorly. In-network, so the ONNX input is unchanged.
+    """
+    f = X[:, 3:3 + 8 * k].reshape(X.shape[0], k, 8)
+    s, e = f[:, :, 0:3], f[:, :, 3:6]
+    a = [i for i in range(k) for j in range(k) if i != j]            # ordered pairs, a-major
+    b = [j for i in range(k) for j in range(k) if i != j]
+    d = torch.stack([(s[:, a] - e[:, b]).norm(dim=2),                # V x k(k-1): |s_a - e_b|
+                     (s[:, a] - s[:, b]).norm(dim=2)], dim=2)        # |s_a - s_b|
+    return torch.log(d + 1e-3).reshape(X.shape[0], PAIR_FEATURES * k * (k - 1))
+
+
 class SkinNet(nn.Module):
     """43 features per vertex (xyz + 5 nearest bones x 8) -> logits over those 5 bones."""
 
     def __init__(self, cfg: ModelConfig):
         super().__init__()
-        self.k, self.derived = cfg.skin_k, cfg.skin_derived
-        cin = 3 + 8 * cfg.skin_k + (DERIVED_PER_BONE * cfg.skin_k if cfg.skin_derived else 0)
+        self.k, self.derived, self.pairs = cfg.skin_k, cfg.skin_derived, cfg.skin_pairs
+        cin = (3 + 8 * cfg.skin_k + (DERIVED_PER_BONE * cfg.skin_k if cfg.skin_derived else 0)
+               + (PAIR_FEATURES * cfg.skin_k * (cfg.skin_k - 1) if cfg.skin_pairs else 0))
         self.inp = mlp((cin,) + cfg.skin_in)
         c_a, c_b = cfg.conv[0], cfg.conv[-1]               # paper: 512, 256
         self.conv1 = GMEdgeConv(cfg.skin_in[-1], c_a)
@@ -260,8 +283,10 @@ class SkinNet(nn.Module):
                                   nn.Linear(cfg.head[-1], cfg.skin_k))
 
     def forward(self, X, one_ring, geo):
-        if self.derived:
-            X = torch.cat([X, bone_relative_features(X, self.k)], dim=1)
+        extra = ([bone_relative_features(X, self.k)] if self.derived else []) + \
+                ([bone_pair_features(X, self.k)] if self.pairs else [])
+        if extra:
+            X = torch.cat([X] + extra, dim=1)
         h = self.conv1(self.inp(X), one_ring, geo)          # V x c_a
         g = self.glob(h).amax(dim=0)                        # glob
         local = self.conv2(h, one_ring, geo)                # V x c_b

@@ -2,6 +2,7 @@
 the geometry core), and each network's loss going down over a few steps of a tiny configuration."""
 from __future__ import annotations
 
+import math
 import os
 import sys
 from pathlib import Path
@@ -137,7 +138,8 @@ def test_training_resumes_from_latest(cache, tmp_path):
     assert torch.load(tmp_path / "root" / "latest.pt", weights_only=False)["step"] == 5
 
 
-@pytest.mark.parametrize("net,extra", [("joint", "thickness=true"), ("skin", "skin_derived=true")])
+@pytest.mark.parametrize("net,extra", [("joint", "thickness=true"), ("skin", "skin_derived=true"),
+                                       ("skin", "skin_pairs=true")])
 def test_a_checkpoint_starts_a_wider_input_as_the_same_function(net, extra, cache, tmp_path):
     # init= from a run without the extra inputs: their weights start at zero, so before any step
     # the widened network computes what the checkpoint does, and then it trains.
@@ -151,6 +153,19 @@ def test_a_checkpoint_starts_a_wider_input_as_the_same_function(net, extra, cach
     split = train.Split(cache, train.read_ids(cache / "ids.txt"), net)
     a, b = train.evaluate(model, split, cfg)[0], train.evaluate(wide, split, wcfg)[0]
     assert abs(a - b) < 1e-5 * max(1.0, abs(a)), (a, b)
+
+
+def test_bone_pair_features_find_the_chain_through_a_joint():
+    # Bones (start, end): 0 = (0,0,0)->(0,1,0); 1 = (0,1,0)->(0,2,0), the child of 0; 2 = 1 repeated.
+    from models.rignet.model import bone_pair_features
+    bones = [((0, 0, 0), (0, 1, 0)), ((0, 1, 0), (0, 2, 0)), ((0, 1, 0), (0, 2, 0))]
+    row = [0.5, 0.5, 0.0] + [c for s, e in bones for c in (*s, *e, 1.0, 0.0)]
+    f = bone_pair_features(torch.tensor([row]), 3).reshape(3, 2, 2)   # a, b != a, (start-end, start-start)
+    near = math.log(1e-3)
+    assert f[1, 0, 0] == pytest.approx(near)            # 1 starts where 0 ends: 0 is its parent
+    assert f[0, 0, 0] > near + 5                         # 0 does not start where 1 ends
+    assert f[1, 1, 1] == pytest.approx(near) and f[2, 1, 1] == pytest.approx(near)  # 1 and 2: one joint
+    assert f[0, 0, 1] == pytest.approx(math.log(1 + 1e-3), abs=1e-6)
 
 
 def test_differentiable_mean_shift_collapses_clusters():
