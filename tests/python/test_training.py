@@ -117,13 +117,15 @@ def tiny(cache, ckpt, net, steps, **extra):
     return [f"{k}={v}" for k, v in over.items()]
 
 
-@pytest.mark.parametrize("net", ["joint", "bone", "root", "skin"])
-def test_a_few_steps_lower_the_loss(net, cache, tmp_path):
+@pytest.mark.parametrize("net,extra", [("joint", {}), ("bone", {}), ("root", {}), ("skin", {}),
+                                       ("joint", dict(stage="meanshift", ms_cover_weight="0.5"))])
+def test_a_few_steps_lower_the_loss(net, extra, cache, tmp_path):
     # The validation list is the training list: before vs after on the same two meshes.
-    model, cfg, _ = train.train(net, tiny(cache, tmp_path, net, 1), log=lambda s: None)
+    model, cfg, _ = train.train(net, tiny(cache, tmp_path, net, 1, **extra), log=lambda s: None)
     split = train.Split(cache, train.read_ids(cache / "ids.txt"), net)
-    before = train.evaluate(model, split, cfg)[0]
-    model, cfg, _ = train.train(net, tiny(cache, tmp_path, net, 25), log=lambda s: None)
+    before, parts = train.evaluate(model, split, cfg)
+    assert ("cover" in parts) == ("stage" in extra)
+    model, cfg, _ = train.train(net, tiny(cache, tmp_path, net, 25, **extra), log=lambda s: None)
     after = train.evaluate(model, split, cfg)[0]
     assert after < 0.9 * before, (before, after)
 
@@ -166,6 +168,17 @@ def test_bone_pair_features_find_the_chain_through_a_joint():
     assert f[0, 0, 0] > near + 5                         # 0 does not start where 1 ends
     assert f[1, 1, 1] == pytest.approx(near) and f[2, 1, 1] == pytest.approx(near)  # 1 and 2: one joint
     assert f[0, 0, 1] == pytest.approx(math.log(1 + 1e-3), abs=1e-6)
+
+
+def test_joint_coverage_asks_each_joint_for_a_cluster():
+    J = torch.tensor([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]])
+    x = torch.tensor([[0.0, 0.0, 0.0]] * 8 + [[1.0, 0.0, 0.0]])      # 8 points at joint 0, 1 at joint 1
+    w = torch.full((9,), 0.5, requires_grad=True)
+    c = train.joint_coverage(x, w, J, torch.tensor(0.04), mass=4.0)
+    assert c.item() == pytest.approx((0.0 + (1 - 0.5 / 4)) / 2)       # joint 0 covered, joint 1 short
+    c.backward()
+    assert w.grad[8] < 0 and (w.grad[:8] == 0).all()                  # only the lone point's attention is pushed up
+    assert train.joint_coverage(x, w, J, torch.tensor(0.04), 4.0, scale=8.0).item() == 0.0
 
 
 def test_differentiable_mean_shift_collapses_clusters():
