@@ -63,7 +63,8 @@ class TrainConfig:
     ms_step: float = 0.3
     ms_max_vertices: int = 2000      # the V x V kernel: larger meshes are subsampled for this loss
     ms_cover_weight: float = 0.0     # joint stage=meanshift: weight of the coverage term (joint_coverage)
-    ms_cover_mass: float = 4.0       # the attention mass within h each reference joint should gather
+    ms_cover_mass: float = 4.0       # the attention mass each reference joint should gather ...
+    ms_cover_radius: float = 2.0     # ... within this x h (wider than h: an empty joint gets a gradient)
     h_lr_scale: float = 10.0         # joint stage=meanshift: the bandwidth's lr = lr x this (a
                                      # fine-tune lr alone would move log h by ~0.01 in a run)
     hard_fraction: float = 0.3       # bone: hard-example mining
@@ -197,14 +198,14 @@ def soft_mean_shift(q, w, h, iters, step):
     return x
 
 
-def joint_coverage(x, w, J, h, mass, scale=1.0):
+def joint_coverage(x, w, J, radius, mass, scale=1.0):
     """Mean over the reference joints J of relu(1 - m_j / mass), m_j = scale x sum_i w_i K(x_i, J_j),
-    the attention mass of the shifted points x within h of the joint (the mean-shift kernel).
+    the attention mass of the shifted points x near the joint (the mean-shift kernel, this radius).
 
     Why: the Chamfer after mean-shift is satisfied by one stray point near a joint, but the
     clustering keeps only modes with enough density, so thin tips (leaves: 30% recall on val)
     vanish. This asks each joint for a cluster. scale: #points / #subsampled points."""
-    K = Fn.relu(1 - torch.cdist(J, x).square() / (h * h))          # J x P
+    K = Fn.relu(1 - torch.cdist(J, x).square() / (radius * radius))  # J x P
     m = scale * (K * w.unsqueeze(0)).sum(1)
     return Fn.relu(1 - m / mass).mean()
 
@@ -224,7 +225,8 @@ def loss_fn(model, s: dict, cfg: TrainConfig):
             w = torch.sigmoid(logits[keep])
             x = soft_mean_shift(q[keep], w, h, cfg.ms_iters, cfg.ms_step)
             l_ms = chamfer(x, s["J"])
-            l_cover = joint_coverage(x, w, s["J"], h, cfg.ms_cover_mass, len(q) / len(keep))
+            l_cover = joint_coverage(x, w, s["J"], cfg.ms_cover_radius * h, cfg.ms_cover_mass,
+                                     len(q) / len(keep))
             loss = loss + cfg.ms_weight * l_ms + cfg.ms_cover_weight * l_cover
             out.update(ms=l_ms.item(), cover=l_cover.item(), h=h.item())
         return loss, out
