@@ -225,7 +225,8 @@ def loss_fn(model, s: dict, cfg: TrainConfig):
             w = torch.sigmoid(logits[keep])
             x = soft_mean_shift(q[keep], w, h, cfg.ms_iters, cfg.ms_step)
             l_ms = chamfer(x, s["J"])
-            l_cover = joint_coverage(x, w, s["J"], cfg.ms_cover_radius * h, cfg.ms_cover_mass,
+            # h detached: a wider kernel always gathers more mass, so this term would only grow h.
+            l_cover = joint_coverage(x, w, s["J"], cfg.ms_cover_radius * h.detach(), cfg.ms_cover_mass,
                                      len(q) / len(keep))
             loss = loss + cfg.ms_weight * l_ms + cfg.ms_cover_weight * l_cover
             out.update(ms=l_ms.item(), cover=l_cover.item(), h=h.item())
