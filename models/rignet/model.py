@@ -40,6 +40,7 @@ class ModelConfig:
     skin_k: int = 5                 # SkinNet: bones per vertex
     skin_derived: bool = False      # SkinNet: add bone-relative features (bone_relative_features)
     skin_pairs: bool = False        # SkinNet: add how the k bones meet each other (bone_pair_features)
+    skin_per_bone: bool = False     # SkinNet: one head shared by the k bones scores each (needs skin_derived)
     dropout: float = 0.1
     bandwidth: float = 0.04         # JointNet: initial mean-shift bandwidth h (learnable)
     thickness: bool = False         # JointNet: also takes per vertex the outward normal and the
@@ -267,30 +268,51 @@ def bone_pair_features(X, k):
 
 
 class SkinNet(nn.Module):
-    """43 features per vertex (xyz + 5 nearest bones x 8) -> logits over those 5 bones."""
+    """43 features per vertex (xyz + 5 nearest bones x 8) -> logits over those 5 bones.
+
+    skin_per_bone: the head scores each bone from the vertex's context and that bone's own features
+    (bone-relative, is-leaf, its pair features, its rank), with weights shared by the k bones, in
+    place of one head mapping the context to k logits. Why: the same question (does this bone move
+    this vertex?) is asked k times, so each step teaches the shared head k times over; the k-logit
+    head must learn each rank's answer apart and underfits (training cross-entropy 0.79 against a
+    target entropy of 0.16).
+    """
 
     def __init__(self, cfg: ModelConfig):
         super().__init__()
-        self.k, self.derived, self.pairs = cfg.skin_k, cfg.skin_derived, cfg.skin_pairs
-        cin = (3 + 8 * cfg.skin_k + (DERIVED_PER_BONE * cfg.skin_k if cfg.skin_derived else 0)
-               + (PAIR_FEATURES * cfg.skin_k * (cfg.skin_k - 1) if cfg.skin_pairs else 0))
+        k = cfg.skin_k
+        self.k, self.derived, self.pairs, self.per_bone = k, cfg.skin_derived, cfg.skin_pairs, cfg.skin_per_bone
+        if self.per_bone and not self.derived:
+            raise ValueError("skin_per_bone needs skin_derived (the per-bone head reads the bone-relative features)")
+        cin = (3 + 8 * k + (DERIVED_PER_BONE * k if cfg.skin_derived else 0)
+               + (PAIR_FEATURES * k * (k - 1) if cfg.skin_pairs else 0))
         self.inp = mlp((cin,) + cfg.skin_in)
         c_a, c_b = cfg.conv[0], cfg.conv[-1]               # paper: 512, 256
         self.conv1 = GMEdgeConv(cfg.skin_in[-1], c_a)
         self.glob = mlp([c_a, c_a, cfg.glob])
         self.conv2 = GMEdgeConv(c_a, c_b)
-        self.head = nn.Sequential(mlp((c_b + cfg.glob,) + cfg.head), nn.Dropout(cfg.dropout),
-                                  nn.Linear(cfg.head[-1], cfg.skin_k))
+        per = DERIVED_PER_BONE + 1 + (PAIR_FEATURES * (k - 1) if cfg.skin_pairs else 0) + k if self.per_bone else 0
+        self.head = nn.Sequential(mlp((c_b + cfg.glob,) + cfg.head) if not per else mlp((c_b + cfg.glob + per,) + cfg.head),
+                                  nn.Dropout(cfg.dropout), nn.Linear(cfg.head[-1], 1 if per else k))
 
     def forward(self, X, one_ring, geo):
-        extra = ([bone_relative_features(X, self.k)] if self.derived else []) + \
-                ([bone_pair_features(X, self.k)] if self.pairs else [])
-        if extra:
-            X = torch.cat([X] + extra, dim=1)
-        h = self.conv1(self.inp(X), one_ring, geo)          # V x c_a
+        nV, k = X.shape[0], self.k
+        derived = bone_relative_features(X, k) if self.derived else None
+        pairs = bone_pair_features(X, k) if self.pairs else None
+        extra = [f for f in (derived, pairs) if f is not None]
+        h = self.conv1(self.inp(torch.cat([X] + extra, dim=1) if extra else X), one_ring, geo)  # V x c_a
         g = self.glob(h).amax(dim=0)                        # glob
         local = self.conv2(h, one_ring, geo)                # V x c_b
-        return self.head(torch.cat([local, g.expand(X.shape[0], -1)], dim=1))  # V x 5 logits
+        context = torch.cat([local, g.expand(nV, -1)], dim=1)
+        if not self.per_bone:
+            return self.head(context)                       # V x k logits
+        leaf = X[:, 3 + 7:3 + 8 * k:8].unsqueeze(2)         # V x k x 1
+        rank = torch.eye(k, dtype=X.dtype).expand(nV, k, k)
+        per = [derived.reshape(nV, k, DERIVED_PER_BONE), leaf]
+        if pairs is not None:
+            per.append(pairs.reshape(nV, k, PAIR_FEATURES * (k - 1)))
+        bone = torch.cat(per + [rank], dim=2)                # V x k x per
+        return self.head(torch.cat([context.unsqueeze(1).expand(nV, k, -1), bone], dim=2)).squeeze(2)
 
 
 NETS = {"joint": JointNet, "bone": BoneNet, "root": RootNet, "skin": SkinNet}

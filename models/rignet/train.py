@@ -347,9 +347,14 @@ def train(net: str, overrides=(), log=print):
         say(f"resumed {latest} at step {step}, epoch {epoch}, position {pos}")
     elif cfg.init:
         init = torch.load(cfg.init, weights_only=False)
-        grown = widen_inputs(init["model"], model.state_dict())
+        target = model.state_dict()
+        grown = widen_inputs(init["model"], target)
+        # Layers the new config reshapes otherwise (skin_per_bone's head) start afresh.
+        fresh = [k for k, w in init["model"].items() if k in target and w.shape != target[k].shape]
+        for k in fresh:
+            del init["model"][k]
         missing = model.load_state_dict(init["model"], strict=False)
-        say(f"initialised from {cfg.init} ({missing}; inputs widened: {grown})")
+        say(f"initialised from {cfg.init} ({missing}; inputs widened: {grown}; fresh: {fresh})")
     say(f"config {json.dumps(config_dict(cfg, mcfg))}")
     say(f"parameters {sum(p.numel() for p in model.parameters())}")
 

@@ -63,7 +63,8 @@ def run_both(net, model, mcfg, inputs, path):
 
 @pytest.mark.parametrize("net,extra", [("joint", {}), ("joint", dict(thickness=True)), ("bone", {}),
                                        ("root", {}), ("skin", {}), ("skin", dict(skin_derived=True)),
-                                       ("skin", dict(skin_derived=True, skin_pairs=True))])
+                                       ("skin", dict(skin_derived=True, skin_pairs=True)),
+                                       ("skin", dict(skin_derived=True, skin_pairs=True, skin_per_bone=True))])
 def test_onnx_round_trip_matches_pytorch(net, extra, sample, tmp_path):
     torch.manual_seed(1)
     cfg = model_config(net, **TINY, **extra)

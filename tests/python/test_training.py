@@ -118,7 +118,8 @@ def tiny(cache, ckpt, net, steps, **extra):
 
 
 @pytest.mark.parametrize("net,extra", [("joint", {}), ("bone", {}), ("root", {}), ("skin", {}),
-                                       ("joint", dict(stage="meanshift", ms_cover_weight="0.5"))])
+                                       ("joint", dict(stage="meanshift", ms_cover_weight="0.5")),
+                                       ("skin", dict(skin_derived="true", skin_per_bone="true"))])
 def test_a_few_steps_lower_the_loss(net, extra, cache, tmp_path):
     # The validation list is the training list: before vs after on the same two meshes.
     model, cfg, _ = train.train(net, tiny(cache, tmp_path, net, 1, **extra), log=lambda s: None)
@@ -155,6 +156,17 @@ def test_a_checkpoint_starts_a_wider_input_as_the_same_function(net, extra, cach
     split = train.Split(cache, train.read_ids(cache / "ids.txt"), net)
     a, b = train.evaluate(model, split, cfg)[0], train.evaluate(wide, split, wcfg)[0]
     assert abs(a - b) < 1e-5 * max(1.0, abs(a)), (a, b)
+
+
+def test_a_per_bone_head_starts_from_a_checkpoint_of_the_k_logit_head(cache, tmp_path):
+    train.train("skin", tiny(cache, tmp_path, "skin", 2, skin_derived="true"), log=lambda s: None)
+    lines = []
+    over = tiny(cache, tmp_path, "skin", 2, skin_derived="true", skin_per_bone="true",
+                run="skin-per-bone", init=tmp_path / "skin" / "latest.pt")
+    train.train("skin", over, log=lines.append)
+    start = next(l for l in lines if "initialised from" in l)
+    assert "'head.0.0.weight'" in start.split("fresh:")[0]          # widened: context first, bone after
+    assert "'head.2.weight'" in start.split("fresh:")[1]            # k logits -> 1 score: afresh
 
 
 def test_bone_pair_features_find_the_chain_through_a_joint():
