@@ -25,7 +25,7 @@ import { RigSession } from '../web/src/rig/rig.ts';
 
 // 0: the network's learnt h; last, so the network has run (session.networkBandwidth is known).
 const BANDWIDTHS = [0.035, 0.04, 0.045, 0.05, 0.06, 0.08, 0];
-const THRESHOLDS = [1e-6, 3e-6, 1e-5, 1.5e-5, 2e-5, 3e-5, 5e-5, 1e-4, 3e-4, 1e-3];
+const THRESHOLDS = [1e-6, 3e-6, 1e-5, 1.5e-5, 2e-5, 3e-5, 5e-5, 7e-5, 1e-4, 3e-4, 1e-3];
 const limitArg = process.argv.indexOf('--limit');
 const limit = limitArg > 0 ? Number(process.argv[limitArg + 1]) : 40;
 const gridH = process.argv.includes('--grid-h');
