@@ -3,7 +3,7 @@
  * tunes its threshold on its validation set: for each model the joint network runs once
  * (RigSession), then every (h, threshold) of a grid is clustered and scored by IoU and CD-J2J
  * against the reference joints (METRICS.md). Every row is printed; the best mean IoU (ties: lower
- * CD-J2J) among the candidates with at least the references' joints per model (see below) is
+ * CD-J2J) among the candidates with at least 1.05 x the references' joints per model (see below) is
  * written to web/src/rig/clusteringDefaults.ts, which the pipeline uses by default. The candidates
  * are the thresholds at the network's learnt h, as in the paper (the mean-shift fine-tune learns
  * h); --grid-h lets a fixed h win too. Session 3 measured why that is the default: on all 270
@@ -74,10 +74,13 @@ process.stderr.write('\n');
 // 270 val models the threshold with the best IoU (5e-5 with the point-count scaling, 55.5%) gave
 // 21.0 joints against 23.9 and CD-J2J 4.34%, and read 8 of the 30 CC0 humanoids as bipeds; 3e-5
 // gave 54.8%, 24.3 joints, 4.13% and 11 of 30. When no candidate has enough joints, the best IoU
-// of all.
+// of all. "Enough" carries a 5% margin (JOINT_MARGIN): session 7's coverage-trained net chose 3e-5
+// without it, 24.0 joints against 23.9 on val, and read 16 of the 30 CC0 humanoids (23 before);
+// with it, 2e-5 (26.1 joints) and 22 of 30.
 type Best = [string, number, number];
 let best: Best | undefined, bestEnough: Best | undefined;
 const better = (b: Best | undefined, iou: number, j2j: number) => !b || iou > b[1] + 1e-9 || (Math.abs(iou - b[1]) <= 1e-9 && j2j < b[2]);
+const JOINT_MARGIN = 1.05;
 const refPerModel = referenceJoints / entries.length;
 console.log(`| h | threshold | IoU % | CD-J2J % | joints |\n|---|---|---|---|---|`);
 for (const [key, a] of sums) {
@@ -86,15 +89,15 @@ for (const [key, a] of sums) {
   console.log(`| ${h || `learnt ${learnt.toFixed(4)}`} | ${t} | ${(100 * iou).toFixed(1)} | ${(100 * j2j).toFixed(2)} | ${joints.toFixed(1)} |`);
   if (!gridH && h !== 0) continue;
   if (better(best, iou, j2j)) best = [key, iou, j2j];
-  if (joints >= refPerModel && better(bestEnough, iou, j2j)) bestEnough = [key, iou, j2j];
+  if (joints >= JOINT_MARGIN * refPerModel && better(bestEnough, iou, j2j)) bestEnough = [key, iou, j2j];
 }
-console.log(`references: ${refPerModel.toFixed(1)} joints per model`);
+console.log(`references: ${refPerModel.toFixed(1)} joints per model (candidates need ${(JOINT_MARGIN * refPerModel).toFixed(1)})`);
 best = bestEnough ?? best;
 const [h, threshold] = best![0].split(' ').map(Number);
 console.log(`chosen: h ${h || 'learnt'} threshold ${threshold} (IoU ${(100 * best![1]).toFixed(1)}%, CD-J2J ${(100 * best![2]).toFixed(2)}%) on ${entries.length} val models`);
 writeFileSync(fileURLToPath(new URL('../web/src/rig/clusteringDefaults.ts', import.meta.url)), `/**
  * Default mean-shift settings, chosen on val.txt by scripts/choose-clustering.ts${gridH ? ' --grid-h' : ''} (best mean IoU over
- * ${entries.length} models${gridH ? '' : ' at the learnt h'}${bestEnough ? ' among those with at least the references\' joints per model' : ''}; do not edit by hand: re-run it after retraining the joint network).
+ * ${entries.length} models${gridH ? '' : ' at the learnt h'}${bestEnough ? ` among those with at least ${JOINT_MARGIN} x the references' joints per model` : ''}; do not edit by hand: re-run it after retraining the joint network).
  * bandwidth null: the joint network's learnt h (${learnt.toFixed(4)} when chosen).
  */
 export const DEFAULT_BANDWIDTH: number | null = ${h || null};
