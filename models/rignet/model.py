@@ -291,9 +291,10 @@ class SkinNet(nn.Module):
         self.conv1 = GMEdgeConv(cfg.skin_in[-1], c_a)
         self.glob = mlp([c_a, c_a, cfg.glob])
         self.conv2 = GMEdgeConv(c_a, c_b)
-        per = DERIVED_PER_BONE + 1 + (PAIR_FEATURES * (k - 1) if cfg.skin_pairs else 0) + k if self.per_bone else 0
-        self.head = nn.Sequential(mlp((c_b + cfg.glob,) + cfg.head) if not per else mlp((c_b + cfg.glob + per,) + cfg.head),
-                                  nn.Dropout(cfg.dropout), nn.Linear(cfg.head[-1], 1 if per else k))
+        # Per-bone head input: bone-relative, is-leaf, pair features, rank one-hot (0: the k-logit head).
+        per = (DERIVED_PER_BONE + 1 + (PAIR_FEATURES * (k - 1) if cfg.skin_pairs else 0) + k) if self.per_bone else 0
+        self.head = nn.Sequential(mlp((c_b + cfg.glob + per,) + cfg.head), nn.Dropout(cfg.dropout),
+                                  nn.Linear(cfg.head[-1], 1 if self.per_bone else k))
 
     def forward(self, X, one_ring, geo):
         nV, k = X.shape[0], self.k
