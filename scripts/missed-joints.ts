@@ -13,8 +13,8 @@ import { parseModel } from '../web/src/load/loadModel.ts';
 import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
-import { hungarian } from '../web/src/eval/hungarian.ts';
 import { fillMissingDiameters } from '../web/src/eval/shapeDiameters.ts';
+import { matchedReferenceJoints } from '../web/src/eval/skeletonMetrics.ts';
 import { RigSession } from '../web/src/rig/rig.ts';
 
 const NAME_WORDS = ['finger', 'thumb', 'hand', 'arm', 'shoulder', 'spine', 'neck', 'head', 'eye', 'jaw', 'hair', 'hip', 'leg', 'foot', 'toe', 'tail'];
@@ -49,18 +49,8 @@ for (const entry of entries) {
   } catch {
     predicted = new Float32Array(0);  // no joint: every reference joint is missed
   }
-  const p = predicted.length / 3, g = parents.length;
-  const matched = new Array<boolean>(g).fill(false);
-  if (p > 0) {
-    const distance = new Float64Array(p * g);
-    for (let i = 0; i < p; i++) {
-      for (let j = 0; j < g; j++) {
-        distance[i * g + j] = Math.hypot(predicted[3 * i] - reference[3 * j], predicted[3 * i + 1] - reference[3 * j + 1], predicted[3 * i + 2] - reference[3 * j + 2]);
-      }
-    }
-    const { rowToColumn } = hungarian(distance, p, g);
-    rowToColumn.forEach((j, i) => { if (j >= 0 && distance[i * g + j] < diameters[j]) matched[j] = true; });
-  }
+  const g = parents.length;
+  const matched = matchedReferenceJoints(predicted, reference, diameters);
   const children = new Array<number>(g).fill(0);
   parents.forEach((q) => { if (q >= 0) children[q]++; });
   for (let j = 0; j < g; j++) {

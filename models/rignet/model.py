@@ -18,6 +18,7 @@ What differs from the paper, and why (docs/TRAINING.md has the measurements):
 - JointNet (thickness=true) also takes each vertex's outward normal and inward thickness: its
   neighbourhoods are local, and the skeleton lies halfway through the shape.
 - SkinNet (skin_derived=true) adds bone-relative features computed in the network from its 43 inputs.
+- SkinNet (skin_per_bone=true) scores each candidate bone with one shared head (the paper: one head, 5 logits).
 """
 from __future__ import annotations
 

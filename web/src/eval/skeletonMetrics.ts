@@ -102,8 +102,20 @@ export function countMatchedJoints(
   referenceJoints: Float32Array,
   diameters: Float32Array,
 ): number {
+  return matchedReferenceJoints(predictedJoints, referenceJoints, diameters).filter(Boolean).length;
+}
+
+/** The same matching, per reference joint (#G): whether it is paired with a predicted joint closer
+ * than its diameter (what scripts/missed-joints.ts breaks down). */
+export function matchedReferenceJoints(
+  predictedJoints: Float32Array,
+  referenceJoints: Float32Array,
+  diameters: Float32Array,
+): boolean[] {
   const p = predictedJoints.length / 3;
   const g = referenceJoints.length / 3;
+  const matched = new Array<boolean>(g).fill(false);
+  if (p === 0) return matched;
   const distance = new Float64Array(p * g); // #P x #G
   for (let i = 0; i < p; i++) {
     for (let j = 0; j < g; j++) {
@@ -115,10 +127,9 @@ export function countMatchedJoints(
     }
   }
   const { rowToColumn } = hungarian(distance, p, g);
-  let matched = 0;
   for (let i = 0; i < p; i++) {
     const j = rowToColumn[i];
-    if (j >= 0 && distance[i * g + j] < diameters[j]) matched++;
+    if (j >= 0 && distance[i * g + j] < diameters[j]) matched[j] = true;
   }
   return matched;
 }
