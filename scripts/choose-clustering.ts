@@ -13,12 +13,12 @@
  * the learnt h, with the same networks and detection).
  *   npx tsx scripts/choose-clustering.ts [--limit N] [--grid-h]     (needs ../shared/data)
  */
-import { readFileSync, writeFileSync } from 'node:fs';
+import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
-import { parseModel } from '../web/src/load/loadModel.ts';
 import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
+import { readModel } from '../web/src/cli/modelFiles.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
 import { skeletonMetrics } from '../web/src/eval/skeletonMetrics.ts';
 import { RigSession } from '../web/src/rig/rig.ts';
@@ -38,8 +38,7 @@ const sums = new Map<string, { iou: number; j2j: number; joints: number; n: numb
 let referenceJoints = 0;
 let learnt = 0;
 for (const entry of entries) {
-  const bytes = readFileSync(entry.path);
-  const model = await parseModel([{ name: entry.name, data: bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer }]);
+  const model = await readModel([entry.path]);
   const ref = referenceRig(model.object);
   const s = ref.scale, scale = (a: Float32Array) => a.map((x) => x * s);
   const refJoints = scale(ref.skeleton.joints);

@@ -7,12 +7,12 @@
  * web/src/rig/skinningDefaults.ts, which the pipeline uses by default.
  *   npx tsx scripts/choose-skinning.ts [--limit N]     (needs ../shared/data)
  */
-import { readFileSync, writeFileSync } from 'node:fs';
+import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
-import { parseModel } from '../web/src/load/loadModel.ts';
 import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
+import { readModel } from '../web/src/cli/modelFiles.ts';
 import { denseWeights } from '../web/src/eval/denseWeights.ts';
 import { skinningScorer } from '../web/src/eval/evaluateModel.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
@@ -30,8 +30,7 @@ const data = fileURLToPath(new URL('../../shared/data/rignet-v1', import.meta.ur
 const entries = datasetEntries(data, 'val.txt', limit);
 const sums = GRID.map(() => ({ precision: 0, recall: 0, avgL1: 0, avgDistance: 0, maxDistance: 0 }));
 for (const entry of entries) {
-  const bytes = readFileSync(entry.path);
-  const model = await parseModel([{ name: entry.name, data: bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer }]);
+  const model = await readModel([entry.path]);
   const ref = referenceRig(model.object);
   const { score } = skinningScorer(env.core, ref);
   const session = RigSession.create(env, ref.mesh);

@@ -7,14 +7,14 @@
  *   npx tsx scripts/humanoid-check.ts [--data DIR] [--md FILE]   (default ../shared/data/quaternius-cc0)
  * --md writes the report with its header (command, machine, commit): docs/AVATAR.md.
  */
-import { existsSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { prepareAvatar } from '../web/src/avatar/avatarRig.ts';
 import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
+import { readModel } from '../web/src/cli/modelFiles.ts';
 import { formatRunHeader, runInfo } from '../web/src/cli/runHeader.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
-import { parseModel } from '../web/src/load/loadModel.ts';
 import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
 import { rig, skin } from '../web/src/rig/rig.ts';
 
@@ -35,9 +35,8 @@ const say = (line: string) => {
   console.log(line);
 };
 for (const entry of datasetEntries(data)) {
-  const bytes = readFileSync(entry.path);
   try {
-    const model = await parseModel([{ name: entry.name + '.glb', data: bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer }]);
+    const model = await readModel([entry.path]);
     const ref = referenceRig(model.object, 'deforming');
     const refAvatar = prepareAvatar(await skin(env, ref.mesh, ref.skeleton));
     const predicted = await rig(env, ref.mesh);

@@ -6,12 +6,11 @@
  * the joint network loses recall, which the data set's IoU alone does not.
  *   npx tsx scripts/missed-joints.ts [--limit N]     (needs ../shared/data; default: all of val.txt)
  */
-import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
-import { parseModel } from '../web/src/load/loadModel.ts';
 import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
+import { readModel } from '../web/src/cli/modelFiles.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
 import { fillMissingDiameters } from '../web/src/eval/shapeDiameters.ts';
 import { matchedReferenceJoints } from '../web/src/eval/skeletonMetrics.ts';
@@ -37,8 +36,7 @@ const count = (t: Tally, key: string, matched: boolean) => {
 };
 let models = 0;
 for (const entry of entries) {
-  const bytes = readFileSync(entry.path);
-  const model = await parseModel([{ name: entry.name, data: bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer }]);
+  const model = await readModel([entry.path]);
   const ref = referenceRig(model.object);
   const s = ref.scale, scale = (a: Float32Array) => a.map((x) => x * s);
   const reference = scale(ref.skeleton.joints), parents = ref.skeleton.parents;
