@@ -41,14 +41,14 @@ TENSORS = {
     "skin": ([("skin_features", "float32", ["V", "3+8*skin_k"])] + _IDX,
              [("skin_weights", "float32", ["V", "skin_k"])]),
 }
-# JointNet trained with thickness=true also takes the outward normal and inward thickness per vertex.
+# JointNet or SkinNet trained with thickness=true also takes the outward normal and inward thickness per vertex.
 SURFACE_INPUT = ("surface", "float32", ["V", 4])
 
 
 def tensors(net: str, mcfg: ModelConfig):
     """(inputs, outputs) of net as configured."""
     ins, outs = TENSORS[net]
-    if net == "joint" and mcfg.thickness:
+    if net in ("joint", "skin") and mcfg.thickness:
         ins = ins + [SURFACE_INPUT]
     return ins, outs
 
@@ -94,16 +94,17 @@ def example_inputs(net: str, mcfg: ModelConfig, nV=64, nJ=6, fcfg=FeatureConfig(
     geo = torch.randint(0, nV, (nV, fcfg.geo_k), generator=g, dtype=torch.int32)
     V = torch.rand(nV, 3, generator=g)
     J = torch.rand(nJ, 3, generator=g)
+    surface = ()
+    if mcfg.thickness:
+        n = torch.nn.functional.normalize(torch.randn(nV, 3, generator=g), dim=1)
+        surface = (torch.cat([n, torch.rand(nV, 1, generator=g)], dim=1),)
     if net == "joint":
-        if mcfg.thickness:
-            n = torch.nn.functional.normalize(torch.randn(nV, 3, generator=g), dim=1)
-            return (V, ring, geo, torch.cat([n, torch.rand(nV, 1, generator=g)], dim=1))
-        return (V, ring, geo)
+        return (V, ring, geo) + surface
     if net == "bone":
         return (V, ring, geo, J, torch.rand(nJ, nJ, generator=g))
     if net == "root":
         return (V, ring, geo, J)
-    return (torch.rand(nV, 3 + 8 * mcfg.skin_k, generator=g), ring, geo)
+    return (torch.rand(nV, 3 + 8 * mcfg.skin_k, generator=g), ring, geo) + surface
 
 
 def model_from_config(config: dict) -> tuple[nn.Module, ModelConfig]:

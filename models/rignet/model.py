@@ -19,6 +19,8 @@ What differs from the paper, and why (docs/TRAINING.md has the measurements):
   neighbourhoods are local, and the skeleton lies halfway through the shape.
 - SkinNet (skin_derived=true) adds bone-relative features computed in the network from its 43 inputs.
 - SkinNet (skin_per_bone=true) scores each candidate bone with one shared head (the paper: one head, 5 logits).
+- SkinNet (thickness=true) takes the same normal and thickness: which side of a limb a vertex is on
+  (the inside of a bend or the outside) and how deep the limb is there.
 """
 from __future__ import annotations
 
@@ -44,8 +46,8 @@ class ModelConfig:
     skin_per_bone: bool = False     # SkinNet: one head shared by the k bones scores each (needs skin_derived)
     dropout: float = 0.1
     bandwidth: float = 0.04         # JointNet: initial mean-shift bandwidth h (learnable)
-    thickness: bool = False         # JointNet: also takes per vertex the outward normal and the
-                                    # inward thickness (rn_vertex_thickness), #V x 4 "surface"
+    thickness: bool = False         # JointNet, SkinNet: also take per vertex the outward normal and
+                                    # the inward thickness (rn_vertex_thickness), #V x 4 "surface"
 
     def __post_init__(self):
         for f in ("conv", "head", "pair", "skin_in"):
@@ -285,8 +287,10 @@ class SkinNet(nn.Module):
         self.k, self.derived, self.pairs, self.per_bone = k, cfg.skin_derived, cfg.skin_pairs, cfg.skin_per_bone
         if self.per_bone and not self.derived:
             raise ValueError("skin_per_bone needs skin_derived (the per-bone head reads the bone-relative features)")
+        self.thickness = cfg.thickness
         cin = (3 + 8 * k + (DERIVED_PER_BONE * k if cfg.skin_derived else 0)
-               + (PAIR_FEATURES * k * (k - 1) if cfg.skin_pairs else 0))
+               + (PAIR_FEATURES * k * (k - 1) if cfg.skin_pairs else 0)
+               + (SURFACE_WIDTH if cfg.thickness else 0))
         self.inp = mlp((cin,) + cfg.skin_in)
         c_a, c_b = cfg.conv[0], cfg.conv[-1]               # paper: 512, 256
         self.conv1 = GMEdgeConv(cfg.skin_in[-1], c_a)
@@ -297,11 +301,12 @@ class SkinNet(nn.Module):
         self.head = nn.Sequential(mlp((c_b + cfg.glob + per,) + cfg.head), nn.Dropout(cfg.dropout),
                                   nn.Linear(cfg.head[-1], 1 if self.per_bone else k))
 
-    def forward(self, X, one_ring, geo):
+    def forward(self, X, one_ring, geo, surface=None):
         nV, k = X.shape[0], self.k
         derived = bone_relative_features(X, k) if self.derived else None
         pairs = bone_pair_features(X, k) if self.pairs else None
-        extra = [f for f in (derived, pairs) if f is not None]
+        # Surface last: a checkpoint without it widens to this with zero columns (train.widen_inputs).
+        extra = [f for f in (derived, pairs, surface if self.thickness else None) if f is not None]
         h = self.conv1(self.inp(torch.cat([X] + extra, dim=1) if extra else X), one_ring, geo)  # V x c_a
         g = self.glob(h).amax(dim=0)                        # glob
         local = self.conv2(h, one_ring, geo)                # V x c_b

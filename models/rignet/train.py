@@ -112,7 +112,7 @@ def load_sample(path: Path, net: str) -> dict:
     t = lambda a, dt=torch.float32: torch.from_numpy(np.ascontiguousarray(z[a])).to(dt)  # noqa: E731
     s = dict(one_ring=t("one_ring", torch.int32), geo=t("geo", torch.int32))
     if net == "skin":
-        s.update(X=t("skin_x"), W=t("skin_w"))
+        s.update(X=t("skin_x"), W=t("skin_w"), S=torch.from_numpy(surface(z["V"], z["F"])))
         return s
     s.update(V=t("V"), J=t("J"))
     parents = z["parents"].astype(np.int64)
@@ -168,13 +168,13 @@ def augment(s: dict, cfg: TrainConfig, rng: random.Random) -> dict:
             X[:, c] = (X[:, c] @ R) * k
         X[:, 3 + 6::8] = X[:, 3 + 6::8] / k
         s["X"] = X
-        return s
-    s["V"] = (s["V"] @ R) * k
+    else:
+        s["V"] = (s["V"] @ R) * k
+        s["J"] = (s["J"] @ R) * k
+        if cfg.net in ("bone", "root") and cfg.joint_jitter > 0:
+            s["J"] = s["J"] + cfg.joint_jitter * torch.randn_like(s["J"])
     if "S" in s:  # normals turn with the mesh; thickness scales with it
         s["S"] = torch.cat([s["S"][:, :3] @ R, s["S"][:, 3:] * k], dim=1)
-    s["J"] = (s["J"] @ R) * k
-    if cfg.net in ("bone", "root") and cfg.joint_jitter > 0:
-        s["J"] = s["J"] + cfg.joint_jitter * torch.randn_like(s["J"])
     return s
 
 
@@ -244,7 +244,7 @@ def loss_fn(model, s: dict, cfg: TrainConfig):
         target = torch.tensor([s["root"]])
         loss = Fn.cross_entropy(logits.unsqueeze(0), target)
         return loss, {"acc": float(logits.argmax().item() == s["root"])}
-    logits = model(s["X"], s["one_ring"], s["geo"])
+    logits = model(s["X"], s["one_ring"], s["geo"], s["S"])
     loss = -(s["W"] * Fn.log_softmax(logits, dim=1)).sum(1).mean()
     return loss, {"top1": (logits.argmax(1) == s["W"].argmax(1)).float().mean().item()}
 

@@ -41,13 +41,14 @@ def sample():
 def real_inputs(net, a, mcfg):
     """The inputs the app passes, from the cached features of one character."""
     V, ring, geo, J = a["V"], a["one_ring"], a["geo"], a["J"]
+    surface = (features.surface(V, a["F"]),) if mcfg.thickness else ()
     if net == "joint":
-        return (V, ring, geo, features.surface(V, a["F"])) if mcfg.thickness else (V, ring, geo)
+        return (V, ring, geo) + surface
     if net == "bone":
         return (V, ring, geo, J, a["outside"])
     if net == "root":
         return (V, ring, geo, J)
-    return (a["skin_x"], ring, geo)
+    return (a["skin_x"], ring, geo) + surface
 
 
 def run_both(net, model, mcfg, inputs, path):
@@ -64,7 +65,9 @@ def run_both(net, model, mcfg, inputs, path):
 @pytest.mark.parametrize("net,extra", [("joint", {}), ("joint", dict(thickness=True)), ("bone", {}),
                                        ("root", {}), ("skin", {}), ("skin", dict(skin_derived=True)),
                                        ("skin", dict(skin_derived=True, skin_pairs=True)),
-                                       ("skin", dict(skin_derived=True, skin_pairs=True, skin_per_bone=True))])
+                                       ("skin", dict(skin_derived=True, skin_pairs=True, skin_per_bone=True)),
+                                       ("skin", dict(skin_derived=True, skin_pairs=True, skin_per_bone=True,
+                                                     thickness=True))])
 def test_onnx_round_trip_matches_pytorch(net, extra, sample, tmp_path):
     torch.manual_seed(1)
     cfg = model_config(net, **TINY, **extra)

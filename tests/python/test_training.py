@@ -142,7 +142,7 @@ def test_training_resumes_from_latest(cache, tmp_path):
 
 
 @pytest.mark.parametrize("net,extra", [("joint", "thickness=true"), ("skin", "skin_derived=true"),
-                                       ("skin", "skin_pairs=true")])
+                                       ("skin", "skin_pairs=true"), ("skin", "thickness=true")])
 def test_a_checkpoint_starts_a_wider_input_as_the_same_function(net, extra, cache, tmp_path):
     # init= from a run without the extra inputs: their weights start at zero, so before any step
     # the widened network computes what the checkpoint does, and then it trains.

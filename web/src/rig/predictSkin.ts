@@ -31,7 +31,7 @@ export async function skinField(core: RignetCore, nets: Nets, p: Prepared, joint
   const net = p.net, nNet = net.positions.length / 3;
   const distances = c.volumetricGeodesic(net.positions, net.faces, joints, parents);
   const { bones, features } = c.skinFeatures(net.positions, joints, parents, distances, k);
-  const probs = await runSkinNet(nets, features, net.oneRing, net.geoNeighbors, k);
+  const probs = await runSkinNet(nets, features, net.oneRing, net.geoNeighbors, k, net.surface);
   // The k slots -> a dense #V x #J row (a bone repeated when #J < k adds up).
   const dense = new Float32Array(nNet * nJ);
   for (let v = 0; v < nNet; v++) for (let s = 0; s < k; s++) dense[v * nJ + bones[v * k + s]] += probs[v * k + s];
