@@ -117,7 +117,7 @@ def model_from_config(config: dict) -> tuple[nn.Module, ModelConfig]:
 def export(net: str, ckpt: Path, out_dir: Path = OUT) -> Path:
     import onnx
 
-    state = torch.load(ckpt, weights_only=False)
+    state = torch.load(ckpt, weights_only=False, map_location="cpu")
     model, mcfg = model_from_config(state["config"])
     model.load_state_dict(state["model"])
     wrapped = Exported(net, model).eval()

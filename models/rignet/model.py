@@ -314,7 +314,7 @@ class SkinNet(nn.Module):
         if not self.per_bone:
             return self.head(context)                       # V x k logits
         leaf = X[:, 3 + 7:3 + 8 * k:8].unsqueeze(2)         # V x k x 1
-        rank = torch.eye(k, dtype=X.dtype).expand(nV, k, k)
+        rank = torch.eye(k, dtype=X.dtype, device=X.device).expand(nV, k, k)
         per = [derived.reshape(nV, k, DERIVED_PER_BONE), leaf]
         if pairs is not None:
             per.append(pairs.reshape(nV, k, PAIR_FEATURES * (k - 1)))

@@ -72,6 +72,7 @@ class TrainConfig:
     log_every: int = 25
     val_limit: int = 0               # 0: the whole validation list
     threads: int = 1
+    device: str = "cpu"              # "cuda" on a GPU machine: the model and each sample move there
     seed: int = 0
     init: str = ""                   # a checkpoint to start from (e.g. joint pretrain -> meanshift)
     variants: str = ""               # comma-separated caches of coarser copies of the same ids
@@ -157,7 +158,7 @@ def rotation_y(deg):
 
 def augment(s: dict, cfg: TrainConfig, rng: random.Random) -> dict:
     """A small random rotation about y and a scale jitter, applied to every coordinate alike."""
-    R = rotation_y(rng.uniform(-cfg.aug_rot_deg, cfg.aug_rot_deg)).t()
+    R = rotation_y(rng.uniform(-cfg.aug_rot_deg, cfg.aug_rot_deg)).t().to(s["one_ring"].device)
     k = rng.uniform(1 - cfg.aug_scale, 1 + cfg.aug_scale)
     s = dict(s)
     if "X" in s:  # skin features: xyz, then per bone start xyz, end xyz, 1/D, is-leaf
@@ -241,7 +242,7 @@ def loss_fn(model, s: dict, cfg: TrainConfig):
         return loss, {"bce": l.mean().item()}
     if cfg.net == "root":
         logits = model(s["V"], s["one_ring"], s["geo"], s["J"])
-        target = torch.tensor([s["root"]])
+        target = torch.tensor([s["root"]], device=logits.device)
         loss = Fn.cross_entropy(logits.unsqueeze(0), target)
         return loss, {"acc": float(logits.argmax().item() == s["root"])}
     logits = model(s["X"], s["one_ring"], s["geo"], s["S"])
@@ -249,12 +250,17 @@ def loss_fn(model, s: dict, cfg: TrainConfig):
     return loss, {"top1": (logits.argmax(1) == s["W"].argmax(1)).float().mean().item()}
 
 
+def on(s: dict, device: str) -> dict:
+    """A sample's tensors on device (the splits stay in host memory)."""
+    return s if device == "cpu" else {k: v.to(device) if torch.is_tensor(v) else v for k, v in s.items()}
+
+
 @torch.no_grad()
 def evaluate(model, split: Split, cfg: TrainConfig):
     model.eval()
     tot, parts, n = 0.0, {}, 0
     for s in split.samples.values():
-        loss, out = loss_fn(model, s, cfg)
+        loss, out = loss_fn(model, on(s, cfg.device), cfg)
         tot += loss.item()
         for k, v in out.items():
             parts[k] = parts.get(k, 0.0) + v
@@ -309,7 +315,7 @@ def train(net: str, overrides=(), log=print):
     out_dir = Path(cfg.ckpt) / (cfg.run or net)
     out_dir.mkdir(parents=True, exist_ok=True)
     latest = out_dir / "latest.pt"
-    state = torch.load(latest, weights_only=False) if latest.exists() else None
+    state = torch.load(latest, weights_only=False, map_location="cpu") if latest.exists() else None
     if state is not None:  # resume: the stored config, with this call's overrides on top
         stored = dict(state["config"])
         mstored = stored.pop("model")
@@ -331,7 +337,7 @@ def train(net: str, overrides=(), log=print):
         logf.flush()
         log(line)
 
-    model = build(mcfg)
+    model = build(mcfg).to(cfg.device)
     groups = [{"params": list(model.parameters())}]
     if net == "joint" and cfg.stage == "meanshift":  # only here: pretrain checkpoints keep one group
         h = model.log_bandwidth
@@ -346,7 +352,7 @@ def train(net: str, overrides=(), log=print):
                                          state["best"])
         say(f"resumed {latest} at step {step}, epoch {epoch}, position {pos}")
     elif cfg.init:
-        init = torch.load(cfg.init, weights_only=False)
+        init = torch.load(cfg.init, weights_only=False, map_location="cpu")
         target = model.state_dict()
         grown = widen_inputs(init["model"], target)
         # Layers the new config reshapes otherwise (skin_per_bone's head) start afresh.
@@ -390,7 +396,7 @@ def train(net: str, overrides=(), log=print):
                 copies = [train_split.samples[mid]] + [v.samples[mid] for v in variant_splits if mid in v.samples]
                 # One copy: no draw, so a run without variants keeps its random stream.
                 sample = copies[rng.randrange(len(copies))] if len(copies) > 1 else copies[0]
-                loss, parts = loss_fn(model, augment(sample, cfg, rng), cfg)
+                loss, parts = loss_fn(model, augment(on(sample, cfg.device), cfg, rng), cfg)
                 (loss / len(batch)).backward()
                 for k, v in {"loss": loss.item(), **parts}.items():
                     acc[k] = acc.get(k, 0.0) + v

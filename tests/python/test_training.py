@@ -131,6 +131,22 @@ def test_a_few_steps_lower_the_loss(net, extra, cache, tmp_path):
     assert after < 0.9 * before, (before, after)
 
 
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="no CUDA device (the GPU machine runs this)")
+@pytest.mark.parametrize("net,extra", [("joint", dict(stage="meanshift", ms_cover_weight="0.5", thickness="true")),
+                                       ("bone", {}), ("root", {}),
+                                       ("skin", dict(skin_derived="true", skin_per_bone="true", thickness="true"))])
+def test_training_on_cuda_matches_the_cpu(net, extra, cache, tmp_path):
+    # One step from the same seed: the same loss on either device, and a checkpoint the CPU loads.
+    lines = {}
+    for device in ("cpu", "cuda"):
+        over = tiny(cache, tmp_path / device, net, 1, device=device, **extra)
+        model, cfg, _ = train.train(net, over, log=lambda s: None)
+        split = train.Split(cache, train.read_ids(cache / "ids.txt"), net)
+        lines[device] = train.evaluate(model, split, cfg)[0]
+        torch.load(tmp_path / device / net / "latest.pt", map_location="cpu", weights_only=False)
+    assert abs(lines["cpu"] - lines["cuda"]) < 1e-3 * max(1.0, abs(lines["cpu"])), lines
+
+
 def test_training_resumes_from_latest(cache, tmp_path):
     train.train("root", tiny(cache, tmp_path, "root", 3), log=lambda s: None)
     state = torch.load(tmp_path / "root" / "latest.pt", weights_only=False)
