@@ -1,10 +1,10 @@
 /**
  * Skinning post-processing, chosen on val.txt by scripts/choose-skinning.ts: the best
  * min(precision, recall) over 270 models, on the reference skeletons
- * (precision 79.2%, recall 78.7%, avg L1 0.459). The paper: one pass, 0.35. Do not edit by hand: re-run it after retraining the skin network.
+ * (precision 79.7%, recall 80.1%, avg L1 0.444). The paper: one pass, 0.35. Do not edit by hand: re-run it after retraining the skin network.
  */
 /** One-ring averaging passes on the network's mesh. */
-export const SKIN_SMOOTHING_ITERATIONS = 3;
+export const SKIN_SMOOTHING_ITERATIONS = 4;
 /** Influences below this fraction of a vertex's largest weight are dropped. */
 export const SKIN_RELATIVE_THRESHOLD = 0.6;
 /** Val models the choice was made on. */
