@@ -1,7 +1,7 @@
 /**
  * Skinning post-processing, chosen on val.txt by scripts/choose-skinning.ts: the best
  * min(precision, recall) over 270 models, on the reference skeletons
- * (precision 79.7%, recall 80.1%, avg L1 0.444). The paper: one pass, 0.35. Do not edit by hand: re-run it after retraining the skin network.
+ * (precision 79.9%, recall 80.0%, avg L1 0.440). The paper: one pass, 0.35. Do not edit by hand: re-run it after retraining the skin network.
  */
 /** One-ring averaging passes on the network's mesh. */
 export const SKIN_SMOOTHING_ITERATIONS = 4;
