@@ -19,8 +19,8 @@ What differs from the paper, and why (docs/TRAINING.md has the measurements):
   neighbourhoods are local, and the skeleton lies halfway through the shape.
 - SkinNet (skin_derived=true) adds bone-relative features computed in the network from its 43 inputs.
 - SkinNet (skin_per_bone=true) scores each candidate bone with one shared head (the paper: one head, 5 logits).
-- SkinNet (thickness=true) takes the same normal and thickness: which side of a limb a vertex is on
-  (the inside of a bend or the outside) and how deep the limb is there.
+- SkinNet (thickness=true, an option: the shipped net does not use it) takes the same normal and
+  thickness; measured level with the control in session 8 (docs/TRAINING.md).
 """
 from __future__ import annotations
 
