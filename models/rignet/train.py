@@ -56,6 +56,7 @@ class TrainConfig:
     clip: float = 5.0                # gradient-norm clip (a rare huge mesh must not blow up Adam)
     aug_rot_deg: float = 5.0         # random rotation about y, uniform in +-this
     aug_scale: float = 0.05          # random scale, uniform in 1 +- this
+    aug_mirror: float = 0.0          # probability of mirroring x -> -x (the frame's symmetry plane)
     joint_jitter: float = 0.005      # bone/root: Gaussian noise on the joints (predicted ones are noisy)
     attn_weight: float = 1.0         # joint: weight of the attention BCE
     ms_weight: float = 2.0           # joint stage=meanshift: weight of the mean-shift Chamfer
@@ -157,8 +158,14 @@ def rotation_y(deg):
 
 
 def augment(s: dict, cfg: TrainConfig, rng: random.Random) -> dict:
-    """A small random rotation about y and a scale jitter, applied to every coordinate alike."""
-    R = rotation_y(rng.uniform(-cfg.aug_rot_deg, cfg.aug_rot_deg)).t().to(s["one_ring"].device)
+    """A small random rotation about y and a scale jitter, applied to every coordinate alike; with
+    aug_mirror, also a mirror x -> -x (a left-right swap: the rig of the mirrored character is the
+    mirrored rig, and the normals mirror with it)."""
+    R = rotation_y(rng.uniform(-cfg.aug_rot_deg, cfg.aug_rot_deg)).t()
+    # Drawn only when asked for, so runs without it keep their random stream.
+    if cfg.aug_mirror > 0 and rng.random() < cfg.aug_mirror:
+        R = torch.diag(torch.tensor([-1.0, 1.0, 1.0])) @ R
+    R = R.to(s["one_ring"].device)
     k = rng.uniform(1 - cfg.aug_scale, 1 + cfg.aug_scale)
     s = dict(s)
     if "X" in s:  # skin features: xyz, then per bone start xyz, end xyz, 1/D, is-leaf

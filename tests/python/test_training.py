@@ -218,3 +218,19 @@ def test_differentiable_mean_shift_collapses_clusters():
     assert spread(x) < 0.2 * spread(q.detach())
     x.sum().backward()
     assert torch.isfinite(q.grad).all()
+
+
+def test_the_mirror_augmentation_swaps_left_and_right():
+    import random
+    import torch
+    g = torch.Generator().manual_seed(0)
+    n = torch.nn.functional.normalize(torch.randn(5, 3, generator=g), dim=1)
+    s = dict(V=torch.rand(5, 3, generator=g), J=torch.rand(2, 3, generator=g), one_ring=torch.zeros(5, 1),
+             S=torch.cat([n, torch.rand(5, 1, generator=g)], dim=1))
+    flip = torch.tensor([-1.0, 1.0, 1.0])
+    for p, mirrored in ((1.0, True), (0.0, False)):
+        cfg = train.TrainConfig(net="joint", aug_rot_deg=0.0, aug_scale=0.0, aug_mirror=p)
+        out = train.augment(s, cfg, random.Random(0))
+        want = flip if mirrored else torch.ones(3)
+        assert torch.allclose(out["V"], s["V"] * want) and torch.allclose(out["J"], s["J"] * want)
+        assert torch.allclose(out["S"][:, :3], s["S"][:, :3] * want) and torch.equal(out["S"][:, 3], s["S"][:, 3])
