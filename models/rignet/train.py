@@ -65,7 +65,7 @@ class TrainConfig:
     ms_max_vertices: int = 2000      # the V x V kernel: larger meshes are subsampled for this loss
     ms_cover_weight: float = 0.0     # joint stage=meanshift: weight of the coverage term (joint_coverage)
     ms_cover_mass: float = 4.0       # the attention mass each reference joint should gather ...
-    ms_cover_radius: float = 2.0     # ... within this x h (wider than h: an empty joint gets a gradient)
+    ms_cover_radius: float = 2.0     # ... within this x h (the shipped net: 1.0, docs/TRAINING.md session 8)
     h_lr_scale: float = 10.0         # joint stage=meanshift: the bandwidth's lr = lr x this (a
                                      # fine-tune lr alone would move log h by ~0.01 in a run)
     hard_fraction: float = 0.3       # bone: hard-example mining
