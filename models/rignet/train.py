@@ -108,19 +108,23 @@ def read_ids(path):
     return Path(path).read_text().split()
 
 
-def load_sample(path: Path, net: str) -> dict:
-    """One cached <id>.npz -> the tensors `net` needs."""
+def load_sample(path: Path, net: str, surface_input: bool = True) -> dict:
+    """One cached <id>.npz -> the tensors `net` needs; the joint and skin nets' "surface" (S) only
+    with surface_input (a net trained with thickness=true), as it is computed here, not cached."""
     z = np.load(path)
     t = lambda a, dt=torch.float32: torch.from_numpy(np.ascontiguousarray(z[a])).to(dt)  # noqa: E731
     s = dict(one_ring=t("one_ring", torch.int32), geo=t("geo", torch.int32))
     if net == "skin":
-        s.update(X=t("skin_x"), W=t("skin_w"), S=torch.from_numpy(surface(z["V"], z["F"])))
+        s.update(X=t("skin_x"), W=t("skin_w"))
+        if surface_input:
+            s["S"] = torch.from_numpy(surface(z["V"], z["F"]))
         return s
     s.update(V=t("V"), J=t("J"))
     parents = z["parents"].astype(np.int64)
     if net == "joint":
         s["mask"] = t("attn_mask")
-        s["S"] = torch.from_numpy(surface(z["V"], z["F"]))
+        if surface_input:
+            s["S"] = torch.from_numpy(surface(z["V"], z["F"]))
     elif net == "bone":
         A = torch.zeros(len(parents), len(parents))
         child = np.nonzero(parents >= 0)[0]
@@ -134,8 +138,9 @@ def load_sample(path: Path, net: str) -> dict:
 class Split:
     """The cached samples of one id list; refresh() picks up files the cache build added since."""
 
-    def __init__(self, cache, ids, net, limit=0):
+    def __init__(self, cache, ids, net, limit=0, surface_input=True):
         self.cache, self.ids, self.net, self.limit, self.samples = Path(cache), ids, net, limit, {}
+        self.surface_input = surface_input
         self.refresh()
 
     def refresh(self):
@@ -145,7 +150,7 @@ class Split:
             p = self.cache / f"{i}.npz"
             if i not in self.samples and p.exists():
                 try:
-                    self.samples[i] = load_sample(p, self.net)
+                    self.samples[i] = load_sample(p, self.net, self.surface_input)
                 except (OSError, ValueError, KeyError):  # a file being written: next epoch
                     pass
         return self
@@ -221,7 +226,7 @@ def joint_coverage(x, w, J, radius, mass, scale=1.0):
 def loss_fn(model, s: dict, cfg: TrainConfig):
     """-> (loss, {name: float}) for one mesh."""
     if cfg.net == "joint":
-        q, logits, h = model(s["V"], s["one_ring"], s["geo"], s["S"])
+        q, logits, h = model(s["V"], s["one_ring"], s["geo"], s.get("S"))
         l_disp = chamfer(q, s["J"])
         l_attn = Fn.binary_cross_entropy_with_logits(logits, s["mask"].float())
         loss = l_disp + cfg.attn_weight * l_attn
@@ -252,7 +257,7 @@ def loss_fn(model, s: dict, cfg: TrainConfig):
         target = torch.tensor([s["root"]], device=logits.device)
         loss = Fn.cross_entropy(logits.unsqueeze(0), target)
         return loss, {"acc": float(logits.argmax().item() == s["root"])}
-    logits = model(s["X"], s["one_ring"], s["geo"], s["S"])
+    logits = model(s["X"], s["one_ring"], s["geo"], s.get("S"))
     loss = -(s["W"] * Fn.log_softmax(logits, dim=1)).sum(1).mean()
     return loss, {"top1": (logits.argmax(1) == s["W"].argmax(1)).float().mean().item()}
 
@@ -371,9 +376,10 @@ def train(net: str, overrides=(), log=print):
     say(f"config {json.dumps(config_dict(cfg, mcfg))}")
     say(f"parameters {sum(p.numel() for p in model.parameters())}")
 
-    train_split = Split(cfg.cache, read_ids(cfg.train_list), net)
-    variant_splits = [Split(d, train_split.ids, net) for d in cfg.variants.split(",") if d]
-    val_split = Split(cfg.cache, read_ids(cfg.val_list), net, cfg.val_limit)
+    train_split = Split(cfg.cache, read_ids(cfg.train_list), net, surface_input=mcfg.thickness)
+    variant_splits = [Split(d, train_split.ids, net, surface_input=mcfg.thickness)
+                      for d in cfg.variants.split(",") if d]
+    val_split = Split(cfg.cache, read_ids(cfg.val_list), net, cfg.val_limit, mcfg.thickness)
     if not train_split.samples:
         raise SystemExit(f"train: no cached samples of {cfg.train_list} in {cfg.cache}")
     rng = random.Random(cfg.seed * 1000003 + step)

@@ -222,7 +222,6 @@ def test_differentiable_mean_shift_collapses_clusters():
 
 def test_the_mirror_augmentation_swaps_left_and_right():
     import random
-    import torch
     g = torch.Generator().manual_seed(0)
     n = torch.nn.functional.normalize(torch.randn(5, 3, generator=g), dim=1)
     s = dict(V=torch.rand(5, 3, generator=g), J=torch.rand(2, 3, generator=g), one_ring=torch.zeros(5, 1),
