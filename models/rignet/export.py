@@ -21,7 +21,7 @@ import torch
 import torch.nn as nn
 
 from .features import FeatureConfig
-from .model import ModelConfig, build, model_config
+from .model import ModelConfig, build, model_config, surface_width
 
 ROOT = Path(__file__).resolve().parents[2]
 OUT = ROOT / "models" / "onnx"
@@ -41,15 +41,15 @@ TENSORS = {
     "skin": ([("skin_features", "float32", ["V", "3+8*skin_k"])] + _IDX,
              [("skin_weights", "float32", ["V", "skin_k"])]),
 }
-# JointNet or SkinNet trained with thickness=true also takes the outward normal and inward thickness per vertex.
-SURFACE_INPUT = ("surface", "float32", ["V", 4])
+# JointNet or SkinNet trained with thickness=true also takes the outward normal and inward thickness
+# per vertex (#V x 4); JointNet with cone=true, the cone's offset and length after them (#V x 8).
 
 
 def tensors(net: str, mcfg: ModelConfig):
     """(inputs, outputs) of net as configured."""
     ins, outs = TENSORS[net]
     if net in ("joint", "skin") and mcfg.thickness:
-        ins = ins + [SURFACE_INPUT]
+        ins = ins + [("surface", "float32", ["V", surface_width(mcfg)])]
     return ins, outs
 
 
@@ -80,6 +80,15 @@ class Exported(nn.Module):
         return torch.softmax(self.net(*x), dim=1)
 
 
+def feature_config(mcfg: ModelConfig) -> dict:
+    """The feature settings the app reads from a net's metadata; the cone's rays only for a net that
+    takes them (the app computes the cone when surface_cone_rays > 0)."""
+    f = asdict(FeatureConfig())
+    if not mcfg.cone:
+        f["surface_cone_rays"] = 0
+    return f
+
+
 def git_commit():
     try:
         return subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True,
@@ -97,7 +106,8 @@ def example_inputs(net: str, mcfg: ModelConfig, nV=64, nJ=6, fcfg=FeatureConfig(
     surface = ()
     if mcfg.thickness:
         n = torch.nn.functional.normalize(torch.randn(nV, 3, generator=g), dim=1)
-        surface = (torch.cat([n, torch.rand(nV, 1, generator=g)], dim=1),)
+        cone = (-0.1 * n, torch.rand(nV, 1, generator=g)) if mcfg.cone else ()
+        surface = (torch.cat([n, torch.rand(nV, 1, generator=g), *cone], dim=1),)
     if net == "joint":
         return (V, ring, geo) + surface
     if net == "bone":
@@ -144,7 +154,7 @@ def export(net: str, ckpt: Path, out_dir: Path = OUT) -> Path:
         "steps": str(state.get("step", 0)),
         "epochs": str(state.get("epoch", 0)),
         "val_loss": str(state.get("val_loss")),
-        "feature_config": json.dumps(asdict(FeatureConfig())),
+        "feature_config": json.dumps(feature_config(mcfg)),
         "description": DESCRIPTION[net],
     }
     del m.metadata_props[:]
@@ -167,10 +177,13 @@ def tensors_json(out_dir: Path = OUT) -> dict:
             meta = {p.key: p.value for p in onnx.load(str(path), load_external_data=False).metadata_props}
             mcfg = model_from_config(json.loads(meta["config"]))[1]
         ins, outs = tensors(net, mcfg)
+        if net == "joint":
+            joint_mcfg = mcfg
         nets[net] = {"file": f"{net}.onnx", "description": DESCRIPTION[net],
                      "inputs": [dict(name=n, dtype=d, shape=s) for n, d, s in ins],
                      "outputs": [dict(name=n, dtype=d, shape=s) for n, d, s in outs]}
-    return {"opset": OPSET, "feature_config": asdict(FeatureConfig()), "nets": nets}
+    # The app reads the joint network's (the first it loads).
+    return {"opset": OPSET, "feature_config": feature_config(joint_mcfg), "nets": nets}
 
 
 def main(argv=None):

@@ -61,6 +61,8 @@ class FeatureConfig:
     skin_k: int = 5
     outside_samples: int = 10
     surface_max_thickness: float = 1.0  # JointNet "surface" input: thickness cap (longest side 1)
+    surface_cone_rays: int = 9          # ... with model.cone: rays of the cone (rn_cone_thickness),
+    surface_cone_angle: float = 30.0    # and their angle to the inward normal, degrees
 
 
 MIN_VERTICES = 100  # a coarser copy never goes below this (the smallest val meshes have 115)
@@ -89,12 +91,18 @@ def skin_target(W, bones):
     return w.astype(np.float32)
 
 
-def surface(V, F, cfg: FeatureConfig = FeatureConfig()) -> np.ndarray:
+def surface(V, F, cfg: FeatureConfig = FeatureConfig(), cone: bool = False) -> np.ndarray:
     """JointNet's "surface" input (model.thickness): #V x 4, the outward normal and the inward
-    thickness of each vertex (rn_vertex_thickness). Not cached: it takes milliseconds, and training
+    thickness of each vertex (rn_vertex_thickness); with cone (model.cone) #V x 8, then the cone's
+    offset and mean length (rn_cone_thickness). Not cached: it takes milliseconds, and training
     computes it from the cached mesh as the app does from the user's."""
-    normals, thickness = load_core().vertex_thickness(V, F, cfg.surface_max_thickness)
-    return np.concatenate([normals, thickness[:, None]], axis=1)
+    core = load_core()
+    normals, thickness = core.vertex_thickness(V, F, cfg.surface_max_thickness)
+    cols = [normals, thickness[:, None]]
+    if cone:
+        cols.append(core.cone_thickness(V, F, normals, cfg.surface_max_thickness, cfg.surface_cone_rays,
+                                        cfg.surface_cone_angle))
+    return np.concatenate(cols, axis=1)
 
 
 def compute(path, cfg: FeatureConfig = FeatureConfig(), vertex_fraction: float = 1.0) -> dict:

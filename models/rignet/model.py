@@ -17,6 +17,8 @@ What differs from the paper, and why (docs/TRAINING.md has the measurements):
 - JointNet shares one trunk between the displacement and attention heads (the paper trains two).
 - JointNet (thickness=true) also takes each vertex's outward normal and inward thickness: its
   neighbourhoods are local, and the skeleton lies halfway through the shape.
+- JointNet (cone=true) also takes the cone of rays behind each vertex: the offset to the middle
+  of the shape as it sees it (the normal x thickness product the layers would have to learn).
 - SkinNet (skin_derived=true) adds bone-relative features computed in the network from its 43 inputs.
 - SkinNet (skin_per_bone=true) scores each candidate bone with one shared head (the paper: one head, 5 logits).
 - SkinNet (thickness=true, an option: the shipped net does not use it) takes the same normal and
@@ -48,6 +50,8 @@ class ModelConfig:
     bandwidth: float = 0.04         # JointNet: initial mean-shift bandwidth h (learnable)
     thickness: bool = False         # JointNet, SkinNet: also take per vertex the outward normal and
                                     # the inward thickness (rn_vertex_thickness), #V x 4 "surface"
+    cone: bool = False              # JointNet (with thickness): and the cone of rays behind each vertex
+                                    # (rn_cone_thickness): "surface" #V x 8
 
     def __post_init__(self):
         for f in ("conv", "head", "pair", "skin_in"):
@@ -124,6 +128,12 @@ class GMEdgeNet(nn.Module):
 
 
 SURFACE_WIDTH = 4  # outward normal xyz, inward thickness
+CONE_WIDTH = 4     # offset xyz to the middle of the cone of rays, their mean length
+
+
+def surface_width(cfg: ModelConfig) -> int:
+    """Columns of the "surface" input (0: none)."""
+    return (SURFACE_WIDTH + (CONE_WIDTH if cfg.cone else 0)) if cfg.thickness else 0
 
 
 class JointNet(nn.Module):
@@ -132,7 +142,9 @@ class JointNet(nn.Module):
     def __init__(self, cfg: ModelConfig):
         super().__init__()
         self.thickness = cfg.thickness
-        self.trunk = GMEdgeNet(3 + (SURFACE_WIDTH if cfg.thickness else 0), cfg.conv, cfg.glob)
+        if cfg.cone and not cfg.thickness:
+            raise ValueError("cone needs thickness (its columns follow the normal and thickness)")
+        self.trunk = GMEdgeNet(3 + surface_width(cfg), cfg.conv, cfg.glob)
         self.disp = nn.Sequential(mlp((self.trunk.out_dim,) + cfg.head), nn.Dropout(cfg.dropout),
                                   nn.Linear(cfg.head[-1], 3))
         self.attn = nn.Sequential(mlp((self.trunk.out_dim,) + cfg.head), nn.Dropout(cfg.dropout),

@@ -108,23 +108,24 @@ def read_ids(path):
     return Path(path).read_text().split()
 
 
-def load_sample(path: Path, net: str, surface_input: bool = True) -> dict:
+def load_sample(path: Path, net: str, surface_input: bool = True, cone: bool = False) -> dict:
     """One cached <id>.npz -> the tensors `net` needs; the joint and skin nets' "surface" (S) only
-    with surface_input (a net trained with thickness=true), as it is computed here, not cached."""
+    with surface_input (a net trained with thickness=true), as it is computed here, not cached;
+    with cone (model.cone) its 8 columns."""
     z = np.load(path)
     t = lambda a, dt=torch.float32: torch.from_numpy(np.ascontiguousarray(z[a])).to(dt)  # noqa: E731
     s = dict(one_ring=t("one_ring", torch.int32), geo=t("geo", torch.int32))
     if net == "skin":
         s.update(X=t("skin_x"), W=t("skin_w"))
         if surface_input:
-            s["S"] = torch.from_numpy(surface(z["V"], z["F"]))
+            s["S"] = torch.from_numpy(surface(z["V"], z["F"], cone=cone))
         return s
     s.update(V=t("V"), J=t("J"))
     parents = z["parents"].astype(np.int64)
     if net == "joint":
         s["mask"] = t("attn_mask")
         if surface_input:
-            s["S"] = torch.from_numpy(surface(z["V"], z["F"]))
+            s["S"] = torch.from_numpy(surface(z["V"], z["F"], cone=cone))
     elif net == "bone":
         A = torch.zeros(len(parents), len(parents))
         child = np.nonzero(parents >= 0)[0]
@@ -138,9 +139,9 @@ def load_sample(path: Path, net: str, surface_input: bool = True) -> dict:
 class Split:
     """The cached samples of one id list; refresh() picks up files the cache build added since."""
 
-    def __init__(self, cache, ids, net, limit=0, surface_input=True):
+    def __init__(self, cache, ids, net, limit=0, surface_input=True, cone=False):
         self.cache, self.ids, self.net, self.limit, self.samples = Path(cache), ids, net, limit, {}
-        self.surface_input = surface_input
+        self.surface_input, self.cone = surface_input, cone
         self.refresh()
 
     def refresh(self):
@@ -150,7 +151,7 @@ class Split:
             p = self.cache / f"{i}.npz"
             if i not in self.samples and p.exists():
                 try:
-                    self.samples[i] = load_sample(p, self.net, self.surface_input)
+                    self.samples[i] = load_sample(p, self.net, self.surface_input, self.cone)
                 except (OSError, ValueError, KeyError):  # a file being written: next epoch
                     pass
         return self
@@ -186,8 +187,12 @@ def augment(s: dict, cfg: TrainConfig, rng: random.Random) -> dict:
         s["J"] = (s["J"] @ R) * k
         if cfg.net in ("bone", "root") and cfg.joint_jitter > 0:
             s["J"] = s["J"] + cfg.joint_jitter * torch.randn_like(s["J"])
-    if "S" in s:  # normals turn with the mesh; thickness scales with it
-        s["S"] = torch.cat([s["S"][:, :3] @ R, s["S"][:, 3:] * k], dim=1)
+    if "S" in s:  # normals turn with the mesh, thickness scales; the cone's offset does both
+        S = s["S"]
+        cols = [S[:, :3] @ R, S[:, 3:4] * k]
+        if S.shape[1] > 4:
+            cols += [(S[:, 4:7] @ R) * k, S[:, 7:] * k]
+        s["S"] = torch.cat(cols, dim=1)
     return s
 
 
@@ -376,10 +381,10 @@ def train(net: str, overrides=(), log=print):
     say(f"config {json.dumps(config_dict(cfg, mcfg))}")
     say(f"parameters {sum(p.numel() for p in model.parameters())}")
 
-    train_split = Split(cfg.cache, read_ids(cfg.train_list), net, surface_input=mcfg.thickness)
-    variant_splits = [Split(d, train_split.ids, net, surface_input=mcfg.thickness)
-                      for d in cfg.variants.split(",") if d]
-    val_split = Split(cfg.cache, read_ids(cfg.val_list), net, cfg.val_limit, mcfg.thickness)
+    surf = dict(surface_input=mcfg.thickness, cone=mcfg.cone)
+    train_split = Split(cfg.cache, read_ids(cfg.train_list), net, **surf)
+    variant_splits = [Split(d, train_split.ids, net, **surf) for d in cfg.variants.split(",") if d]
+    val_split = Split(cfg.cache, read_ids(cfg.val_list), net, cfg.val_limit, **surf)
     if not train_split.samples:
         raise SystemExit(f"train: no cached samples of {cfg.train_list} in {cfg.cache}")
     rng = random.Random(cfg.seed * 1000003 + step)

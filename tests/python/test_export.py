@@ -41,7 +41,7 @@ def sample():
 def real_inputs(net, a, mcfg):
     """The inputs the app passes, from the cached features of one character."""
     V, ring, geo, J = a["V"], a["one_ring"], a["geo"], a["J"]
-    surface = (features.surface(V, a["F"]),) if mcfg.thickness else ()
+    surface = (features.surface(V, a["F"], cone=mcfg.cone),) if mcfg.thickness else ()
     if net == "joint":
         return (V, ring, geo) + surface
     if net == "bone":
@@ -62,7 +62,8 @@ def run_both(net, model, mcfg, inputs, path):
     return [r.numpy() for r in ref], out
 
 
-@pytest.mark.parametrize("net,extra", [("joint", {}), ("joint", dict(thickness=True)), ("bone", {}),
+@pytest.mark.parametrize("net,extra", [("joint", {}), ("joint", dict(thickness=True)),
+                                       ("joint", dict(thickness=True, cone=True)), ("bone", {}),
                                        ("root", {}), ("skin", {}), ("skin", dict(skin_derived=True)),
                                        ("skin", dict(skin_derived=True, skin_pairs=True)),
                                        ("skin", dict(skin_derived=True, skin_pairs=True, skin_per_bone=True)),
@@ -83,6 +84,8 @@ def test_onnx_round_trip_matches_pytorch(net, extra, sample, tmp_path):
     meta = {p.key: p.value for p in onnx.load(str(path)).metadata_props}
     assert meta["steps"] == "7" and json.loads(meta["config"])["model"]["net"] == net
     assert meta["git_commit"]
+    # The app computes the cone only when the metadata asks for it.
+    assert (json.loads(meta["feature_config"])["surface_cone_rays"] > 0) == cfg.cone
 
 
 def test_tensors_json_is_current():

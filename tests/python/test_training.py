@@ -157,7 +157,8 @@ def test_training_resumes_from_latest(cache, tmp_path):
     assert torch.load(tmp_path / "root" / "latest.pt", weights_only=False)["step"] == 5
 
 
-@pytest.mark.parametrize("net,extra", [("joint", "thickness=true"), ("skin", "skin_derived=true"),
+@pytest.mark.parametrize("net,extra", [("joint", "thickness=true"), ("joint", "thickness=true cone=true"),
+                                       ("skin", "skin_derived=true"),
                                        ("skin", "skin_pairs=true"), ("skin", "thickness=true")])
 def test_a_checkpoint_starts_a_wider_input_as_the_same_function(net, extra, cache, tmp_path):
     # init= from a run without the extra inputs: their weights start at zero, so before any step
@@ -166,11 +167,12 @@ def test_a_checkpoint_starts_a_wider_input_as_the_same_function(net, extra, cach
     run = f"run={net}-wide"
     init = f"init={tmp_path / net / 'latest.pt'}"
     lines = []
-    over = tiny(cache, tmp_path, net, 1, **dict([extra.split("=")])) + [run, init, "lr=0"]
+    over = tiny(cache, tmp_path, net, 1, **dict(e.split("=") for e in extra.split())) + [run, init, "lr=0"]
     wide, wcfg, _ = train.train(net, over, log=lines.append)
     assert any("inputs widened: [" in l and "weight" in l for l in lines)
     split = train.Split(cache, train.read_ids(cache / "ids.txt"), net)
-    a, b = train.evaluate(model, split, cfg)[0], train.evaluate(wide, split, wcfg)[0]
+    wsplit = train.Split(cache, train.read_ids(cache / "ids.txt"), net, cone="cone=true" in extra)
+    a, b = train.evaluate(model, split, cfg)[0], train.evaluate(wide, wsplit, wcfg)[0]
     assert abs(a - b) < 1e-5 * max(1.0, abs(a)), (a, b)
 
 
@@ -233,3 +235,18 @@ def test_the_mirror_augmentation_swaps_left_and_right():
         want = flip if mirrored else torch.ones(3)
         assert torch.allclose(out["V"], s["V"] * want) and torch.allclose(out["J"], s["J"] * want)
         assert torch.allclose(out["S"][:, :3], s["S"][:, :3] * want) and torch.equal(out["S"][:, 3], s["S"][:, 3])
+
+
+def test_the_cone_offset_turns_and_scales_with_the_mesh():
+    import random
+    g = torch.Generator().manual_seed(0)
+    n = torch.nn.functional.normalize(torch.randn(5, 3, generator=g), dim=1)
+    S = torch.cat([n, torch.rand(5, 1, generator=g), -0.1 * n, torch.rand(5, 1, generator=g)], dim=1)
+    s = dict(V=torch.rand(5, 3, generator=g), J=torch.rand(2, 3, generator=g), one_ring=torch.zeros(5, 1), S=S)
+    cfg = train.TrainConfig(net="joint", aug_rot_deg=30.0, aug_scale=0.2)
+    out = train.augment(s, cfg, random.Random(3))
+    # M: the turn times the scale k that moved the vertices; normals only turn, the offset does both.
+    M, k = torch.linalg.lstsq(s["V"], out["V"]).solution, out["S"][0, 3] / S[0, 3]
+    assert torch.allclose(out["S"][:, :3], S[:, :3] @ (M / k), atol=1e-4)
+    assert torch.allclose(out["S"][:, 4:7], S[:, 4:7] @ M, atol=1e-4)
+    assert torch.allclose(out["S"][:, 7], S[:, 7] * k, atol=1e-5) and abs(k - 1) > 1e-3

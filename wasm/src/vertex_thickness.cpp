@@ -10,24 +10,14 @@
 // capped at max_thickness; 0 when the ray leaves the mesh (an open sheet) or the normal is zero.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <vector>
 
 #include "bvh.h"
 #include "check.h"
 #include "guard.h"
+#include "ray_past_vertex.h"
 #include "rignet_core.h"
 #include "vec3.h"
-
-namespace {
-
-constexpr int kMaxIncidentSkips = 8;  // hits on the vertex's own faces stepped over
-
-bool incident(const int* F, int f, int v) {
-  return F[3 * f] == v || F[3 * f + 1] == v || F[3 * f + 2] == v;
-}
-
-}  // namespace
 
 extern "C" int rn_vertex_thickness(const float* V, int nV, const int* F, int nF, float max_thickness,
                                    float* normal_out, float* thickness_out) {
@@ -52,7 +42,6 @@ extern "C" int rn_vertex_thickness(const float* V, int nV, const int* F, int nF,
     }
 
     const rn::Bvh bvh(V, nV, F, nF);
-    const float inf = std::numeric_limits<float>::infinity();
     for (int v = 0; v < nV; ++v) {
       rn::Vec3 n = normal[v];
       const double len = rn::norm(n);
@@ -64,20 +53,10 @@ extern "C" int rn_vertex_thickness(const float* V, int nV, const int* F, int nF,
       }
       n = n * ((volume[component[v]] < 0 ? -1.0 : 1.0) / len);
       rn::store_vec3(n, out);
-      float origin[3], dir[3];
+      float dir[3];
       rn::store_vec3(n * -1.0, dir);
-      std::copy(V + 3 * size_t(v), V + 3 * size_t(v) + 3, origin);
-      double travelled = 0;
-      for (int k = 0; k <= kMaxIncidentSkips; ++k) {
-        const rn::RayHit hit = bvh.closest_hit(origin, dir, inf);
-        if (hit.face < 0) break;
-        if (!incident(F, hit.face, v)) {
-          thickness_out[v] = float(std::min(travelled + hit.t, double(max_thickness)));
-          break;
-        }
-        travelled += hit.t;  // grazing our own face: step past it and go on
-        for (int c = 0; c < 3; ++c) origin[c] += hit.t * dir[c];
-      }
+      const double t = rn::ray_past_vertex(bvh, V, F, v, dir);
+      if (t >= 0) thickness_out[v] = float(std::min(t, double(max_thickness)));
     }
     return RN_OK;
   });

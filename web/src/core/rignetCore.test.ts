@@ -105,4 +105,24 @@ describe('rignet core (wasm in Node)', () => {
     expect(Array.from(b.thickness)).toEqual(Array.from(a.thickness));
     expect(() => core.vertexThickness(cube.positions, cube.faces, 0)).toThrow(RigError);
   });
+
+  it('casts a cone of rays behind each vertex: one ray is the thickness, more look towards the middle', async () => {
+    const core = await loadCore();
+    const { positions, faces } = splitCube();
+    const cube = core.repairMesh(positions, faces, 1e-6);
+    const { normals, thickness } = core.vertexThickness(cube.positions, cube.faces, 2);
+    const one = core.coneThickness(cube.positions, cube.faces, normals, 2, 1, 30);
+    const nine = core.coneThickness(cube.positions, cube.faces, normals, 2, 9, 30);
+    for (let v = 0; v < 8; v++) {
+      expect(one[4 * v + 3]).toBeCloseTo(thickness[v]!, 5);
+      for (let c = 0; c < 3; c++) expect(one[4 * v + c]).toBeCloseTo(-normals[3 * v + c]! * thickness[v]! / 2, 5);
+      // The corner's cone stays in the cube: its mean middle is inside, nearer the centre.
+      const mid = [0, 1, 2].map((c) => cube.positions[3 * v + c]! + nine[4 * v + c]!);
+      expect(Math.hypot(...mid.map((x) => x - 0.5))).toBeLessThan(Math.hypot(0.5, 0.5, 0.5) * 0.8);
+      expect(nine[4 * v + 3]).toBeGreaterThan(0.5);
+      expect(nine[4 * v + 3]).toBeLessThanOrEqual(2);
+    }
+    expect(() => core.coneThickness(cube.positions, cube.faces, normals, 1, 0, 30)).toThrow(RigError);
+    expect(() => core.coneThickness(cube.positions, cube.faces, normals, 1, 9, 90)).toThrow(RigError);
+  });
 });

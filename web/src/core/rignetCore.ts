@@ -330,6 +330,17 @@ export class RignetCore {
     });
   }
 
+  /** #V x 4 per vertex: the mean offset to the middle of a cone of nRays rays into the shape (the
+   * axis -normal, the rest halfAngle degrees about it) and their mean length; 0 where none hits. */
+  coneThickness(positions: ArrayLike<number>, faces: ArrayLike<number>, normals: ArrayLike<number>, maxThickness = 1, nRays = 9, halfAngle = 30): Float32Array {
+    const nV = positions.length / 3;
+    return this.meshCall('rn_cone_thickness', positions, faces, (h, call, mesh) => {
+      const out = h.alloc(nV * 16);
+      call('rn_cone_thickness', ...mesh, h.input(f32(normals)), maxThickness, nRays, halfAngle, out);
+      return h.read(Float32Array, out, 4 * nV);
+    });
+  }
+
   // ---- 7. mean shift -------------------------------------------------------------------------
 
   meanShift(points: ArrayLike<number>, weights: ArrayLike<number>, o: MeanShiftOptions & { densityThreshold?: number }): MeanShiftModes {

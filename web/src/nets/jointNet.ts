@@ -17,7 +17,8 @@ export interface JointNetInput {
   /** #V x ring_k and #V x geo_k neighbour lists. */
   oneRing: Int32Array;
   geoNeighbors: Int32Array;
-  /** #V x 4 outward normal and inward thickness; fed only to a network trained with them. */
+  /** #V x 4 outward normal and inward thickness (#V x 8: then the cone's offset and length, when
+   * the features ask for the cone); fed only to a network trained with them. */
   surface: Float32Array;
 }
 
@@ -28,7 +29,7 @@ export async function runJointNet(nets: Nets, m: JointNetInput): Promise<JointFi
     one_ring: { data: m.oneRing, dims: [nV, m.oneRing.length / nV] },
     geo_neighbors: { data: m.geoNeighbors, dims: [nV, m.geoNeighbors.length / nV] },
   };
-  if (nets.sessions.joint.inputNames.includes('surface')) inputs.surface = { data: m.surface, dims: [nV, 4] };
+  if (nets.sessions.joint.inputNames.includes('surface')) inputs.surface = { data: m.surface, dims: [nV, m.surface.length / nV] };
   const out = await runNet(nets, 'joint', inputs);
   return { displaced: out.displaced, attention: out.attention, bandwidth: out.bandwidth[0] };
 }

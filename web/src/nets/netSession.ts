@@ -24,12 +24,15 @@ export interface FeatureConfig {
   skin_k: number;
   outside_samples: number;
   surface_max_thickness: number;
+  /** > 0: the joint network also takes the cone of rays behind each vertex (surface #V x 8). */
+  surface_cone_rays: number;
+  surface_cone_angle: number;
 }
 
 export const DEFAULT_FEATURES: FeatureConfig = {
   vertex_budget: 3000, ring_k: 10, geo_radius: 0.06, geo_k: 11, seed: 0,
   attn_rays: 14, attn_radius: 0.02, skin_k: 5, outside_samples: 10,
-  surface_max_thickness: 1,
+  surface_max_thickness: 1, surface_cone_rays: 0, surface_cone_angle: 30,
 };
 
 export interface Nets {

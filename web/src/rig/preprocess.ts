@@ -20,7 +20,8 @@ export interface NetMesh {
   oneRing: Int32Array;
   geoNeighbors: Int32Array;
   /** #V x 4: outward normal and inward thickness per vertex (rn_vertex_thickness), the joint
-   * network's extra input when it was trained with one. */
+   * network's extra input when it was trained with one; #V x 8 with the cone's offset and length
+   * after them (rn_cone_thickness) when the features ask for the cone. */
   surface: Float32Array;
   /** #V of the full-resolution mesh the skinning weights are carried back to (memory budget). */
   fullVertices: number;
@@ -93,19 +94,23 @@ export function preprocess(core: RignetCore, input: TriangleMesh, features: Feat
     faces: netFaces,
     oneRing: c.oneRing(netFaces, nNet, features.ring_k),
     geoNeighbors: c.geodesicNeighbors(netPositions, netFaces, features.geo_radius, features.geo_k, features.seed),
-    surface: surfaceOf(c, netPositions, netFaces, features.surface_max_thickness),
+    surface: surfaceOf(c, netPositions, netFaces, features),
     fullVertices: nV,
   };
   return { mesh, vertexMap: repaired.vertexMap, report: repaired.report, up, transform, turned, normalized, net, transfer, warnings };
 }
 
-/** #V x 4 rows [normal xyz, thickness], as models/rignet/features.py surface() builds them. */
-function surfaceOf(c: RignetCore, positions: Float32Array, faces: Int32Array, maxThickness: number): Float32Array {
-  const { normals, thickness } = c.vertexThickness(positions, faces, maxThickness);
-  const out = new Float32Array(thickness.length * 4);
+/** #V x 4 rows [normal xyz, thickness] (x 8: [..., cone offset xyz, cone length] when the
+ * features ask for the cone), as models/rignet/features.py surface() builds them. */
+function surfaceOf(c: RignetCore, positions: Float32Array, faces: Int32Array, f: FeatureConfig): Float32Array {
+  const { normals, thickness } = c.vertexThickness(positions, faces, f.surface_max_thickness);
+  const cone = f.surface_cone_rays > 0 ? c.coneThickness(positions, faces, normals, f.surface_max_thickness, f.surface_cone_rays, f.surface_cone_angle) : null;
+  const w = cone ? 8 : 4;
+  const out = new Float32Array(thickness.length * w);
   for (let v = 0; v < thickness.length; v++) {
-    out.set(normals.subarray(3 * v, 3 * v + 3), 4 * v);
-    out[4 * v + 3] = thickness[v]!;
+    out.set(normals.subarray(3 * v, 3 * v + 3), w * v);
+    out[w * v + 3] = thickness[v]!;
+    if (cone) out.set(cone.subarray(4 * v, 4 * v + 4), w * v + 4);
   }
   return out;
 }
