@@ -33,6 +33,7 @@ import torch.nn.functional as Fn
 
 from .features import surface
 from .model import ModelConfig, build, model_config
+from .pose import random_pose
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = Path(os.environ.get("RIGNET_DATA", ROOT.parent / "shared" / "data" / "rignet-v1"))
@@ -57,6 +58,8 @@ class TrainConfig:
     aug_rot_deg: float = 5.0         # random rotation about y, uniform in +-this
     aug_scale: float = 0.05          # random scale, uniform in 1 +- this
     aug_mirror: float = 0.0          # probability of mirroring x -> -x (the frame's symmetry plane)
+    aug_pose: float = 0.0            # joint: probability of a random pose by the reference skinning (pose.py)
+    aug_pose_deg: float = 20.0       # ... each joint turned by up to this
     joint_jitter: float = 0.005      # bone/root: Gaussian noise on the joints (predicted ones are noisy)
     attn_weight: float = 1.0         # joint: weight of the attention BCE
     ms_weight: float = 2.0           # joint stage=meanshift: weight of the mean-shift Chamfer
@@ -108,10 +111,12 @@ def read_ids(path):
     return Path(path).read_text().split()
 
 
-def load_sample(path: Path, net: str, surface_input: bool = True, cone: bool = False) -> dict:
+def load_sample(path: Path, net: str, surface_input: bool = True, cone: bool = False,
+                pose_input: bool = False) -> dict:
     """One cached <id>.npz -> the tensors `net` needs; the joint and skin nets' "surface" (S) only
     with surface_input (a net trained with thickness=true), as it is computed here, not cached;
-    with cone (model.cone) its 8 columns."""
+    with cone (model.cone) its 8 columns. pose_input (aug_pose): also the joint net's skinning,
+    tree and faces, to pose the mesh and recompute S."""
     z = np.load(path)
     t = lambda a, dt=torch.float32: torch.from_numpy(np.ascontiguousarray(z[a])).to(dt)  # noqa: E731
     s = dict(one_ring=t("one_ring", torch.int32), geo=t("geo", torch.int32))
@@ -126,6 +131,9 @@ def load_sample(path: Path, net: str, surface_input: bool = True, cone: bool = F
         s["mask"] = t("attn_mask")
         if surface_input:
             s["S"] = torch.from_numpy(surface(z["V"], z["F"], cone=cone))
+        if pose_input:
+            s.update(skin_bones=z["skin_bones"].astype(np.int32), skin_w=t("skin_w"), parents=parents,
+                     F=np.ascontiguousarray(z["F"]))
     elif net == "bone":
         A = torch.zeros(len(parents), len(parents))
         child = np.nonzero(parents >= 0)[0]
@@ -139,9 +147,9 @@ def load_sample(path: Path, net: str, surface_input: bool = True, cone: bool = F
 class Split:
     """The cached samples of one id list; refresh() picks up files the cache build added since."""
 
-    def __init__(self, cache, ids, net, limit=0, surface_input=True, cone=False):
+    def __init__(self, cache, ids, net, limit=0, surface_input=True, cone=False, pose_input=False):
         self.cache, self.ids, self.net, self.limit, self.samples = Path(cache), ids, net, limit, {}
-        self.surface_input, self.cone = surface_input, cone
+        self.surface_input, self.cone, self.pose_input = surface_input, cone, pose_input
         self.refresh()
 
     def refresh(self):
@@ -151,7 +159,7 @@ class Split:
             p = self.cache / f"{i}.npz"
             if i not in self.samples and p.exists():
                 try:
-                    self.samples[i] = load_sample(p, self.net, self.surface_input, self.cone)
+                    self.samples[i] = load_sample(p, self.net, self.surface_input, self.cone, self.pose_input)
                 except (OSError, ValueError, KeyError):  # a file being written: next epoch
                     pass
         return self
@@ -166,7 +174,16 @@ def rotation_y(deg):
 def augment(s: dict, cfg: TrainConfig, rng: random.Random) -> dict:
     """A small random rotation about y and a scale jitter, applied to every coordinate alike; with
     aug_mirror, also a mirror x -> -x (a left-right swap: the rig of the mirrored character is the
-    mirrored rig, and the normals mirror with it)."""
+    mirrored rig, and the normals mirror with it); with aug_pose, first a random pose (pose.py),
+    the surface input recomputed on the posed mesh (the neighbour lists and the attention mask are
+    kept: the pose bends the mesh, it barely stretches it)."""
+    if cfg.aug_pose > 0 and "skin_bones" in s and rng.random() < cfg.aug_pose:
+        s = dict(s)
+        s["V"], s["J"] = random_pose(s["V"], s["J"], s["parents"], s["skin_bones"], s["skin_w"],
+                                     cfg.aug_pose_deg, rng)
+        if "S" in s:
+            S = surface(s["V"].cpu().numpy(), s["F"], cone=s["S"].shape[1] > 4)
+            s["S"] = torch.from_numpy(S).to(s["V"].device)
     R = rotation_y(rng.uniform(-cfg.aug_rot_deg, cfg.aug_rot_deg)).t()
     # Drawn only when asked for, so runs without it keep their random stream.
     if cfg.aug_mirror > 0 and rng.random() < cfg.aug_mirror:
@@ -382,8 +399,9 @@ def train(net: str, overrides=(), log=print):
     say(f"parameters {sum(p.numel() for p in model.parameters())}")
 
     surf = dict(surface_input=mcfg.thickness, cone=mcfg.cone)
-    train_split = Split(cfg.cache, read_ids(cfg.train_list), net, **surf)
-    variant_splits = [Split(d, train_split.ids, net, **surf) for d in cfg.variants.split(",") if d]
+    posed = dict(surf, pose_input=cfg.aug_pose > 0 and net == "joint")
+    train_split = Split(cfg.cache, read_ids(cfg.train_list), net, **posed)
+    variant_splits = [Split(d, train_split.ids, net, **posed) for d in cfg.variants.split(",") if d]
     val_split = Split(cfg.cache, read_ids(cfg.val_list), net, cfg.val_limit, **surf)
     if not train_split.samples:
         raise SystemExit(f"train: no cached samples of {cfg.train_list} in {cfg.cache}")

@@ -119,6 +119,7 @@ def tiny(cache, ckpt, net, steps, **extra):
 
 @pytest.mark.parametrize("net,extra", [("joint", {}), ("bone", {}), ("root", {}), ("skin", {}),
                                        ("joint", dict(stage="meanshift", ms_cover_weight="0.5")),
+                                       ("joint", dict(aug_pose="1", thickness="true")),
                                        ("skin", dict(skin_derived="true", skin_per_bone="true"))])
 def test_a_few_steps_lower_the_loss(net, extra, cache, tmp_path):
     # The validation list is the training list: before vs after on the same two meshes.
@@ -250,3 +251,25 @@ def test_the_cone_offset_turns_and_scales_with_the_mesh():
     assert torch.allclose(out["S"][:, :3], S[:, :3] @ (M / k), atol=1e-4)
     assert torch.allclose(out["S"][:, 4:7], S[:, 4:7] @ M, atol=1e-4)
     assert torch.allclose(out["S"][:, 7], S[:, 7] * k, atol=1e-5) and abs(k - 1) > 1e-3
+
+
+def test_a_random_pose_turns_bones_rigidly_and_carries_the_skin():
+    import random
+    from models.rignet.pose import random_pose
+    # A chain root -> a -> b along y; vertex 0 follows a alone, vertex 1 b alone, vertex 2 half each.
+    J = torch.tensor([[0.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 2.0, 0.0]])
+    parents = np.array([-1, 0, 1])
+    V = torch.tensor([[0.1, 1.5, 0.0], [0.1, 2.5, 0.0], [0.1, 2.0, 0.0]])
+    bones = np.array([[1, 2], [2, 1], [1, 2]], np.int32)
+    w = torch.tensor([[1.0, 0.0], [1.0, 0.0], [0.5, 0.5]])
+    same_V, same_J = random_pose(V, J, parents, bones, w, 0.0, random.Random(0))
+    assert torch.allclose(same_V, V) and torch.equal(same_J, J)
+    P, Q = random_pose(V, J, parents, bones, w, 40.0, random.Random(5))
+    assert torch.equal(Q[:2], J[:2])  # the root does not turn, so a stays; b moves with a's turn
+    assert not torch.allclose(Q[2], J[2])
+    for j, p in ((1, 0), (2, 1)):
+        assert torch.isclose((Q[j] - Q[p]).norm(), (J[j] - J[p]).norm(), atol=1e-6)
+    # Vertex 0 turns with a about a's position (its distance to a is kept), vertex 1 with b.
+    assert torch.isclose((P[0] - Q[1]).norm(), (V[0] - J[1]).norm(), atol=1e-6)
+    assert torch.isclose((P[1] - Q[2]).norm(), (V[1] - J[2]).norm(), atol=1e-6)
+    assert not torch.allclose(P[0], V[0])

@@ -1,0 +1,76 @@
+/**
+ * How the joint stage holds up when the character is not in its bind pose. The data set's
+ * characters (and the paper's) all stand in their bind pose; users' often do not. Each val model is
+ * posed once by its own reference skinning (every non-root joint turned about its rest position by
+ * a random axis and an angle uniform in +-DEG, composed down the tree, seeded by the model's place
+ * in the list: randomPoses.ts, forwardKinematics.ts, linearBlendSkinning.ts, as the skinning
+ * metrics pose meshes), and the joints predicted on the posed mesh are matched against the posed
+ * reference joints (IoU and CD-J2J of METRICS.md, the shape diameters measured on the posed mesh).
+ * The same models in the bind pose are scored beside them, so the difference is the pose's.
+ *   npx tsx scripts/posed-check.ts [--limit N] [--degrees DEG]   (needs ../shared/data; default 100 models, 20 degrees)
+ */
+import { fileURLToPath } from 'node:url';
+import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
+import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
+import { datasetEntries } from '../web/src/cli/evalDataset.ts';
+import { readModel } from '../web/src/cli/modelFiles.ts';
+import { symmetricChamfer } from '../web/src/eval/chamfer.ts';
+import { poseTransforms } from '../web/src/eval/forwardKinematics.ts';
+import { linearBlendSkinning } from '../web/src/eval/linearBlendSkinning.ts';
+import { randomPoses } from '../web/src/eval/randomPoses.ts';
+import { referenceRig } from '../web/src/eval/referenceRig.ts';
+import { countMatchedJoints } from '../web/src/eval/skeletonMetrics.ts';
+import { fillMissingDiameters } from '../web/src/eval/shapeDiameters.ts';
+import { RigSession } from '../web/src/rig/rig.ts';
+import type { TriangleMesh } from '../web/src/rig/types.ts';
+
+const arg = (name: string, fallback: number) => {
+  const i = process.argv.indexOf(name);
+  return i > 0 ? Number(process.argv[i + 1]) : fallback;
+};
+const limit = arg('--limit', 100), degrees = arg('--degrees', 20);
+installNodePolyfills();
+const env = await nodeEnvironment();
+const data = fileURLToPath(new URL('../../shared/data/rignet-v1', import.meta.url));
+
+/** Rest-to-posed transform of a point that moves with joint p (-1: stays). */
+function carry(t: Float64Array, p: number, x: number, y: number, z: number): [number, number, number] {
+  if (p < 0) return [x, y, z];
+  const o = 12 * p;
+  return [t[o] * x + t[o + 1] * y + t[o + 2] * z + t[o + 3], t[o + 4] * x + t[o + 5] * y + t[o + 6] * z + t[o + 7],
+    t[o + 8] * x + t[o + 9] * y + t[o + 10] * z + t[o + 11]];
+}
+
+const sums = { bind: { iou: 0, j2j: 0, joints: 0 }, posed: { iou: 0, j2j: 0, joints: 0 } };
+let models = 0;
+for (const [index, entry] of datasetEntries(data, 'val.txt', limit).entries()) {
+  const ref = referenceRig((await readModel([entry.path])).object);
+  const { joints, parents } = ref.skeleton;
+  const nJ = parents.length;
+  const rotations = randomPoses(nJ, 1, 7000 + index, degrees)[0]!;
+  parents.forEach((p, j) => { if (p < 0) rotations.anglesDegrees[j] = 0; });  // the root stays
+  const t = poseTransforms(joints, parents, rotations);
+  const posedJoints = new Float32Array(3 * nJ);
+  for (let j = 0; j < nJ; j++) posedJoints.set(carry(t, parents[j]!, joints[3 * j]!, joints[3 * j + 1]!, joints[3 * j + 2]!), 3 * j);
+  const posed: TriangleMesh = { positions: linearBlendSkinning(ref.mesh.positions, ref.weights, t), faces: ref.mesh.faces };
+  for (const [kind, mesh, reference] of [['bind', ref.mesh, joints], ['posed', posed, posedJoints]] as const) {
+    const s = ref.scale, scale = (a: Float32Array) => a.map((x) => x * s);
+    const g = scale(reference);
+    const diameters = fillMissingDiameters(env.core.localShapeDiameter(scale(mesh.positions), mesh.faces, g, parents));
+    let p = new Float32Array(0);
+    try { p = scale(await RigSession.create(env, mesh).joints()); } catch { /* no joint: IoU 0 */ }
+    const m = countMatchedJoints(p, g, diameters);
+    sums[kind].iou += (2 * m) / (p.length / 3 + nJ);
+    sums[kind].j2j += p.length ? symmetricChamfer(p, g) : 0;
+    sums[kind].joints += p.length / 3;
+  }
+  models++;
+  process.stderr.write('.');
+}
+process.stderr.write('\n');
+console.log(`${models} val models, one pose each of up to ${degrees} degrees per joint, default clustering\n`);
+console.log('| mesh | IoU % | CD-J2J % | joints |\n|---|---|---|---|');
+for (const kind of ['bind', 'posed'] as const) {
+  const r = sums[kind];
+  console.log(`| ${kind} pose | ${(100 * r.iou / models).toFixed(1)} | ${(100 * r.j2j / models).toFixed(2)} | ${(r.joints / models).toFixed(1)} |`);
+}
