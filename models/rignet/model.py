@@ -17,8 +17,9 @@ What differs from the paper, and why (docs/TRAINING.md has the measurements):
 - JointNet shares one trunk between the displacement and attention heads (the paper trains two).
 - JointNet (thickness=true) also takes each vertex's outward normal and inward thickness: its
   neighbourhoods are local, and the skeleton lies halfway through the shape.
-- JointNet (cone=true) also takes the cone of rays behind each vertex: the offset to the middle
-  of the shape as it sees it (the normal x thickness product the layers would have to learn).
+- JointNet (cone=true, an option: the shipped net does not use it) also takes the cone of rays
+  behind each vertex, the offset to the middle of the shape as it sees it; measured level with
+  the normal and thickness alone in session 9.
 - SkinNet (skin_derived=true) adds bone-relative features computed in the network from its 43 inputs.
 - SkinNet (skin_per_bone=true) scores each candidate bone with one shared head (the paper: one head, 5 logits).
 - SkinNet (thickness=true, an option: the shipped net does not use it) takes the same normal and

@@ -1,10 +1,9 @@
-// The cone of rays behind each vertex (rignet_core.h, rn_cone_thickness): an extra input of the
-// joint network beside rn_vertex_thickness. One ray along -normal says how far the far side is,
-// but where the shape is not a slab (a finger tip, the crease of an armpit, a flat-shaded
-// low-poly limb whose vertex normals lean) it misses the middle; a cone of rays sees the middle
-// as the mean of their midpoints, the offset the network otherwise has to learn as normal x
-// thickness, a product its layers make poorly. Their mean length is the shape diameter function
-// (Shapira et al. 2008).
+// The cone of rays behind each vertex (rignet_core.h, rn_cone_thickness): an optional input of
+// the joint network beside rn_vertex_thickness. One ray along -normal says how far the far side
+// is; a cone of rays sees the middle of the shape as the mean of their midpoints (the offset the
+// network otherwise has to form as normal x thickness), and their mean length is the shape
+// diameter function (Shapira et al. 2008). Measured level with the one ray alone (two seeds,
+// docs/TRAINING.md §6 session 9): the shipped network does not take it.
 //
 // Rays: the axis -n, then n_rays - 1 evenly around it at half_angle degrees, in a frame built from
 // the axis alone (so the same normal gives the same rays). Each runs to the first face not
