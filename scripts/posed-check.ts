@@ -33,14 +33,6 @@ installNodePolyfills();
 const env = await nodeEnvironment();
 const data = fileURLToPath(new URL('../../shared/data/rignet-v1', import.meta.url));
 
-/** Rest-to-posed transform of a point that moves with joint p (-1: stays). */
-function carry(t: Float64Array, p: number, x: number, y: number, z: number): [number, number, number] {
-  if (p < 0) return [x, y, z];
-  const o = 12 * p;
-  return [t[o] * x + t[o + 1] * y + t[o + 2] * z + t[o + 3], t[o + 4] * x + t[o + 5] * y + t[o + 6] * z + t[o + 7],
-    t[o + 8] * x + t[o + 9] * y + t[o + 10] * z + t[o + 11]];
-}
-
 const sums = { bind: { iou: 0, j2j: 0, joints: 0 }, posed: { iou: 0, j2j: 0, joints: 0 } };
 let models = 0;
 for (const [index, entry] of datasetEntries(data, 'val.txt', limit).entries()) {
@@ -50,8 +42,10 @@ for (const [index, entry] of datasetEntries(data, 'val.txt', limit).entries()) {
   const rotations = randomPoses(nJ, 1, 7000 + index, degrees)[0]!;
   parents.forEach((p, j) => { if (p < 0) rotations.anglesDegrees[j] = 0; });  // the root stays
   const t = poseTransforms(joints, parents, rotations);
-  const posedJoints = new Float32Array(3 * nJ);
-  for (let j = 0; j < nJ; j++) posedJoints.set(carry(t, parents[j]!, joints[3 * j]!, joints[3 * j + 1]!, joints[3 * j + 2]!), 3 * j);
+  // A joint moves with its parent (a root with its own, unturned transform): skinned one-hot.
+  const follow = new Float32Array(nJ * nJ);
+  parents.forEach((p, j) => { follow[j * nJ + (p < 0 ? j : p)] = 1; });
+  const posedJoints = linearBlendSkinning(joints, follow, t);
   const posed: TriangleMesh = { positions: linearBlendSkinning(ref.mesh.positions, ref.weights, t), faces: ref.mesh.faces };
   for (const [kind, mesh, reference] of [['bind', ref.mesh, joints], ['posed', posed, posedJoints]] as const) {
     const s = ref.scale, scale = (a: Float32Array) => a.map((x) => x * s);
