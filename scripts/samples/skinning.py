@@ -58,7 +58,9 @@ def skin_weights(V: np.ndarray, ch: Character, margin: float | None = None) -> t
     np.add.at(W.T, bones[:, 0], w_bone.T)
     W /= W.sum(axis=1, keepdims=True)
 
-    ranked = np.argsort(-W, axis=1, kind="stable")
+    # Ranked on a rounded copy so that weights equal up to last-bit noise (libm and numpy's SIMD
+    # paths differ by CPU) keep the joint order: the written sample is the same on every machine.
+    ranked = np.argsort(-np.round(W, 9), axis=1, kind="stable")
     order = ranked[:, :MAX_INFLUENCES]
     top = np.take_along_axis(W, order, axis=1)
     first_cut = np.take_along_axis(W, ranked[:, MAX_INFLUENCES:MAX_INFLUENCES + 1], axis=1)
