@@ -1,12 +1,14 @@
 """Export trained networks to ONNX for onnxruntime-web (models/onnx/<net>.onnx + tensors.json).
 
-    python -m models.rignet.export [--nets joint bone root skin] [--ckpt DIR] [--out models/onnx] [--run skin=skin-wide]
+    python -m models.rignet.export [--nets joint bone root skin] [--ckpt DIR] [--out models/onnx] [--run NET=RUN]
 
-Takes <ckpt>/<net>/best.pt (else latest.pt; for joint, <ckpt>/joint-ms first; --run NET=RUN: <ckpt>/RUN). Vertex and joint counts are dynamic; neighbour lists
-are int32 (what the geometry core writes), so the app passes the core's arrays straight through.
-The ONNX metadata_props carry: config (the checkpoint's JSON config, which rebuilds the PyTorch
-model), git_commit, steps, epochs, val_loss, feature_config. The input/output names, dtypes and
-shapes are in TENSORS below, written to tensors.json for the TypeScript side (models/onnx/README.md).
+Takes the last stage of each net's recipe (models/recipes/<net>.py): <ckpt>/<run>/best.pt (else
+latest.pt); --run NET=RUN exports <ckpt>/RUN instead (an ad hoc run, to compare before shipping).
+Vertex and joint counts are dynamic; neighbour lists are int32 (what the geometry core writes), so
+the app passes the core's arrays straight through. The ONNX metadata_props carry: config (the
+checkpoint's JSON config, which rebuilds the PyTorch model), recipe, git_commit, steps, epochs,
+val_loss, feature_config. The input/output names, dtypes and shapes are in TENSORS below, written
+to tensors.json for the TypeScript side (models/onnx/README.md).
 """
 from __future__ import annotations
 
@@ -21,16 +23,18 @@ import torch
 import torch.nn as nn
 
 from .features import FeatureConfig
-from .model import ModelConfig, build, model_config, surface_width
+from .model import SURFACE_WIDTH, ModelConfig, build, model_config
+from .train import read_recipe
 
 ROOT = Path(__file__).resolve().parents[2]
 OUT = ROOT / "models" / "onnx"
+RECIPES = ROOT / "models" / "recipes"
 OPSET = 17
 
 _IDX = [("one_ring", "int32", ["V", "ring_k"]), ("geo_neighbors", "int32", ["V", "geo_k"])]
 # net -> (inputs, outputs), each (name, dtype, shape); symbolic dims: V vertices, J joints.
 TENSORS = {
-    "joint": ([("vertices", "float32", ["V", 3])] + _IDX,
+    "joint": ([("vertices", "float32", ["V", 3])] + _IDX + [("surface", "float32", ["V", SURFACE_WIDTH])],
               [("displaced", "float32", ["V", 3]), ("attention", "float32", ["V"]),
                ("bandwidth", "float32", [1])]),
     "bone": ([("vertices", "float32", ["V", 3])] + _IDX
@@ -41,16 +45,6 @@ TENSORS = {
     "skin": ([("skin_features", "float32", ["V", "3+8*skin_k"])] + _IDX,
              [("skin_weights", "float32", ["V", "skin_k"])]),
 }
-# JointNet or SkinNet trained with thickness=true also takes the outward normal and inward thickness
-# per vertex (#V x 4); JointNet with cone=true, the cone's offset and length after them (#V x 8).
-
-
-def tensors(net: str, mcfg: ModelConfig):
-    """(inputs, outputs) of net as configured."""
-    ins, outs = TENSORS[net]
-    if net in ("joint", "skin") and mcfg.thickness:
-        ins = ins + [("surface", "float32", ["V", surface_width(mcfg)])]
-    return ins, outs
 
 
 DESCRIPTION = {
@@ -80,13 +74,9 @@ class Exported(nn.Module):
         return torch.softmax(self.net(*x), dim=1)
 
 
-def feature_config(mcfg: ModelConfig) -> dict:
-    """The feature settings the app reads from a net's metadata; the cone's rays only for a net that
-    takes them (the app computes the cone when surface_cone_rays > 0)."""
-    f = asdict(FeatureConfig())
-    if not mcfg.cone:
-        f["surface_cone_rays"] = 0
-    return f
+def feature_config() -> dict:
+    """The feature settings the app reads from a net's metadata."""
+    return asdict(FeatureConfig())
 
 
 def git_commit():
@@ -103,23 +93,34 @@ def example_inputs(net: str, mcfg: ModelConfig, nV=64, nJ=6, fcfg=FeatureConfig(
     geo = torch.randint(0, nV, (nV, fcfg.geo_k), generator=g, dtype=torch.int32)
     V = torch.rand(nV, 3, generator=g)
     J = torch.rand(nJ, 3, generator=g)
-    surface = ()
-    if mcfg.thickness:
-        n = torch.nn.functional.normalize(torch.randn(nV, 3, generator=g), dim=1)
-        cone = (-0.1 * n, torch.rand(nV, 1, generator=g)) if mcfg.cone else ()
-        surface = (torch.cat([n, torch.rand(nV, 1, generator=g), *cone], dim=1),)
     if net == "joint":
-        return (V, ring, geo) + surface
+        n = torch.nn.functional.normalize(torch.randn(nV, 3, generator=g), dim=1)
+        return (V, ring, geo, torch.cat([n, torch.rand(nV, 1, generator=g)], dim=1))
     if net == "bone":
         return (V, ring, geo, J, torch.rand(nJ, nJ, generator=g))
     if net == "root":
         return (V, ring, geo, J)
-    return (torch.rand(nV, 3 + 8 * mcfg.skin_k, generator=g), ring, geo) + surface
+    return (torch.rand(nV, 3 + 8 * mcfg.skin_k, generator=g), ring, geo)
+
+
+# Switches of an earlier model.py: each network now has the one architecture it ships with. A
+# config that has them (a network exported before its recipe was run) is read when its switches
+# describe that architecture, and refused otherwise.
+ARCHITECTURE_SWITCHES = {
+    "joint": {"thickness": True, "cone": False},
+    "skin": {"thickness": False, "skin_derived": True, "skin_pairs": True, "skin_per_bone": True},
+}
+SWITCH_KEYS = {"thickness", "cone", "skin_derived", "skin_pairs", "skin_per_bone"}
 
 
 def model_from_config(config: dict) -> tuple[nn.Module, ModelConfig]:
     """The checkpoint's / ONNX metadata's config JSON -> an (untrained) PyTorch model."""
     m = dict(config["model"])
+    switches = {k: m.pop(k) for k in SWITCH_KEYS & set(m)}
+    fixed = ARCHITECTURE_SWITCHES.get(m["net"], {})
+    wrong = {k: v for k, v in switches.items() if k in fixed and v != fixed[k]}
+    if wrong:
+        raise ValueError(f"{m['net']}: a config with {wrong} describes a network model.py no longer builds")
     mcfg = ModelConfig(**m)
     return build(mcfg), mcfg
 
@@ -131,7 +132,7 @@ def export(net: str, ckpt: Path, out_dir: Path = OUT) -> Path:
     model, mcfg = model_from_config(state["config"])
     model.load_state_dict(state["model"])
     wrapped = Exported(net, model).eval()
-    inputs, outputs = tensors(net, mcfg)
+    inputs, outputs = TENSORS[net]
     dims = {}
     for name, _, shape in inputs:
         dims[name] = {i: d for i, d in enumerate(shape) if d in ("V", "J")}
@@ -150,11 +151,12 @@ def export(net: str, ckpt: Path, out_dir: Path = OUT) -> Path:
     m = onnx.load(str(path))
     meta = {
         "config": json.dumps(state["config"]),
+        "recipe": state["config"].get("recipe", ""),
         "git_commit": git_commit(),
         "steps": str(state.get("step", 0)),
         "epochs": str(state.get("epoch", 0)),
         "val_loss": str(state.get("val_loss")),
-        "feature_config": json.dumps(feature_config(mcfg)),
+        "feature_config": json.dumps(feature_config()),
         "description": DESCRIPTION[net],
     }
     del m.metadata_props[:]
@@ -165,25 +167,13 @@ def export(net: str, ckpt: Path, out_dir: Path = OUT) -> Path:
     return path
 
 
-def tensors_json(out_dir: Path = OUT) -> dict:
-    """The tensors of the networks in out_dir, each as its metadata's config builds it."""
-    import onnx
-
-    nets = {}
-    for net in TENSORS:
-        path = out_dir / f"{net}.onnx"
-        mcfg = model_config(net)
-        if path.exists():
-            meta = {p.key: p.value for p in onnx.load(str(path), load_external_data=False).metadata_props}
-            mcfg = model_from_config(json.loads(meta["config"]))[1]
-        ins, outs = tensors(net, mcfg)
-        if net == "joint":
-            joint_mcfg = mcfg
-        nets[net] = {"file": f"{net}.onnx", "description": DESCRIPTION[net],
-                     "inputs": [dict(name=n, dtype=d, shape=s) for n, d, s in ins],
-                     "outputs": [dict(name=n, dtype=d, shape=s) for n, d, s in outs]}
-    # The app reads the joint network's (the first it loads).
-    return {"opset": OPSET, "feature_config": feature_config(joint_mcfg), "nets": nets}
+def tensors_json() -> dict:
+    """The networks' tensors, for the TypeScript side."""
+    nets = {net: {"file": f"{net}.onnx", "description": DESCRIPTION[net],
+                  "inputs": [dict(name=n, dtype=d, shape=s) for n, d, s in ins],
+                  "outputs": [dict(name=n, dtype=d, shape=s) for n, d, s in outs]}
+            for net, (ins, outs) in TENSORS.items()}
+    return {"opset": OPSET, "feature_config": feature_config(), "nets": nets}
 
 
 def main(argv=None):
@@ -194,16 +184,14 @@ def main(argv=None):
     ap.add_argument("--ckpt", default=os.environ.get("RIGNET_CKPT", "/work/cache/checkpoints"))
     ap.add_argument("--out", default=str(OUT))
     ap.add_argument("--run", action="append", default=[], metavar="NET=RUN",
-                    help="export NET from the run RUN instead (e.g. skin=skin-wide, after comparing their validation)")
+                    help="export NET from the run RUN instead of its recipe's last stage")
     a = ap.parse_args(argv)
     chosen = dict(r.split("=", 1) for r in a.run)
     out = Path(a.out)
     total = 0
     for net in a.nets:
-        # The joint net's mean-shift fine-tune (run joint-ms) supersedes its pretraining when present.
-        names = (chosen[net],) if net in chosen else (f"{net}-ms", net) if net == "joint" else (net,)
-        runs = [Path(a.ckpt) / r for r in names]
-        d = next((r for r in runs if (r / "latest.pt").exists()), runs[-1])
+        run = chosen.get(net) or read_recipe(RECIPES / f"{net}.py")[1][-1]["run"]
+        d = Path(a.ckpt) / run
         ckpt = d / "best.pt" if (d / "best.pt").exists() else d / "latest.pt"
         if not ckpt.exists():
             print(f"export: no checkpoint for {net} in {d}, skipped")
@@ -212,7 +200,7 @@ def main(argv=None):
         total += p.stat().st_size
         print(f"export: {ckpt} -> {p} ({p.stat().st_size / 1e6:.2f} MB)")
     out.mkdir(parents=True, exist_ok=True)
-    (out / "tensors.json").write_text(json.dumps(tensors_json(out), indent=2) + "\n")
+    (out / "tensors.json").write_text(json.dumps(tensors_json(), indent=2) + "\n")
     print(f"export: total {total / 1e6:.2f} MB")
     if total > 20e6:
         raise SystemExit("export: the models exceed the 20 MB budget")

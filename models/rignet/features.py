@@ -2,7 +2,7 @@
 geometry core (wasm/, through its ctypes binding): the browser calls the same C++ code as WebAssembly,
 so a network sees the same features in training and in the app.
 
-    python -m models.rignet.features [--ids train.txt val.txt] [--jobs 2] [--out DIR] [--vertex-fraction F]
+    python -m models.rignet.features [--ids train.txt val.txt] [--jobs N] [--out DIR]
 
 (scripts/build-cache wraps this) writes DIR/<id>.npz, one compressed file per character, outside the
 repository (${RIGNET_CACHE:-/work/cache/rignet-v1}). It is resumable: a finished file is skipped, a
@@ -36,7 +36,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]
 from .glb import read_rig
 
-DATA = Path(os.environ.get("RIGNET_DATA", ROOT.parent / "shared" / "data" / "rignet-v1"))
+# RIGNET_DATA: the data root (rignet-v1/, quaternius-cc0/, bvh/), as for every test and script.
+DATA = Path(os.environ.get("RIGNET_DATA", ROOT.parent / "shared" / "data")) / "rignet-v1"
 CACHE = Path(os.environ.get("RIGNET_CACHE", "/work/cache/rignet-v1"))
 
 
@@ -61,11 +62,6 @@ class FeatureConfig:
     skin_k: int = 5
     outside_samples: int = 10
     surface_max_thickness: float = 1.0  # JointNet "surface" input: thickness cap (longest side 1)
-    surface_cone_rays: int = 9          # ... with model.cone: rays of the cone (rn_cone_thickness),
-    surface_cone_angle: float = 30.0    # and their angle to the inward normal, degrees
-
-
-MIN_VERTICES = 100  # a coarser copy never goes below this (the smallest val meshes have 115)
 
 
 def carry_weights(W, vertex_map, n_out):
@@ -91,24 +87,16 @@ def skin_target(W, bones):
     return w.astype(np.float32)
 
 
-def surface(V, F, cfg: FeatureConfig = FeatureConfig(), cone: bool = False) -> np.ndarray:
-    """JointNet's "surface" input (model.thickness): #V x 4, the outward normal and the inward
-    thickness of each vertex (rn_vertex_thickness); with cone (model.cone) #V x 8, then the cone's
-    offset and mean length (rn_cone_thickness). Not cached: it takes milliseconds, and training
-    computes it from the cached mesh as the app does from the user's."""
-    core = load_core()
-    normals, thickness = core.vertex_thickness(V, F, cfg.surface_max_thickness)
-    cols = [normals, thickness[:, None]]
-    if cone:
-        cols.append(core.cone_thickness(V, F, normals, cfg.surface_max_thickness, cfg.surface_cone_rays,
-                                        cfg.surface_cone_angle))
-    return np.concatenate(cols, axis=1)
+def surface(V, F, cfg: FeatureConfig = FeatureConfig()) -> np.ndarray:
+    """JointNet's "surface" input: #V x 4, the outward normal and the inward thickness of each
+    vertex (rn_vertex_thickness). Not cached: it takes milliseconds, and training computes it from
+    the cached mesh as the app does from the user's."""
+    normals, thickness = load_core().vertex_thickness(V, F, cfg.surface_max_thickness)
+    return np.concatenate([normals, thickness[:, None]], axis=1)
 
 
-def compute(path, cfg: FeatureConfig = FeatureConfig(), vertex_fraction: float = 1.0) -> dict:
-    """One rigged GLB -> the arrays listed in the module doc. vertex_fraction < 1: simplified to that
-    share of the vertices the networks would see (a coarser copy of the data set, for training on
-    several resolutions; not a feature setting: the app never does it)."""
+def compute(path, cfg: FeatureConfig = FeatureConfig()) -> dict:
+    """One rigged GLB -> the arrays listed in the module doc."""
     core = load_core()
     rig = read_rig(path)
     V, F, vmap, _ = core.repair_mesh(rig.V, rig.F, cfg.weld)
@@ -116,9 +104,7 @@ def compute(path, cfg: FeatureConfig = FeatureConfig(), vertex_fraction: float =
     transform = core.normalization(V)
     V = core.apply_normalization(V, transform)
     J = core.apply_normalization(rig.J, transform)
-    budget = min(cfg.vertex_budget, len(V))
-    if vertex_fraction < 1:
-        budget = max(MIN_VERTICES, int(budget * vertex_fraction))
+    budget = cfg.vertex_budget
     simplified = len(V) > budget
     if simplified:
         Vs, Fs = core.simplify(V, F, budget)
@@ -143,11 +129,11 @@ def compute(path, cfg: FeatureConfig = FeatureConfig(), vertex_fraction: float =
 
 
 def _build_one(args):
-    model_id, out_dir, cfg, vertex_fraction = args
+    model_id, out_dir, cfg = args
     target = out_dir / f"{model_id}.npz"
     t0 = time.perf_counter()
     try:
-        arrays = compute(DATA / "glb" / f"{model_id}.glb", cfg, vertex_fraction)
+        arrays = compute(DATA / "glb" / f"{model_id}.glb", cfg)
         tmp = out_dir / f".{model_id}.{os.getpid()}.tmp.npz"
         np.savez_compressed(tmp, **arrays)
         os.replace(tmp, target)
@@ -159,7 +145,7 @@ def _build_one(args):
         return model_id, time.perf_counter() - t0, 0, 0, detail
 
 
-def build_cache(ids, out_dir: Path, jobs: int = 2, cfg: FeatureConfig = FeatureConfig(), vertex_fraction: float = 1.0):
+def build_cache(ids, out_dir: Path, jobs: int = os.cpu_count() or 1, cfg: FeatureConfig = FeatureConfig()):
     """Compute the missing <id>.npz files with `jobs` processes; returns (built, failed) counts."""
     import multiprocessing as mp
 
@@ -171,7 +157,7 @@ def build_cache(ids, out_dir: Path, jobs: int = 2, cfg: FeatureConfig = FeatureC
     with open(out_dir / "timings.tsv", "a") as tlog, open(out_dir / "failed.tsv", "a") as flog, \
             mp.get_context("fork").Pool(jobs, maxtasksperchild=50) as pool:
         for n, (mid, dt, nsrc, nv, err) in enumerate(
-                pool.imap_unordered(_build_one, [(i, out_dir, cfg, vertex_fraction) for i in todo]), 1):
+                pool.imap_unordered(_build_one, [(i, out_dir, cfg) for i in todo]), 1):
             if err:
                 failed += 1
                 flog.write(f"{mid}\t{err}\n")
@@ -191,11 +177,9 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--ids", nargs="*", default=[str(DATA / "train.txt"), str(DATA / "val.txt")],
                     help="id lists (files) or ids")
-    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="processes (default: one per core)")
     ap.add_argument("--out", default=str(CACHE))
     ap.add_argument("--limit", type=int, default=0, help="build at most this many (0: all)")
-    ap.add_argument("--vertex-fraction", type=float, default=1.0,
-                    help="simplify every mesh to this share of its vertices (a coarser copy, for --out DIR)")
     a = ap.parse_args(argv)
     ids = []
     for item in a.ids:
@@ -204,7 +188,7 @@ def main(argv=None):
     ids = list(np.random.default_rng(0).permutation(ids))
     if a.limit:
         ids = ids[: a.limit]
-    built, failed = build_cache(ids, Path(a.out), a.jobs, vertex_fraction=a.vertex_fraction)
+    built, failed = build_cache(ids, Path(a.out), a.jobs)
     print(f"build-cache: built {built}, failed {failed}", flush=True)
 
 

@@ -15,15 +15,11 @@ What differs from the paper, and why (docs/TRAINING.md has the measurements):
 - The first edge layer W [x_v, x_u - x_v] is computed as A x_v + B x_u (the same function family,
   A = W1 - W2, B = W2) on vertices before the gather: K times fewer multiply-adds.
 - JointNet shares one trunk between the displacement and attention heads (the paper trains two).
-- JointNet (thickness=true) also takes each vertex's outward normal and inward thickness: its
+- JointNet also takes each vertex's outward normal and inward thickness (the "surface" input): its
   neighbourhoods are local, and the skeleton lies halfway through the shape.
-- JointNet (cone=true, an option: the shipped net does not use it) also takes the cone of rays
-  behind each vertex, the offset to the middle of the shape as it sees it; measured level with
-  the normal and thickness alone in session 9.
-- SkinNet (skin_derived=true) adds bone-relative features computed in the network from its 43 inputs.
-- SkinNet (skin_per_bone=true) scores each candidate bone with one shared head (the paper: one head, 5 logits).
-- SkinNet (thickness=true, an option: the shipped net does not use it) takes the same normal and
-  thickness; measured level with the control in session 8 (docs/TRAINING.md).
+- SkinNet adds bone-relative features and how its k bones meet each other, computed in the network
+  from its 43 inputs, and scores each candidate bone with one shared head (the paper: one head,
+  5 logits).
 """
 from __future__ import annotations
 
@@ -44,15 +40,8 @@ class ModelConfig:
     pair: tuple = (32, 64, 128)     # BoneNet: pair-feature MLP widths
     skin_in: tuple = (64, 64)       # SkinNet: per-vertex MLP on the 43 input features
     skin_k: int = 5                 # SkinNet: bones per vertex
-    skin_derived: bool = False      # SkinNet: add bone-relative features (bone_relative_features)
-    skin_pairs: bool = False        # SkinNet: add how the k bones meet each other (bone_pair_features)
-    skin_per_bone: bool = False     # SkinNet: one head shared by the k bones scores each (needs skin_derived)
     dropout: float = 0.1
     bandwidth: float = 0.04         # JointNet: initial mean-shift bandwidth h (learnable)
-    thickness: bool = False         # JointNet, SkinNet: also take per vertex the outward normal and
-                                    # the inward thickness (rn_vertex_thickness), #V x 4 "surface"
-    cone: bool = False              # JointNet (with thickness): and the cone of rays behind each vertex
-                                    # (rn_cone_thickness): "surface" #V x 8
 
     def __post_init__(self):
         for f in ("conv", "head", "pair", "skin_in"):
@@ -128,24 +117,16 @@ class GMEdgeNet(nn.Module):
         return per_vertex, g
 
 
-SURFACE_WIDTH = 4  # outward normal xyz, inward thickness
-CONE_WIDTH = 4     # offset xyz to the middle of the cone of rays, their mean length
-
-
-def surface_width(cfg: ModelConfig) -> int:
-    """Columns of the "surface" input (0: none)."""
-    return (SURFACE_WIDTH + (CONE_WIDTH if cfg.cone else 0)) if cfg.thickness else 0
+SURFACE_WIDTH = 4  # JointNet's "surface" input per vertex: outward normal xyz, inward thickness
 
 
 class JointNet(nn.Module):
-    """Vertices -> displaced points q = v + d (tanh-bounded) and attention logits, one trunk."""
+    """Vertices and their surface input -> displaced points q = v + d (tanh-bounded) and attention
+    logits, one trunk."""
 
     def __init__(self, cfg: ModelConfig):
         super().__init__()
-        self.thickness = cfg.thickness
-        if cfg.cone and not cfg.thickness:
-            raise ValueError("cone needs thickness (its columns follow the normal and thickness)")
-        self.trunk = GMEdgeNet(3 + surface_width(cfg), cfg.conv, cfg.glob)
+        self.trunk = GMEdgeNet(3 + SURFACE_WIDTH, cfg.conv, cfg.glob)
         self.disp = nn.Sequential(mlp((self.trunk.out_dim,) + cfg.head), nn.Dropout(cfg.dropout),
                                   nn.Linear(cfg.head[-1], 3))
         self.attn = nn.Sequential(mlp((self.trunk.out_dim,) + cfg.head), nn.Dropout(cfg.dropout),
@@ -153,9 +134,8 @@ class JointNet(nn.Module):
         # Mean-shift bandwidth, stored as its log so it stays positive when learnt in the fine-tune.
         self.log_bandwidth = nn.Parameter(torch.tensor(float(cfg.bandwidth)).log())
 
-    def forward(self, V, one_ring, geo, surface=None):
-        x = torch.cat([V, surface], dim=1) if self.thickness else V
-        z, _ = self.trunk(x, one_ring, geo)                 # V x D
+    def forward(self, V, one_ring, geo, surface):
+        z, _ = self.trunk(torch.cat([V, surface], dim=1), one_ring, geo)                 # V x D
         q = V + torch.tanh(self.disp(z))                    # V x 3, displaced points
         logits = self.attn(z).squeeze(1)                    # V
         return q, logits, self.log_bandwidth.exp()
@@ -286,52 +266,39 @@ def bone_pair_features(X, k):
 class SkinNet(nn.Module):
     """43 features per vertex (xyz + 5 nearest bones x 8) -> logits over those 5 bones.
 
-    skin_per_bone: the head scores each bone from the vertex's context and that bone's own features
-    (bone-relative, is-leaf, its pair features, its rank), with weights shared by the k bones, in
-    place of one head mapping the context to k logits. Why: the same question (does this bone move
-    this vertex?) is asked k times, so each step teaches the shared head k times over; the k-logit
-    head must learn each rank's answer apart and underfits (training cross-entropy 0.79 against a
-    target entropy of 0.16).
+    The input row is widened in the network by the bone-relative features and the pair features
+    above; the head scores each bone from the vertex's context and that bone's own features
+    (bone-relative, is-leaf, its pair features, its rank), with weights shared by the k bones. Why:
+    the same question (does this bone move this vertex?) is asked k times, so each step teaches the
+    shared head k times over; a head mapping the context to k logits must learn each rank's answer
+    apart and underfits (training cross-entropy 0.79 against a target entropy of 0.16).
     """
 
     def __init__(self, cfg: ModelConfig):
         super().__init__()
-        k = cfg.skin_k
-        self.k, self.derived, self.pairs, self.per_bone = k, cfg.skin_derived, cfg.skin_pairs, cfg.skin_per_bone
-        if self.per_bone and not self.derived:
-            raise ValueError("skin_per_bone needs skin_derived (the per-bone head reads the bone-relative features)")
-        self.thickness = cfg.thickness
-        cin = (3 + 8 * k + (DERIVED_PER_BONE * k if cfg.skin_derived else 0)
-               + (PAIR_FEATURES * k * (k - 1) if cfg.skin_pairs else 0)
-               + (SURFACE_WIDTH if cfg.thickness else 0))
+        k = self.k = cfg.skin_k
+        cin = 3 + 8 * k + DERIVED_PER_BONE * k + PAIR_FEATURES * k * (k - 1)
         self.inp = mlp((cin,) + cfg.skin_in)
         c_a, c_b = cfg.conv[0], cfg.conv[-1]               # paper: 512, 256
         self.conv1 = GMEdgeConv(cfg.skin_in[-1], c_a)
         self.glob = mlp([c_a, c_a, cfg.glob])
         self.conv2 = GMEdgeConv(c_a, c_b)
-        # Per-bone head input: bone-relative, is-leaf, pair features, rank one-hot (0: the k-logit head).
-        per = (DERIVED_PER_BONE + 1 + (PAIR_FEATURES * (k - 1) if cfg.skin_pairs else 0) + k) if self.per_bone else 0
+        per = DERIVED_PER_BONE + 1 + PAIR_FEATURES * (k - 1) + k  # bone-relative, is-leaf, pairs, rank
         self.head = nn.Sequential(mlp((c_b + cfg.glob + per,) + cfg.head), nn.Dropout(cfg.dropout),
-                                  nn.Linear(cfg.head[-1], 1 if self.per_bone else k))
+                                  nn.Linear(cfg.head[-1], 1))
 
-    def forward(self, X, one_ring, geo, surface=None):
+    def forward(self, X, one_ring, geo):
         nV, k = X.shape[0], self.k
-        derived = bone_relative_features(X, k) if self.derived else None
-        pairs = bone_pair_features(X, k) if self.pairs else None
-        # Surface last: a checkpoint without it widens to this with zero columns (train.widen_inputs).
-        extra = [f for f in (derived, pairs, surface if self.thickness else None) if f is not None]
-        h = self.conv1(self.inp(torch.cat([X] + extra, dim=1) if extra else X), one_ring, geo)  # V x c_a
+        derived = bone_relative_features(X, k)              # V x 11k
+        pairs = bone_pair_features(X, k)                    # V x 2k(k-1)
+        h = self.conv1(self.inp(torch.cat([X, derived, pairs], dim=1)), one_ring, geo)  # V x c_a
         g = self.glob(h).amax(dim=0)                        # glob
         local = self.conv2(h, one_ring, geo)                # V x c_b
         context = torch.cat([local, g.expand(nV, -1)], dim=1)
-        if not self.per_bone:
-            return self.head(context)                       # V x k logits
         leaf = X[:, 3 + 7:3 + 8 * k:8].unsqueeze(2)         # V x k x 1
         rank = torch.eye(k, dtype=X.dtype, device=X.device).expand(nV, k, k)
-        per = [derived.reshape(nV, k, DERIVED_PER_BONE), leaf]
-        if pairs is not None:
-            per.append(pairs.reshape(nV, k, PAIR_FEATURES * (k - 1)))
-        bone = torch.cat(per + [rank], dim=2)                # V x k x per
+        bone = torch.cat([derived.reshape(nV, k, DERIVED_PER_BONE), leaf,
+                          pairs.reshape(nV, k, PAIR_FEATURES * (k - 1)), rank], dim=2)  # V x k x per
         return self.head(torch.cat([context.unsqueeze(1).expand(nV, k, -1), bone], dim=2)).squeeze(2)
 
 
@@ -342,7 +309,7 @@ DEFAULTS = {
     "joint": dict(conv=(32, 64, 128), glob=256, head=(256, 64)),
     "bone": dict(conv=(16, 32, 64), code=64, pair=(32, 64, 128), head=(128, 64)),
     "root": dict(conv=(16, 32, 64), code=64, pair=(32, 64, 128), head=(128, 64)),
-    "skin": dict(conv=(128, 64), glob=256, skin_in=(64, 64), head=(256, 128)),
+    "skin": dict(conv=(128, 64), glob=256, skin_in=(64, 64), head=(256, 128), dropout=0.0),
 }
 
 

@@ -1,16 +1,24 @@
 """Train one of RigNet's four networks on the feature cache (models/rignet/features.py).
 
-    python -m models.rignet.train --net joint|bone|root|skin [--config key=value ...]
+    python -m models.rignet.train models/recipes/joint.py [--config key=value ...]   # a shipped recipe
+    python -m models.rignet.train --net joint|bone|root|skin [--config key=value ...] # one ad hoc run
 
-Keys are the fields of TrainConfig and of model.ModelConfig (widths); an unknown key is an error.
-Resumes from <ckpt>/<net>/latest.pt automatically (the config stored there wins; --config may
-override it, e.g. to lengthen the run), keeps best.pt (lowest validation loss), logs to
-<ckpt>/<net>/train.log. One mesh per forward pass; `batch` meshes are accumulated per Adam step.
+A recipe (models/recipes/<net>.py) names its network and its stages, each a dict of overrides on
+TrainConfig's defaults; the stages run in order, each from where the last left it (`init` names an
+earlier stage's run). --config keys go on top of every stage (e.g. device=cuda). Keys are the fields
+of TrainConfig and of model.ModelConfig (widths); an unknown key is an error.
+
+Each run resumes from <ckpt>/<run>/latest.pt automatically (the config stored there wins; --config
+may override it), keeps best.pt (lowest validation loss) and logs to <ckpt>/<run>/train.log; a
+finished run returns at once. `max_minutes` ends a run early at a checkpoint (a slice of a long run
+on a lent machine): the same command continues it. One mesh per forward pass; `batch` meshes are
+accumulated per Adam step.
 
 Losses (the paper's):
 - joint: Chamfer distance between the displaced vertices q = v + d and the reference joints, plus
   BCE of the attention logits against the ray-fan mask; stage=meanshift adds the Chamfer distance
-  of the points after a differentiable weighted mean-shift (learns the bandwidth h).
+  of the points after a differentiable weighted mean-shift (learns the bandwidth h) and asks each
+  reference joint for a cluster (joint_coverage).
 - bone: BCE over joint pairs against the reference adjacency, averaged over the hardest 30%.
 - root: softmax cross-entropy over the joints.
 - skin: cross-entropy between the predicted distribution over each vertex's 5 nearest bones and the
@@ -31,16 +39,15 @@ import numpy as np
 import torch
 import torch.nn.functional as Fn
 
-from .features import surface
+from .features import DATA, surface
 from .model import ModelConfig, build, model_config
-from .pose import random_pose
 
 ROOT = Path(__file__).resolve().parents[2]
-DATA = Path(os.environ.get("RIGNET_DATA", ROOT.parent / "shared" / "data" / "rignet-v1"))
 
 
 @dataclass
 class TrainConfig:
+    """The defaults are what the shipped networks were trained with; a recipe states the rest."""
     net: str = "joint"
     stage: str = "pretrain"          # joint only: pretrain | meanshift
     cache: str = os.environ.get("RIGNET_CACHE", "/work/cache/rignet-v1")
@@ -49,6 +56,7 @@ class TrainConfig:
     val_list: str = str(DATA / "val.txt")
     epochs: int = 40
     max_steps: int = 0               # 0: epochs decide; else stop after this many Adam steps
+    max_minutes: float = 0.0         # 0: no limit; else checkpoint and return after about this long
     batch: int = 4                   # meshes accumulated per Adam step
     lr: float = 1e-3
     min_lr_frac: float = 0.05        # cosine schedule ends at lr x this
@@ -57,18 +65,15 @@ class TrainConfig:
     clip: float = 5.0                # gradient-norm clip (a rare huge mesh must not blow up Adam)
     aug_rot_deg: float = 5.0         # random rotation about y, uniform in +-this
     aug_scale: float = 0.05          # random scale, uniform in 1 +- this
-    aug_mirror: float = 0.0          # probability of mirroring x -> -x (the frame's symmetry plane)
-    aug_pose: float = 0.0            # joint: probability of a random pose by the reference skinning (pose.py)
-    aug_pose_deg: float = 20.0       # ... each joint turned by up to this
     joint_jitter: float = 0.005      # bone/root: Gaussian noise on the joints (predicted ones are noisy)
     attn_weight: float = 1.0         # joint: weight of the attention BCE
     ms_weight: float = 2.0           # joint stage=meanshift: weight of the mean-shift Chamfer
-    ms_iters: int = 15
+    ms_iters: int = 10
     ms_step: float = 0.3
-    ms_max_vertices: int = 2000      # the V x V kernel: larger meshes are subsampled for this loss
-    ms_cover_weight: float = 0.0     # joint stage=meanshift: weight of the coverage term (joint_coverage)
+    ms_max_vertices: int = 1000      # the V x V kernel: larger meshes are subsampled for this loss
+    ms_cover_weight: float = 0.2     # joint stage=meanshift: weight of the coverage term (joint_coverage)
     ms_cover_mass: float = 4.0       # the attention mass each reference joint should gather ...
-    ms_cover_radius: float = 2.0     # ... within this x h (the shipped net: 1.0, docs/TRAINING.md session 8)
+    ms_cover_radius: float = 1.0     # ... within this x h
     h_lr_scale: float = 10.0         # joint stage=meanshift: the bandwidth's lr = lr x this (a
                                      # fine-tune lr alone would move log h by ~0.01 in a run)
     hard_fraction: float = 0.3       # bone: hard-example mining
@@ -78,31 +83,39 @@ class TrainConfig:
     threads: int = 1
     device: str = "cpu"              # "cuda" on a GPU machine: the model and each sample move there
     seed: int = 0
-    init: str = ""                   # a checkpoint to start from (e.g. joint pretrain -> meanshift)
-    variants: str = ""               # comma-separated caches of coarser copies of the same ids
-                                     # (features --vertex-fraction): each step draws one of an id's copies
+    init: str = ""                   # start from: a checkpoint (.pt), a shipped network (.onnx), or
+                                     # the name of an earlier run under ckpt (its best.pt)
     run: str = ""                    # checkpoint folder name under ckpt (default: the net's name)
+    recipe: str = ""                 # the recipe file this run belongs to (set by the recipe runner)
 
 
 def parse_overrides(pairs):
-    """['lr=1e-4', 'conv=(16,32,64)'] -> (train overrides, model overrides); unknown keys fail."""
+    """['lr=1e-4', 'conv=(16,32,64)'] -> (train overrides, model overrides); unknown keys fail.
+    Values may also be given already typed (a recipe's dict)."""
     tkeys = {f.name for f in fields(TrainConfig)} - {"net"}
     mkeys = {f.name for f in fields(ModelConfig)} - {"net"}
     train, model = {}, {}
-    for pair in pairs:
-        if "=" not in pair:
-            raise ValueError(f"--config expects key=value, got {pair!r}")
-        k, v = pair.split("=", 1)
+    items = pairs.items() if isinstance(pairs, dict) else (_split_pair(p) for p in pairs)
+    for k, v in items:
         if k in tkeys:
             kind = type(getattr(TrainConfig(), k))
-            train[k] = v if kind is str else (json.loads(v.lower()) if kind is bool else kind(v))
+            if isinstance(v, str):
+                v = v if kind is str else (json.loads(v.lower()) if kind is bool else kind(v))
+            train[k] = kind(v)
         elif k in mkeys:
-            val = json.loads(v.replace("(", "[").replace(")", "]"))
-            model[k] = tuple(val) if isinstance(val, list) else val
+            if isinstance(v, str):
+                v = json.loads(v.replace("(", "[").replace(")", "]"))
+            model[k] = tuple(v) if isinstance(v, (list, tuple)) else v
         else:
             raise ValueError(f"unknown config key {k!r}; train keys: {sorted(tkeys)}; "
                              f"model keys: {sorted(mkeys)}")
     return train, model
+
+
+def _split_pair(pair):
+    if "=" not in pair:
+        raise ValueError(f"--config expects key=value, got {pair!r}")
+    return pair.split("=", 1)
 
 
 # ---- data -------------------------------------------------------------------------------------
@@ -111,29 +124,20 @@ def read_ids(path):
     return Path(path).read_text().split()
 
 
-def load_sample(path: Path, net: str, surface_input: bool = True, cone: bool = False,
-                pose_input: bool = False) -> dict:
-    """One cached <id>.npz -> the tensors `net` needs; the joint and skin nets' "surface" (S) only
-    with surface_input (a net trained with thickness=true), as it is computed here, not cached;
-    with cone (model.cone) its 8 columns. pose_input (aug_pose): also the joint net's skinning,
-    tree and faces, to pose the mesh and recompute S."""
+def load_sample(path: Path, net: str) -> dict:
+    """One cached <id>.npz -> the tensors `net` needs. The joint net's "surface" input (S) is
+    computed here from the cached mesh, as the app computes it from the user's (milliseconds)."""
     z = np.load(path)
     t = lambda a, dt=torch.float32: torch.from_numpy(np.ascontiguousarray(z[a])).to(dt)  # noqa: E731
     s = dict(one_ring=t("one_ring", torch.int32), geo=t("geo", torch.int32))
     if net == "skin":
         s.update(X=t("skin_x"), W=t("skin_w"))
-        if surface_input:
-            s["S"] = torch.from_numpy(surface(z["V"], z["F"], cone=cone))
         return s
     s.update(V=t("V"), J=t("J"))
     parents = z["parents"].astype(np.int64)
     if net == "joint":
         s["mask"] = t("attn_mask")
-        if surface_input:
-            s["S"] = torch.from_numpy(surface(z["V"], z["F"], cone=cone))
-        if pose_input:
-            s.update(skin_bones=z["skin_bones"].astype(np.int32), skin_w=t("skin_w"), parents=parents,
-                     F=np.ascontiguousarray(z["F"]))
+        s["S"] = torch.from_numpy(surface(z["V"], z["F"]))
     elif net == "bone":
         A = torch.zeros(len(parents), len(parents))
         child = np.nonzero(parents >= 0)[0]
@@ -147,9 +151,8 @@ def load_sample(path: Path, net: str, surface_input: bool = True, cone: bool = F
 class Split:
     """The cached samples of one id list; refresh() picks up files the cache build added since."""
 
-    def __init__(self, cache, ids, net, limit=0, surface_input=True, cone=False, pose_input=False):
+    def __init__(self, cache, ids, net, limit=0):
         self.cache, self.ids, self.net, self.limit, self.samples = Path(cache), ids, net, limit, {}
-        self.surface_input, self.cone, self.pose_input = surface_input, cone, pose_input
         self.refresh()
 
     def refresh(self):
@@ -159,7 +162,7 @@ class Split:
             p = self.cache / f"{i}.npz"
             if i not in self.samples and p.exists():
                 try:
-                    self.samples[i] = load_sample(p, self.net, self.surface_input, self.cone, self.pose_input)
+                    self.samples[i] = load_sample(p, self.net)
                 except (OSError, ValueError, KeyError):  # a file being written: next epoch
                     pass
         return self
@@ -172,23 +175,8 @@ def rotation_y(deg):
 
 
 def augment(s: dict, cfg: TrainConfig, rng: random.Random) -> dict:
-    """A small random rotation about y and a scale jitter, applied to every coordinate alike; with
-    aug_mirror, also a mirror x -> -x (a left-right swap: the rig of the mirrored character is the
-    mirrored rig, and the normals mirror with it); with aug_pose, first a random pose (pose.py),
-    the surface input recomputed on the posed mesh (the neighbour lists and the attention mask are
-    kept: the pose bends the mesh, it barely stretches it)."""
-    if cfg.aug_pose > 0 and "skin_bones" in s and rng.random() < cfg.aug_pose:
-        s = dict(s)
-        s["V"], s["J"] = random_pose(s["V"], s["J"], s["parents"], s["skin_bones"], s["skin_w"],
-                                     cfg.aug_pose_deg, rng)
-        if "S" in s:
-            S = surface(s["V"].cpu().numpy(), s["F"], cone=s["S"].shape[1] > 4)
-            s["S"] = torch.from_numpy(S).to(s["V"].device)
-    R = rotation_y(rng.uniform(-cfg.aug_rot_deg, cfg.aug_rot_deg)).t()
-    # Drawn only when asked for, so runs without it keep their random stream.
-    if cfg.aug_mirror > 0 and rng.random() < cfg.aug_mirror:
-        R = torch.diag(torch.tensor([-1.0, 1.0, 1.0])) @ R
-    R = R.to(s["one_ring"].device)
+    """A small random rotation about y and a scale jitter, applied to every coordinate alike."""
+    R = rotation_y(rng.uniform(-cfg.aug_rot_deg, cfg.aug_rot_deg)).t().to(s["one_ring"].device)
     k = rng.uniform(1 - cfg.aug_scale, 1 + cfg.aug_scale)
     s = dict(s)
     if "X" in s:  # skin features: xyz, then per bone start xyz, end xyz, 1/D, is-leaf
@@ -199,17 +187,13 @@ def augment(s: dict, cfg: TrainConfig, rng: random.Random) -> dict:
             X[:, c] = (X[:, c] @ R) * k
         X[:, 3 + 6::8] = X[:, 3 + 6::8] / k
         s["X"] = X
-    else:
-        s["V"] = (s["V"] @ R) * k
-        s["J"] = (s["J"] @ R) * k
-        if cfg.net in ("bone", "root") and cfg.joint_jitter > 0:
-            s["J"] = s["J"] + cfg.joint_jitter * torch.randn_like(s["J"])
-    if "S" in s:  # normals turn with the mesh, thickness scales; the cone's offset does both
-        S = s["S"]
-        cols = [S[:, :3] @ R, S[:, 3:4] * k]
-        if S.shape[1] > 4:
-            cols += [(S[:, 4:7] @ R) * k, S[:, 7:] * k]
-        s["S"] = torch.cat(cols, dim=1)
+        return s
+    s["V"] = (s["V"] @ R) * k
+    s["J"] = (s["J"] @ R) * k
+    if cfg.net in ("bone", "root") and cfg.joint_jitter > 0:
+        s["J"] = s["J"] + cfg.joint_jitter * torch.randn_like(s["J"])
+    if "S" in s:  # normals turn with the mesh, thickness scales
+        s["S"] = torch.cat([s["S"][:, :3] @ R, s["S"][:, 3:4] * k], dim=1)
     return s
 
 
@@ -248,7 +232,7 @@ def joint_coverage(x, w, J, radius, mass, scale=1.0):
 def loss_fn(model, s: dict, cfg: TrainConfig):
     """-> (loss, {name: float}) for one mesh."""
     if cfg.net == "joint":
-        q, logits, h = model(s["V"], s["one_ring"], s["geo"], s.get("S"))
+        q, logits, h = model(s["V"], s["one_ring"], s["geo"], s["S"])
         l_disp = chamfer(q, s["J"])
         l_attn = Fn.binary_cross_entropy_with_logits(logits, s["mask"].float())
         loss = l_disp + cfg.attn_weight * l_attn
@@ -279,7 +263,7 @@ def loss_fn(model, s: dict, cfg: TrainConfig):
         target = torch.tensor([s["root"]], device=logits.device)
         loss = Fn.cross_entropy(logits.unsqueeze(0), target)
         return loss, {"acc": float(logits.argmax().item() == s["root"])}
-    logits = model(s["X"], s["one_ring"], s["geo"], s.get("S"))
+    logits = model(s["X"], s["one_ring"], s["geo"])
     loss = -(s["W"] * Fn.log_softmax(logits, dim=1)).sum(1).mean()
     return loss, {"top1": (logits.argmax(1) == s["W"].argmax(1)).float().mean().item()}
 
@@ -311,21 +295,25 @@ def save(path: Path, **state):
     os.replace(tmp, path)
 
 
-def widen_inputs(init: dict, target: dict) -> list:
-    """Let a checkpoint start a network with more input columns (skin_derived=true, thickness=true):
-    a 2-d weight whose input axis grew gets zero columns, so the network starts as the same function
-    and learns to use the new inputs. The new columns go right after the old network input, whose
-    width is the smallest grown input axis (a first layer sees only it; a later layer that also
-    takes the raw input, like JointNet's heads, sees it first). Edits init in place; -> the keys."""
-    grown = [k for k, w in init.items() if k in target and w.dim() == 2 and target[k].dim() == 2
-             and w.shape[0] == target[k].shape[0] and w.shape[1] < target[k].shape[1]]
-    if grown:
-        at = min(init[k].shape[1] for k in grown)
-        for k in grown:
-            w = init[k]
-            zeros = w.new_zeros(w.shape[0], target[k].shape[1] - w.shape[1])
-            init[k] = torch.cat([w[:, :at], zeros, w[:, at:]], dim=1)
-    return grown
+def onnx_state_dict(path: Path) -> dict:
+    """A shipped network's weights read back from its .onnx: export keeps every initializer under
+    its PyTorch parameter name (no constant folding), so they load into the same model."""
+    import onnx
+    from onnx import numpy_helper
+
+    m = onnx.load(str(path))
+    return {t.name.removeprefix("net."): torch.from_numpy(numpy_helper.to_array(t).copy())
+            for t in m.graph.initializer}
+
+
+def initial_weights(init: str, ckpt: str) -> dict:
+    """TrainConfig.init -> a state dict: a .pt checkpoint, an .onnx network, or a run's best.pt."""
+    p = Path(init)
+    if p.suffix == ".onnx":
+        return onnx_state_dict(p)
+    if p.suffix != ".pt":
+        p = Path(ckpt) / init / "best.pt"
+    return torch.load(p, weights_only=False, map_location="cpu")["model"]
 
 
 def config_dict(cfg: TrainConfig, mcfg: ModelConfig):
@@ -343,137 +331,188 @@ def lr_at(step, total, cfg: TrainConfig):
 
 # ---- the loop ---------------------------------------------------------------------------------
 
-def train(net: str, overrides=(), log=print):
-    t_over, m_over = parse_overrides(overrides)
-    cfg = TrainConfig(net=net, **t_over)
-    out_dir = Path(cfg.ckpt) / (cfg.run or net)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    latest = out_dir / "latest.pt"
-    state = torch.load(latest, weights_only=False, map_location="cpu") if latest.exists() else None
-    if state is not None:  # resume: the stored config, with this call's overrides on top
-        stored = dict(state["config"])
-        mstored = stored.pop("model")
-        mstored.pop("net", None)
-        cfg = TrainConfig(**{**stored, **t_over})
-        mcfg = model_config(net, **{**mstored, **m_over})
-    else:
-        mcfg = model_config(net, **m_over)
-    torch.set_num_threads(cfg.threads)
-    # Trained weights drive activations and gradients into subnormal floats, which x86 handles
-    # in microcode: measured 679 -> 102 ms per joint-net step with flush-to-zero (/tmp bench, 12 meshes).
-    torch.set_flush_denormal(True)
-    torch.manual_seed(cfg.seed)
-    logf = open(out_dir / "train.log", "a")
+class Run:
+    """One training run's state: config, model, optimiser, position in the schedule, its log."""
 
-    def say(msg):
+    def __init__(self, net: str, overrides=(), log=print):
+        t_over, m_over = parse_overrides(overrides)
+        cfg = TrainConfig(net=net, **t_over)
+        self.dir = Path(cfg.ckpt) / (cfg.run or net)
+        self.dir.mkdir(parents=True, exist_ok=True)
+        self.latest = self.dir / "latest.pt"
+        state = torch.load(self.latest, weights_only=False, map_location="cpu") if self.latest.exists() else None
+        if state is not None:  # resume: the stored config, with this call's overrides on top
+            stored = dict(state["config"])
+            mstored = stored.pop("model")
+            mstored.pop("net", None)
+            cfg = TrainConfig(**{**stored, **t_over})
+            mcfg = model_config(net, **{**mstored, **m_over})
+        else:
+            mcfg = model_config(net, **m_over)
+        self.cfg, self.mcfg, self._log = cfg, mcfg, log
+        torch.set_num_threads(cfg.threads)
+        # Trained weights drive gradients into subnormal floats, which x86 handles in microcode:
+        # measured 679 -> 102 ms per joint-net step with flush-to-zero.
+        torch.set_flush_denormal(True)
+        torch.manual_seed(cfg.seed)
+        self.logf = open(self.dir / "train.log", "a")
+        self.model = build(mcfg).to(cfg.device)
+        self.opt = self._optimiser()
+        self.step, self.epoch, self.pos, self.order, self.best = 0, 0, 0, None, float("inf")
+        if state is not None:
+            self.model.load_state_dict(state["model"])
+            self.opt.load_state_dict(state["opt"])
+            self.step, self.epoch, self.pos, self.order, self.best = (
+                state["step"], state["epoch"], state["pos"], state["order"], state["best"])
+            self.say(f"resumed {self.latest} at step {self.step}, epoch {self.epoch}, position {self.pos}")
+        elif cfg.init:
+            self.model.load_state_dict(initial_weights(cfg.init, cfg.ckpt))
+            self.say(f"initialised from {cfg.init}")
+        self.say(f"config {json.dumps(config_dict(cfg, mcfg))}")
+        self.say(f"parameters {sum(p.numel() for p in self.model.parameters())}")
+
+    def say(self, msg):
         line = f"{time.strftime('%Y-%m-%d %H:%M:%S')} {msg}"
-        logf.write(line + "\n")
-        logf.flush()
-        log(line)
+        self.logf.write(line + "\n")
+        self.logf.flush()
+        self._log(line)
 
-    model = build(mcfg).to(cfg.device)
-    groups = [{"params": list(model.parameters())}]
-    if net == "joint" and cfg.stage == "meanshift":  # only here: pretrain checkpoints keep one group
-        h = model.log_bandwidth
-        groups = [{"params": [p for p in model.parameters() if p is not h]},
-                  {"params": [h], "lr_scale": cfg.h_lr_scale, "weight_decay": 0.0}]
-    opt = torch.optim.Adam(groups, lr=cfg.lr, weight_decay=cfg.weight_decay)
-    step, epoch, pos, order, best = 0, 0, 0, None, float("inf")
-    if state is not None:
-        model.load_state_dict(state["model"])
-        opt.load_state_dict(state["opt"])
-        step, epoch, pos, order, best = (state["step"], state["epoch"], state["pos"], state["order"],
-                                         state["best"])
-        say(f"resumed {latest} at step {step}, epoch {epoch}, position {pos}")
-    elif cfg.init:
-        init = torch.load(cfg.init, weights_only=False, map_location="cpu")
-        target = model.state_dict()
-        grown = widen_inputs(init["model"], target)
-        # Layers the new config reshapes otherwise (skin_per_bone's head) start afresh.
-        fresh = [k for k, w in init["model"].items() if k in target and w.shape != target[k].shape]
-        for k in fresh:
-            del init["model"][k]
-        missing = model.load_state_dict(init["model"], strict=False)
-        say(f"initialised from {cfg.init} ({missing}; inputs widened: {grown}; fresh: {fresh})")
-    say(f"config {json.dumps(config_dict(cfg, mcfg))}")
-    say(f"parameters {sum(p.numel() for p in model.parameters())}")
+    def _optimiser(self):
+        groups = [{"params": list(self.model.parameters())}]
+        if self.cfg.net == "joint" and self.cfg.stage == "meanshift":
+            h = self.model.log_bandwidth
+            groups = [{"params": [p for p in self.model.parameters() if p is not h]},
+                      {"params": [h], "lr_scale": self.cfg.h_lr_scale, "weight_decay": 0.0}]
+        return torch.optim.Adam(groups, lr=self.cfg.lr, weight_decay=self.cfg.weight_decay)
 
-    surf = dict(surface_input=mcfg.thickness, cone=mcfg.cone)
-    posed = dict(surf, pose_input=cfg.aug_pose > 0 and net == "joint")
-    train_split = Split(cfg.cache, read_ids(cfg.train_list), net, **posed)
-    variant_splits = [Split(d, train_split.ids, net, **posed) for d in cfg.variants.split(",") if d]
-    val_split = Split(cfg.cache, read_ids(cfg.val_list), net, cfg.val_limit, **surf)
-    if not train_split.samples:
-        raise SystemExit(f"train: no cached samples of {cfg.train_list} in {cfg.cache}")
-    rng = random.Random(cfg.seed * 1000003 + step)
-    full_size = len(train_split.ids)
-    total = cfg.max_steps or cfg.epochs * math.ceil(full_size / cfg.batch)
-    model.train()
+    def checkpoint(self, path, val=None):
+        save(path, model=self.model.state_dict(), opt=self.opt.state_dict(), step=self.step,
+             epoch=self.epoch, pos=self.pos, order=self.order, best=self.best,
+             config=config_dict(self.cfg, self.mcfg), val_loss=val)
 
-    def checkpoint(path, val=None):
-        save(path, model=model.state_dict(), opt=opt.state_dict(), step=step, epoch=epoch, pos=pos,
-             order=order, best=best, config=config_dict(cfg, mcfg), val_loss=val)
+    def adam_step(self, batch, samples, rng, total, acc):
+        """One Adam step over the meshes `batch` (ids into samples); adds the losses to acc."""
+        for g in self.opt.param_groups:
+            g["lr"] = lr_at(self.step, total, self.cfg) * g.get("lr_scale", 1.0)
+        self.opt.zero_grad(set_to_none=True)
+        for mid in batch:
+            loss, parts = loss_fn(self.model, augment(on(samples[mid], self.cfg.device), self.cfg, rng), self.cfg)
+            (loss / len(batch)).backward()
+            for k, v in {"loss": loss.item(), **parts}.items():
+                acc[k] = acc.get(k, 0.0) + v
+            acc["_n"] = acc.get("_n", 0) + 1
+        torch.nn.utils.clip_grad_norm_(self.model.parameters(), self.cfg.clip)
+        self.opt.step()
+        self.step += 1
+        self.pos += len(batch)
 
-    t_log, acc, n_acc, done = time.perf_counter(), {}, 0, False
-    while epoch < cfg.epochs and not done:
-        if order is None:
-            for split in (train_split, val_split, *variant_splits):
-                split.refresh()
-            order = sorted(train_split.samples)
-            random.Random(cfg.seed * 7919 + epoch).shuffle(order)
-            pos = 0
-            say(f"epoch {epoch}: {len(order)} train / {len(val_split.samples)} val samples")
-        while pos < len(order):
-            batch = order[pos: pos + cfg.batch]
-            for g in opt.param_groups:
-                g["lr"] = lr_at(step, total, cfg) * g.get("lr_scale", 1.0)
-            opt.zero_grad(set_to_none=True)
-            for mid in batch:
-                copies = [train_split.samples[mid]] + [v.samples[mid] for v in variant_splits if mid in v.samples]
-                # One copy: no draw, so a run without variants keeps its random stream.
-                sample = copies[rng.randrange(len(copies))] if len(copies) > 1 else copies[0]
-                loss, parts = loss_fn(model, augment(on(sample, cfg.device), cfg, rng), cfg)
-                (loss / len(batch)).backward()
-                for k, v in {"loss": loss.item(), **parts}.items():
-                    acc[k] = acc.get(k, 0.0) + v
-                n_acc += 1
-            torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.clip)
-            opt.step()
-            step += 1
-            pos += len(batch)
-            if step % cfg.log_every == 0:
-                dt = (time.perf_counter() - t_log) / n_acc * 1000
-                say(f"step {step} epoch {epoch} lr {opt.param_groups[0]['lr']:.2e} "
-                    + " ".join(f"{k} {v / n_acc:.4f}" for k, v in acc.items())
-                    + f" | {dt:.0f} ms/mesh")
-                t_log, acc, n_acc = time.perf_counter(), {}, 0
-            if step % cfg.ckpt_every == 0:
-                checkpoint(latest)
-            if cfg.max_steps and step >= cfg.max_steps:
-                done = True
-                break
-        val, parts = evaluate(model, val_split, cfg)
-        say(f"val epoch {epoch} step {step} loss {val:.4f} "
-            + " ".join(f"{k} {v:.4f}" for k, v in parts.items()))
-        if val < best:
-            best = val
-            checkpoint(out_dir / "best.pt", val)
-        if done and pos < len(order):  # stopped mid-epoch by max_steps: scored, but not a whole epoch
-            break
-        epoch, order = epoch + 1, None
-        checkpoint(latest, val)
-    checkpoint(latest)
-    say(f"finished at step {step}, epoch {epoch}, best val {best:.4f}")
-    logf.close()
-    return model, cfg, mcfg
+    def end_epoch(self, val_split):
+        val, parts = evaluate(self.model, val_split, self.cfg)
+        self.say(f"val epoch {self.epoch} step {self.step} loss {val:.4f} "
+                 + " ".join(f"{k} {v:.4f}" for k, v in parts.items()))
+        if val < self.best:
+            self.best = val
+            self.checkpoint(self.dir / "best.pt", val)
+        return val
+
+    def finished(self):
+        cfg = self.cfg
+        return self.epoch >= cfg.epochs or bool(cfg.max_steps and self.step >= cfg.max_steps)
+
+    def train(self):
+        """Train to the end of the schedule, or until max_minutes; -> whether the run is finished."""
+        cfg, t0 = self.cfg, time.perf_counter()
+        if self.finished():
+            self.say(f"already finished at step {self.step}, epoch {self.epoch}")
+            return True
+        train_split = Split(cfg.cache, read_ids(cfg.train_list), cfg.net)
+        val_split = Split(cfg.cache, read_ids(cfg.val_list), cfg.net, cfg.val_limit)
+        if not train_split.samples:
+            raise SystemExit(f"train: no cached samples of {cfg.train_list} in {cfg.cache}")
+        rng = random.Random(cfg.seed * 1000003 + self.step)
+        total = cfg.max_steps or cfg.epochs * math.ceil(len(train_split.ids) / cfg.batch)
+        self.model.train()
+        t_log, acc = time.perf_counter(), {}
+        while not self.finished():
+            if self.order is None:
+                for split in (train_split, val_split):
+                    split.refresh()
+                self.order = sorted(train_split.samples)
+                random.Random(cfg.seed * 7919 + self.epoch).shuffle(self.order)
+                self.pos = 0
+                self.say(f"epoch {self.epoch}: {len(self.order)} train / {len(val_split.samples)} val samples")
+            while self.pos < len(self.order) and not self.finished():
+                self.adam_step(self.order[self.pos: self.pos + cfg.batch], train_split.samples, rng, total, acc)
+                if self.step % cfg.log_every == 0:
+                    n = acc.pop("_n")
+                    dt = (time.perf_counter() - t_log) / n * 1000
+                    self.say(f"step {self.step} epoch {self.epoch} lr {self.opt.param_groups[0]['lr']:.2e} "
+                             + " ".join(f"{k} {v / n:.4f}" for k, v in acc.items()) + f" | {dt:.0f} ms/mesh")
+                    t_log, acc = time.perf_counter(), {}
+                if self.step % cfg.ckpt_every == 0:
+                    self.checkpoint(self.latest)
+                if cfg.max_minutes and not self.finished() and time.perf_counter() - t0 > 60 * cfg.max_minutes:
+                    self.checkpoint(self.latest)
+                    self.say(f"paused after {cfg.max_minutes:g} minutes at step {self.step}, epoch "
+                             f"{self.epoch}, position {self.pos}: run the same command to continue")
+                    return False
+            val = self.end_epoch(val_split)
+            if self.pos >= len(self.order):
+                self.epoch, self.order = self.epoch + 1, None
+            self.checkpoint(self.latest, val)
+        self.say(f"finished at step {self.step}, epoch {self.epoch}, best val {self.best:.4f}")
+        return True
+
+
+def train(net: str, overrides=(), log=print):
+    """One run (see Run): -> (model, TrainConfig, ModelConfig, finished)."""
+    run = Run(net, overrides, log)
+    try:
+        done = run.train()
+    finally:
+        run.logf.close()
+    return run.model, run.cfg, run.mcfg, done
+
+
+# ---- recipes ----------------------------------------------------------------------------------
+
+def read_recipe(path) -> tuple[str, list[dict]]:
+    """A recipe file -> (net, stages). The file is Python that assigns `net` and `stages`, a list
+    of override dicts; each stage's run defaults to the net's name with its index appended
+    (the last stage: the net's name, the run export reads)."""
+    scope: dict = {}
+    exec(compile(Path(path).read_text(), str(path), "exec"), scope)
+    net, stages = scope["net"], [dict(s) for s in scope["stages"]]
+    for i, st in enumerate(stages):
+        st.setdefault("run", net if i == len(stages) - 1 else f"{net}-stage{i}")
+        st["recipe"] = str(Path(path).resolve().relative_to(ROOT)) if Path(path).resolve().is_relative_to(ROOT) else str(path)
+    return net, stages
+
+
+def train_recipe(path, overrides=(), log=print) -> bool:
+    """Run a recipe's stages in order (each resumable; a finished stage returns at once);
+    -> whether every stage is finished (False: paused by max_minutes)."""
+    net, stages = read_recipe(path)
+    extra = dict(_split_pair(p) for p in overrides)
+    for st in stages:
+        _, _, _, done = train(net, {**st, **extra}, log)
+        if not done:
+            return False
+    return True
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--net", required=True, choices=["joint", "bone", "root", "skin"])
+    ap.add_argument("recipe", nargs="?", help="a recipe file (models/recipes/<net>.py)")
+    ap.add_argument("--net", choices=["joint", "bone", "root", "skin"], help="an ad hoc run of one net")
     ap.add_argument("--config", nargs="*", default=[], metavar="KEY=VALUE")
     a = ap.parse_args(argv)
-    train(a.net, a.config)
+    if bool(a.recipe) == bool(a.net):
+        ap.error("give a recipe file or --net, not both")
+    if a.recipe:
+        raise SystemExit(0 if train_recipe(a.recipe, a.config) else 3)
+    _, _, _, done = train(a.net, a.config)
+    raise SystemExit(0 if done else 3)
 
 
 if __name__ == "__main__":

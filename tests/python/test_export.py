@@ -41,14 +41,13 @@ def sample():
 def real_inputs(net, a, mcfg):
     """The inputs the app passes, from the cached features of one character."""
     V, ring, geo, J = a["V"], a["one_ring"], a["geo"], a["J"]
-    surface = (features.surface(V, a["F"], cone=mcfg.cone),) if mcfg.thickness else ()
     if net == "joint":
-        return (V, ring, geo) + surface
+        return (V, ring, geo, features.surface(V, a["F"]))
     if net == "bone":
         return (V, ring, geo, J, a["outside"])
     if net == "root":
         return (V, ring, geo, J)
-    return (a["skin_x"], ring, geo) + surface
+    return (a["skin_x"], ring, geo)
 
 
 def run_both(net, model, mcfg, inputs, path):
@@ -56,26 +55,20 @@ def run_both(net, model, mcfg, inputs, path):
     with torch.no_grad():
         ref = wrapped(*(torch.from_numpy(np.ascontiguousarray(x)) for x in inputs))
     ref = ref if isinstance(ref, tuple) else (ref,)
-    names = [n for n, _, _ in export.tensors(net, mcfg)[0]]
+    names = [n for n, _, _ in export.TENSORS[net][0]]
     sess = ort.InferenceSession(str(path), providers=["CPUExecutionProvider"])
     out = sess.run(None, {n: np.ascontiguousarray(x) for n, x in zip(names, inputs)})
     return [r.numpy() for r in ref], out
 
 
-@pytest.mark.parametrize("net,extra", [("joint", {}), ("joint", dict(thickness=True)),
-                                       ("joint", dict(thickness=True, cone=True)), ("bone", {}),
-                                       ("root", {}), ("skin", {}), ("skin", dict(skin_derived=True)),
-                                       ("skin", dict(skin_derived=True, skin_pairs=True)),
-                                       ("skin", dict(skin_derived=True, skin_pairs=True, skin_per_bone=True)),
-                                       ("skin", dict(skin_derived=True, skin_pairs=True, skin_per_bone=True,
-                                                     thickness=True))])
-def test_onnx_round_trip_matches_pytorch(net, extra, sample, tmp_path):
+@pytest.mark.parametrize("net", ["joint", "bone", "root", "skin"])
+def test_onnx_round_trip_matches_pytorch(net, sample, tmp_path):
     torch.manual_seed(1)
-    cfg = model_config(net, **TINY, **extra)
+    cfg = model_config(net, **TINY)
     model = build(cfg)
     ckpt = tmp_path / "tiny.pt"
-    torch.save(dict(model=model.state_dict(), config=dict(model=cfg.__dict__), step=7, epoch=1,
-                    val_loss=0.5), ckpt)
+    torch.save(dict(model=model.state_dict(), config=dict(model=cfg.__dict__, recipe="models/recipes/x.py"),
+                    step=7, epoch=1, val_loss=0.5), ckpt)
     path = export.export(net, ckpt, tmp_path)
     ref, out = run_both(net, model, cfg, real_inputs(net, sample, cfg), path)
     for r, o in zip(ref, out):
@@ -83,9 +76,7 @@ def test_onnx_round_trip_matches_pytorch(net, extra, sample, tmp_path):
         np.testing.assert_allclose(o, r, atol=1e-4, rtol=1e-4)
     meta = {p.key: p.value for p in onnx.load(str(path)).metadata_props}
     assert meta["steps"] == "7" and json.loads(meta["config"])["model"]["net"] == net
-    assert meta["git_commit"]
-    # The app computes the cone only when the metadata asks for it.
-    assert (json.loads(meta["feature_config"])["surface_cone_rays"] > 0) == cfg.cone
+    assert meta["git_commit"] and meta["recipe"] == "models/recipes/x.py"
 
 
 def test_tensors_json_is_current():
@@ -105,7 +96,7 @@ def test_committed_model_is_the_definition_in_the_repo(path, sample):
     params = {"net." + k: v for k, v in model.state_dict().items()}
     assert {k: v.shape for k, v in init.items()} == {k: tuple(v.shape) for k, v in params.items()}
     net = path.stem
-    ins, outs = export.tensors(net, mcfg)
+    ins, outs = export.TENSORS[net]
     assert [i.name for i in m.graph.input] == [n for n, _, _ in ins]
     assert [o.name for o in m.graph.output] == [n for n, _, _ in outs]
     # The rebuilt network with the ONNX weights computes what onnxruntime computes.
@@ -113,3 +104,22 @@ def test_committed_model_is_the_definition_in_the_repo(path, sample):
     ref, out = run_both(net, model, mcfg, real_inputs(net, sample, mcfg), path)
     for r, o in zip(ref, out):
         np.testing.assert_allclose(o, r, atol=1e-4, rtol=1e-4)
+
+
+@pytest.mark.skipif(not COMMITTED, reason="no committed models/onnx/*.onnx yet")
+@pytest.mark.parametrize("path", COMMITTED, ids=[p.stem for p in COMMITTED])
+def test_a_shipped_network_names_a_recipe_that_exists(path):
+    # Networks exported before the recipes existed name none; models/onnx/README.md lists them.
+    meta = {p.key: p.value for p in onnx.load(str(path), load_external_data=False).metadata_props}
+    recipe = meta.get("recipe", "")
+    if recipe:
+        assert (ROOT / recipe).is_file(), f"{path.name} names the missing recipe {recipe}"
+        assert json.loads(meta["config"])["recipe"] == recipe
+
+
+def test_a_config_of_another_architecture_is_refused():
+    config = {"model": {**model_config("skin", **TINY).__dict__, "skin_per_bone": False}}
+    with pytest.raises(ValueError, match="no longer builds"):
+        export.model_from_config(config)
+    config["model"]["skin_per_bone"] = True
+    export.model_from_config(config)

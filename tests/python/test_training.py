@@ -82,27 +82,6 @@ def test_features_are_consistent():
     assert (a["parents"] < 0).sum() == 1
 
 
-@needs_samples
-@needs_core
-def test_a_coarser_copy_is_simplified_to_its_share():
-    full = features.compute(SAMPLES / "quadruped.glb")
-    coarse = features.compute(SAMPLES / "quadruped.glb", vertex_fraction=0.4)
-    assert len(coarse["V"]) <= 0.4 * len(full["V"]) + 1 and bool(coarse["simplified"])
-    assert np.array_equal(coarse["J"], full["J"]) and np.allclose(coarse["skin_w"].sum(1), 1, atol=1e-5)
-
-
-def test_steps_draw_from_the_coarser_copies(cache, tmp_path, monkeypatch):
-    coarse = tmp_path / "coarse"
-    coarse.mkdir()
-    for n in NAMES:
-        np.savez_compressed(coarse / f"{n}.npz", **features.compute(SAMPLES / f"{n}.glb", vertex_fraction=0.4))
-    seen, loss_fn = [], train.loss_fn
-    monkeypatch.setattr(train, "loss_fn", lambda model, s, cfg: (seen.append(len(s["V"])), loss_fn(model, s, cfg))[1])
-    train.train("joint", tiny(cache, tmp_path / "ckpt", "joint", 12, variants=coarse), log=lambda s: None)
-    full = {len(train.load_sample(cache / f"{n}.npz", "joint")["V"]) for n in NAMES}
-    assert full & set(seen) and set(seen) - full  # both resolutions were trained on
-
-
 def test_overrides_reject_unknown_keys():
     assert train.parse_overrides(["lr=1e-4", "conv=(4,8)"]) == ({"lr": 1e-4}, {"conv": (4, 8)})
     with pytest.raises(ValueError, match="unknown config key"):
@@ -118,30 +97,27 @@ def tiny(cache, ckpt, net, steps, **extra):
 
 
 @pytest.mark.parametrize("net,extra", [("joint", {}), ("bone", {}), ("root", {}), ("skin", {}),
-                                       ("joint", dict(stage="meanshift", ms_cover_weight="0.5")),
-                                       ("joint", dict(aug_pose="1", thickness="true")),
-                                       ("skin", dict(skin_derived="true", skin_per_bone="true"))])
+                                       ("joint", dict(stage="meanshift"))])
 def test_a_few_steps_lower_the_loss(net, extra, cache, tmp_path):
     # The validation list is the training list: before vs after on the same two meshes.
-    model, cfg, _ = train.train(net, tiny(cache, tmp_path, net, 1, **extra), log=lambda s: None)
+    model, cfg, _, done = train.train(net, tiny(cache, tmp_path, net, 1, **extra), log=lambda s: None)
+    assert done
     split = train.Split(cache, train.read_ids(cache / "ids.txt"), net)
     before, parts = train.evaluate(model, split, cfg)
     assert ("cover" in parts) == ("stage" in extra)
-    model, cfg, _ = train.train(net, tiny(cache, tmp_path, net, 25, **extra), log=lambda s: None)
+    model, cfg, _, _ = train.train(net, tiny(cache, tmp_path, net, 25, **extra), log=lambda s: None)
     after = train.evaluate(model, split, cfg)[0]
     assert after < 0.9 * before, (before, after)
 
 
 @pytest.mark.skipif(not torch.cuda.is_available(), reason="no CUDA device (the GPU machine runs this)")
-@pytest.mark.parametrize("net,extra", [("joint", dict(stage="meanshift", ms_cover_weight="0.5", thickness="true")),
-                                       ("bone", {}), ("root", {}),
-                                       ("skin", dict(skin_derived="true", skin_per_bone="true", thickness="true"))])
+@pytest.mark.parametrize("net,extra", [("joint", dict(stage="meanshift")), ("bone", {}), ("root", {}), ("skin", {})])
 def test_training_on_cuda_matches_the_cpu(net, extra, cache, tmp_path):
     # One step from the same seed: the same loss on either device, and a checkpoint the CPU loads.
     lines = {}
     for device in ("cpu", "cuda"):
         over = tiny(cache, tmp_path / device, net, 1, device=device, **extra)
-        model, cfg, _ = train.train(net, over, log=lambda s: None)
+        model, cfg, _, _ = train.train(net, over, log=lambda s: None)
         split = train.Split(cache, train.read_ids(cache / "ids.txt"), net)
         lines[device] = train.evaluate(model, split, cfg)[0]
         torch.load(tmp_path / device / net / "latest.pt", map_location="cpu", weights_only=False)
@@ -158,34 +134,65 @@ def test_training_resumes_from_latest(cache, tmp_path):
     assert torch.load(tmp_path / "root" / "latest.pt", weights_only=False)["step"] == 5
 
 
-@pytest.mark.parametrize("net,extra", [("joint", "thickness=true"), ("joint", "thickness=true cone=true"),
-                                       ("skin", "skin_derived=true"),
-                                       ("skin", "skin_pairs=true"), ("skin", "thickness=true")])
-def test_a_checkpoint_starts_a_wider_input_as_the_same_function(net, extra, cache, tmp_path):
-    # init= from a run without the extra inputs: their weights start at zero, so before any step
-    # the widened network computes what the checkpoint does, and then it trains.
-    model, cfg, _ = train.train(net, tiny(cache, tmp_path, net, 3), log=lambda s: None)
-    run = f"run={net}-wide"
-    init = f"init={tmp_path / net / 'latest.pt'}"
+def test_a_run_in_slices_pauses_at_a_checkpoint_and_continues(cache, tmp_path):
+    # max_minutes tiny: every call pauses after its first Adam step; calls continue until the end.
+    over = tiny(cache, tmp_path, "bone", 4, max_minutes="1e-6")
+    steps = []
+    for _ in range(10):
+        _, _, _, done = train.train("bone", over, log=lambda s: None)
+        steps.append(torch.load(tmp_path / "bone" / "latest.pt", weights_only=False)["step"])
+        if done:
+            break
+    assert done and steps == [1, 2, 3, 4]
     lines = []
-    over = tiny(cache, tmp_path, net, 1, **dict(e.split("=") for e in extra.split())) + [run, init, "lr=0"]
-    wide, wcfg, _ = train.train(net, over, log=lines.append)
-    assert any("inputs widened: [" in l and "weight" in l for l in lines)
-    split = train.Split(cache, train.read_ids(cache / "ids.txt"), net)
-    wsplit = train.Split(cache, train.read_ids(cache / "ids.txt"), net, cone="cone=true" in extra)
-    a, b = train.evaluate(model, split, cfg)[0], train.evaluate(wide, wsplit, wcfg)[0]
-    assert abs(a - b) < 1e-5 * max(1.0, abs(a)), (a, b)
+    assert train.train("bone", over, log=lines.append)[3]
+    assert any("already finished" in l for l in lines)
 
 
-def test_a_per_bone_head_starts_from_a_checkpoint_of_the_k_logit_head(cache, tmp_path):
-    train.train("skin", tiny(cache, tmp_path, "skin", 2, skin_derived="true"), log=lambda s: None)
+def test_a_recipe_runs_its_stages_in_order(cache, tmp_path):
+    # Stage 1 starts from stage 0's best.pt; the recipe is recorded in each stage's config.
+    recipe = tmp_path / "tiny_joint.py"
+    recipe.write_text('net = "joint"\nstages = [dict(max_steps=2), '
+                      'dict(stage="meanshift", init="joint-stage0", max_steps=2)]\n')
+    common = [o for o in tiny(cache, tmp_path / "ckpt", "joint", 2) if not o.startswith("max_steps=")]
     lines = []
-    over = tiny(cache, tmp_path, "skin", 2, skin_derived="true", skin_per_bone="true",
-                run="skin-per-bone", init=tmp_path / "skin" / "latest.pt")
-    train.train("skin", over, log=lines.append)
-    start = next(l for l in lines if "initialised from" in l)
-    assert "'head.0.0.weight'" in start.split("fresh:")[0]          # widened: context first, bone after
-    assert "'head.2.weight'" in start.split("fresh:")[1]            # k logits -> 1 score: afresh
+    assert train.train_recipe(recipe, common, log=lines.append)
+    assert any(l.endswith("initialised from joint-stage0") for l in lines)
+    for run, stage in (("joint-stage0", "pretrain"), ("joint", "meanshift")):
+        state = torch.load(tmp_path / "ckpt" / run / "latest.pt", weights_only=False)
+        assert state["config"]["stage"] == stage and state["config"]["recipe"] == str(recipe)
+
+
+def test_every_recipe_names_its_net_and_known_keys():
+    for path in sorted((ROOT / "models" / "recipes").glob("*.py")):
+        net, stages = train.read_recipe(path)
+        assert net in ("joint", "bone", "root", "skin") and stages, path
+        for st in stages:
+            t, m = train.parse_overrides({k: v for k, v in st.items()})  # raises on an unknown key
+            assert t["recipe"] == f"models/recipes/{path.name}"
+        if path.stem == net:  # a shipped network's recipe: its last run is what export reads
+            assert stages[-1]["run"] == net
+
+
+@needs_core
+def test_fine_tuning_can_start_from_a_shipped_onnx(cache, tmp_path):
+    onnx_file = ROOT / "models" / "onnx" / "root.onnx"
+    if not onnx_file.exists():
+        pytest.skip("models/onnx/root.onnx absent")
+    pytest.importorskip("onnx")
+    from models.rignet import export
+    import json as _json
+    import onnx as _onnx
+    meta = {p.key: p.value for p in _onnx.load(str(onnx_file)).metadata_props}
+    widths = _json.loads(meta["config"])["model"]
+    over = [o for o in tiny(cache, tmp_path, "root", 1) if o.split("=")[0] not in TINY]
+    over += [f"{k}={tuple(widths[k])}" for k in ("conv", "pair", "head")] + [f"code={widths['code']}"]
+    over += [f"init={onnx_file}", "lr=0", "dropout=0"]
+    model, cfg, _, _ = train.train("root", over, log=lambda s: None)
+    shipped, _ = export.model_from_config(_json.loads(meta["config"]))
+    shipped.load_state_dict(train.onnx_state_dict(onnx_file))
+    for (k, a), (_, b) in zip(sorted(model.state_dict().items()), sorted(shipped.state_dict().items())):
+        assert torch.equal(a, b), k
 
 
 def test_bone_pair_features_find_the_chain_through_a_joint():
@@ -221,55 +228,3 @@ def test_differentiable_mean_shift_collapses_clusters():
     assert spread(x) < 0.2 * spread(q.detach())
     x.sum().backward()
     assert torch.isfinite(q.grad).all()
-
-
-def test_the_mirror_augmentation_swaps_left_and_right():
-    import random
-    g = torch.Generator().manual_seed(0)
-    n = torch.nn.functional.normalize(torch.randn(5, 3, generator=g), dim=1)
-    s = dict(V=torch.rand(5, 3, generator=g), J=torch.rand(2, 3, generator=g), one_ring=torch.zeros(5, 1),
-             S=torch.cat([n, torch.rand(5, 1, generator=g)], dim=1))
-    flip = torch.tensor([-1.0, 1.0, 1.0])
-    for p, mirrored in ((1.0, True), (0.0, False)):
-        cfg = train.TrainConfig(net="joint", aug_rot_deg=0.0, aug_scale=0.0, aug_mirror=p)
-        out = train.augment(s, cfg, random.Random(0))
-        want = flip if mirrored else torch.ones(3)
-        assert torch.allclose(out["V"], s["V"] * want) and torch.allclose(out["J"], s["J"] * want)
-        assert torch.allclose(out["S"][:, :3], s["S"][:, :3] * want) and torch.equal(out["S"][:, 3], s["S"][:, 3])
-
-
-def test_the_cone_offset_turns_and_scales_with_the_mesh():
-    import random
-    g = torch.Generator().manual_seed(0)
-    n = torch.nn.functional.normalize(torch.randn(5, 3, generator=g), dim=1)
-    S = torch.cat([n, torch.rand(5, 1, generator=g), -0.1 * n, torch.rand(5, 1, generator=g)], dim=1)
-    s = dict(V=torch.rand(5, 3, generator=g), J=torch.rand(2, 3, generator=g), one_ring=torch.zeros(5, 1), S=S)
-    cfg = train.TrainConfig(net="joint", aug_rot_deg=30.0, aug_scale=0.2)
-    out = train.augment(s, cfg, random.Random(3))
-    # M: the turn times the scale k that moved the vertices; normals only turn, the offset does both.
-    M, k = torch.linalg.lstsq(s["V"], out["V"]).solution, out["S"][0, 3] / S[0, 3]
-    assert torch.allclose(out["S"][:, :3], S[:, :3] @ (M / k), atol=1e-4)
-    assert torch.allclose(out["S"][:, 4:7], S[:, 4:7] @ M, atol=1e-4)
-    assert torch.allclose(out["S"][:, 7], S[:, 7] * k, atol=1e-5) and abs(k - 1) > 1e-3
-
-
-def test_a_random_pose_turns_bones_rigidly_and_carries_the_skin():
-    import random
-    from models.rignet.pose import random_pose
-    # A chain root -> a -> b along y; vertex 0 follows a alone, vertex 1 b alone, vertex 2 half each.
-    J = torch.tensor([[0.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 2.0, 0.0]])
-    parents = np.array([-1, 0, 1])
-    V = torch.tensor([[0.1, 1.5, 0.0], [0.1, 2.5, 0.0], [0.1, 2.0, 0.0]])
-    bones = np.array([[1, 2], [2, 1], [1, 2]], np.int32)
-    w = torch.tensor([[1.0, 0.0], [1.0, 0.0], [0.5, 0.5]])
-    same_V, same_J = random_pose(V, J, parents, bones, w, 0.0, random.Random(0))
-    assert torch.allclose(same_V, V) and torch.equal(same_J, J)
-    P, Q = random_pose(V, J, parents, bones, w, 40.0, random.Random(5))
-    assert torch.equal(Q[:2], J[:2])  # the root does not turn, so a stays; b moves with a's turn
-    assert not torch.allclose(Q[2], J[2])
-    for j, p in ((1, 0), (2, 1)):
-        assert torch.isclose((Q[j] - Q[p]).norm(), (J[j] - J[p]).norm(), atol=1e-6)
-    # Vertex 0 turns with a about a's position (its distance to a is kept), vertex 1 with b.
-    assert torch.isclose((P[0] - Q[1]).norm(), (V[0] - J[1]).norm(), atol=1e-6)
-    assert torch.isclose((P[1] - Q[2]).norm(), (V[1] - J[2]).norm(), atol=1e-6)
-    assert not torch.allclose(P[0], V[0])
