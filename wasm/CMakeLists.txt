@@ -15,8 +15,6 @@ option(RIGNET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(RIGNET_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(RIGNET_TESTS "Build the GoogleTest suite" ON)
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-
 file(GLOB RIGNET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(SORT RIGNET_SOURCES)
 
@@ -30,14 +28,11 @@ endif()
 
 add_library(rignet_core_objects OBJECT ${RIGNET_SOURCES})
 target_include_directories(rignet_core_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(rignet_core_objects PUBLIC Eigen3::Eigen)
 target_compile_options(rignet_core_objects PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 add_library(rignet_core SHARED $<TARGET_OBJECTS:rignet_core_objects>)
-target_link_libraries(rignet_core PUBLIC Eigen3::Eigen)
 add_library(rignet_core_static STATIC $<TARGET_OBJECTS:rignet_core_objects>)
 target_include_directories(rignet_core_static PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rignet_core_static PUBLIC Eigen3::Eigen)
 
 # A small CLI over the same library: `rignet_core_bench` times each step natively.
 file(GLOB RIGNET_TOOLS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
@@ -72,9 +67,8 @@ if(RIGNET_TESTS)
       set(node_path /usr/share/nodejs)  # Debian's em++ needs it (acorn)
     endif()
     set(emxx ${CMAKE_COMMAND} -E env NODE_PATH=${node_path} ${RIGNET_EMXX})
-    set(em_flags -std=c++17 -O3 -msimd128 -fwasm-exceptions -DNDEBUG -DEIGEN_DONT_PARALLELIZE)
-    set(em_includes -I${CMAKE_CURRENT_SOURCE_DIR}/include -I${CMAKE_CURRENT_SOURCE_DIR}/src
-                    -I${EIGEN3_INCLUDE_DIR})
+    set(em_flags -std=c++17 -O3 -msimd128 -fwasm-exceptions -DNDEBUG)
+    set(em_includes -I${CMAKE_CURRENT_SOURCE_DIR}/include -I${CMAKE_CURRENT_SOURCE_DIR}/src)
     file(GLOB RIGNET_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.h
          ${CMAKE_CURRENT_SOURCE_DIR}/include/*.h ${CMAKE_CURRENT_SOURCE_DIR}/tests/fixtures.h)
     set(em_objects)

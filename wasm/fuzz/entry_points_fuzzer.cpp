@@ -31,8 +31,6 @@ static void exercise(const float* V, int nV, const int* F, int nF, const FuzzMes
   rn_inside(V, nV, F, nF, J.data(), nJ, inside.data());
   std::vector<float> normals(3 * size_t(nV)), thickness(nV);
   rn_vertex_thickness(V, nV, F, nF, 1.0f, normals.data(), thickness.data());
-  std::vector<float> cone(4 * size_t(nV));
-  rn_cone_thickness(V, nV, F, nF, normals.data(), 1.0f, 9, 30.0f, cone.data());
   std::vector<float> frac(nJ);
   std::vector<float> J2(J.rbegin(), J.rend());  // a second point set of the same size
   rn_segment_outside_fraction(V, nV, F, nF, J.data(), J2.data(), nJ, 5, frac.data());

@@ -225,16 +225,6 @@ int rn_local_shape_diameter(const float* V, int nV, const int* F, int nF, const 
 int rn_vertex_thickness(const float* V, int nV, const int* F, int nF, float max_thickness,
                         float* normal_out, float* thickness_out);
 
-/* Joint-network input beside rn_vertex_thickness: for each vertex a cone of n_rays rays (1..64)
- * into the shape, the axis -normal (normals #V x 3, e.g. rn_vertex_thickness's; need not be unit)
- * and n_rays - 1 evenly around it at half_angle degrees (0 <= half_angle < 90), each to the first
- * face not incident to the vertex, its length capped at max_thickness (> 0). out #V x 4: the mean
- * over the rays that hit of direction x length / 2 (the offset from the vertex to the middle of
- * the shape as the cone sees it), then the mean length (the shape diameter); all 0 where no ray
- * hits or the normal is zero. */
-int rn_cone_thickness(const float* V, int nV, const int* F, int nF, const float* normals,
-                      float max_thickness, int n_rays, float half_angle, float* out);
-
 /* ------------------------------------------------------------------------------------------ */
 /* 7. Joints by attention-weighted mean-shift                                                  */
 /* ------------------------------------------------------------------------------------------ */

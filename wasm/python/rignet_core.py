@@ -53,7 +53,6 @@ _SIGNATURES = {
     "rn_attention_mask": [_f32p, _int, _i32p, _int, _f32p, _i32p, _int, _int, _float, _u8p],
     "rn_local_shape_diameter": [_f32p, _int, _i32p, _int, _f32p, _i32p, _int, _int, _f32p],
     "rn_vertex_thickness": [_f32p, _int, _i32p, _int, _float, _f32p, _f32p],
-    "rn_cone_thickness": [_f32p, _int, _i32p, _int, _f32p, _float, _int, _float, _f32p],
     "rn_mean_shift": [_f32p, _f32p, _int, _float, _float, _int, _float, _int, _f32p, _f32p, _i32ref],
     "rn_minimum_spanning_tree": [_f32p, _int, _int, _f32p, _int, _i32p],
     "rn_skin_features": [_f32p, _int, _f32p, _i32p, _int, _f32p, _int, _i32p, _f32p],
@@ -319,14 +318,6 @@ def vertex_thickness(V, F, max_thickness: float = 1.0):
     thickness = np.zeros(max(len(V), 1), np.float32)
     _call("rn_vertex_thickness", V, len(V), F, len(F), max_thickness, normals, thickness)
     return normals[: len(V)], thickness[: len(V)]
-
-
-def cone_thickness(V, F, normals, max_thickness: float = 1.0, n_rays: int = 9, half_angle: float = 30.0):
-    """-> #V x 4: mean offset to the middle of the cone's rays (xyz), their mean length."""
-    V, F, normals = _points(V), _faces(F), _points(normals)
-    out = np.zeros((max(len(V), 1), 4), np.float32)
-    _call("rn_cone_thickness", V, len(V), F, len(F), normals, max_thickness, n_rays, half_angle, out)
-    return out[: len(V)]
 
 
 # ---- 7. mean shift ------------------------------------------------------------------------------

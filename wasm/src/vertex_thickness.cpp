@@ -10,14 +10,42 @@
 // capped at max_thickness; 0 when the ray leaves the mesh (an open sheet) or the normal is zero.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "bvh.h"
 #include "check.h"
 #include "guard.h"
-#include "ray_past_vertex.h"
 #include "rignet_core.h"
 #include "vec3.h"
+
+namespace {
+
+// A ray leaving a vertex can graze the vertex's own faces (at t ~ 0, or along a crease): that many
+// such hits are stepped over before the ray counts as lost.
+constexpr int kMaxIncidentSkips = 8;
+
+bool face_has_vertex(const int* F, int f, int v) {
+  return F[3 * f] == v || F[3 * f + 1] == v || F[3 * f + 2] == v;
+}
+
+// Distance from V[v] along the unit direction dir to the first face not incident to v, or -1
+// when the ray leaves the mesh first.
+double ray_past_vertex(const rn::Bvh& bvh, const float* V, const int* F, int v, const float dir[3]) {
+  float origin[3] = {V[3 * v], V[3 * v + 1], V[3 * v + 2]};
+  const float inf = std::numeric_limits<float>::infinity();
+  double travelled = 0;
+  for (int k = 0; k <= kMaxIncidentSkips; ++k) {
+    const rn::RayHit hit = bvh.closest_hit(origin, dir, inf);
+    if (hit.face < 0) return -1;
+    if (!face_has_vertex(F, hit.face, v)) return travelled + hit.t;
+    travelled += hit.t;  // grazing our own face: step past it and go on
+    for (int c = 0; c < 3; ++c) origin[c] += hit.t * dir[c];
+  }
+  return -1;
+}
+
+}  // namespace
 
 extern "C" int rn_vertex_thickness(const float* V, int nV, const int* F, int nF, float max_thickness,
                                    float* normal_out, float* thickness_out) {
@@ -55,7 +83,7 @@ extern "C" int rn_vertex_thickness(const float* V, int nV, const int* F, int nF,
       rn::store_vec3(n, out);
       float dir[3];
       rn::store_vec3(n * -1.0, dir);
-      const double t = rn::ray_past_vertex(bvh, V, F, v, dir);
+      const double t = ray_past_vertex(bvh, V, F, v, dir);
       if (t >= 0) thickness_out[v] = float(std::min(t, double(max_thickness)));
     }
     return RN_OK;

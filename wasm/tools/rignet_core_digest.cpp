@@ -261,12 +261,8 @@ int main() {
     mix(rn_vertex_thickness(V, nV, F, nF, 1.0f, normals.data(), thickness.data()));
     mix(normals);
     mix(thickness);
-    print("rn_vertex_thickness");
-    std::vector<float> cone(4 * size_t(nV));
-    mix(rn_cone_thickness(V, nV, F, nF, normals.data(), 1.0f, 9, 30.0f, cone.data()));
-    mix(cone);
   }
-  print("rn_cone_thickness");
+  print("rn_vertex_thickness");
 
   // 7. Mean-shift: spread points (the normalised vertices, symmetric and not), collapsed
   // clusters, and h = 0.
