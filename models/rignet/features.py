@@ -2,7 +2,7 @@
 geometry core (wasm/, through its ctypes binding): the browser calls the same C++ code as WebAssembly,
 so a network sees the same features in training and in the app.
 
-    python -m models.rignet.features [--ids train.txt val.txt] [--jobs N] [--out DIR]
+    python -m models.rignet.features [--ids train.txt val.txt] [--jobs N] [--out DIR] [--pack FILE]
 
 (scripts/build-cache wraps this) writes DIR/<id>.npz, one compressed file per character, outside the
 repository (${RIGNET_CACHE:-/work/cache/rignet-v1}). It is resumable: a finished file is skipped, a
@@ -95,8 +95,10 @@ def surface(V, F, cfg: FeatureConfig = FeatureConfig()) -> np.ndarray:
     return np.concatenate([normals, thickness[:, None]], axis=1)
 
 
-def compute(path, cfg: FeatureConfig = FeatureConfig()) -> dict:
-    """One rigged GLB -> the arrays listed in the module doc."""
+def prepare(path, cfg: FeatureConfig = FeatureConfig()) -> dict:
+    """One rigged GLB -> the mesh the networks see and its reference rig: repaired, normalised and,
+    above the vertex budget, simplified with the weights carried along. V #V x 3, F #F x 3, J #J x 3,
+    parents #J, W #V x #J (rows sum to 1), transform, n_source_vertices, simplified."""
     core = load_core()
     rig = read_rig(path)
     V, F, vmap, _ = core.repair_mesh(rig.V, rig.F, cfg.weld)
@@ -104,36 +106,48 @@ def compute(path, cfg: FeatureConfig = FeatureConfig()) -> dict:
     transform = core.normalization(V)
     V = core.apply_normalization(V, transform)
     J = core.apply_normalization(rig.J, transform)
-    budget = cfg.vertex_budget
-    simplified = len(V) > budget
+    simplified = len(V) > cfg.vertex_budget
     if simplified:
-        Vs, Fs = core.simplify(V, F, budget)
+        Vs, Fs = core.simplify(V, F, cfg.vertex_budget)
         face, bary, _ = core.closest_points(V, F, Vs)
         W = carry_weights(core.interpolate_attributes(F, W, face, bary), np.arange(len(Vs)), len(Vs))
         V, F = Vs, Fs
+    return dict(V=V, F=F, J=J, parents=rig.parents, W=W, transform=transform,
+                n_source_vertices=np.int32(len(rig.V)), simplified=np.bool_(simplified))
+
+
+def derive(prep: dict, cfg: FeatureConfig = FeatureConfig()) -> dict:
+    """A prepared character (prepare, or one read back from a pack) -> the arrays of the module doc."""
+    core = load_core()
+    V, F, J, parents = prep["V"], prep["F"], prep["J"], prep["parents"]
     nV, nJ = len(V), len(J)
     one_ring = core.one_ring(F, nV, cfg.ring_k)
     geo = core.geodesic_neighbors(V, F, cfg.geo_radius, cfg.geo_k, cfg.seed)
-    mask = core.attention_mask(V, F, J, rig.parents, cfg.attn_rays, cfg.attn_radius)
-    D = core.volumetric_geodesic(V, F, J, rig.parents)
-    bones, skin_x = core.skin_features(V, J, rig.parents, D, cfg.skin_k)
+    mask = core.attention_mask(V, F, J, parents, cfg.attn_rays, cfg.attn_radius)
+    D = core.volumetric_geodesic(V, F, J, parents)
+    bones, skin_x = core.skin_features(V, J, parents, D, cfg.skin_k)
     ii, jj = np.triu_indices(nJ, 1)
     frac = core.segment_outside_fraction(V, F, J[ii], J[jj], cfg.outside_samples)
     outside = np.zeros((nJ, nJ), np.float32)
     outside[ii, jj] = outside[jj, ii] = frac
-    return dict(V=V, F=F, one_ring=one_ring, geo=geo, J=J, parents=rig.parents,
+    return dict(V=V, F=F, one_ring=one_ring, geo=geo, J=J, parents=parents,
                 attn_mask=mask.astype(np.uint8), skin_bones=bones, skin_x=skin_x,
-                skin_w=skin_target(W, bones), outside=outside, transform=transform,
-                n_source_vertices=np.int32(len(rig.V)), simplified=np.bool_(simplified),
+                skin_w=skin_target(prep["W"], bones), outside=outside, transform=prep["transform"],
+                n_source_vertices=prep["n_source_vertices"], simplified=prep["simplified"],
                 config=np.array(json.dumps(asdict(cfg))))
 
 
+def compute(path, cfg: FeatureConfig = FeatureConfig()) -> dict:
+    """One rigged GLB -> the arrays listed in the module doc."""
+    return derive(prepare(path, cfg), cfg)
+
+
 def _build_one(args):
-    model_id, out_dir, cfg = args
+    model_id, out_dir, cfg, prep = args
     target = out_dir / f"{model_id}.npz"
     t0 = time.perf_counter()
     try:
-        arrays = compute(DATA / "glb" / f"{model_id}.glb", cfg)
+        arrays = derive(prep, cfg) if prep is not None else compute(DATA / "glb" / f"{model_id}.glb", cfg)
         tmp = out_dir / f".{model_id}.{os.getpid()}.tmp.npz"
         np.savez_compressed(tmp, **arrays)
         os.replace(tmp, target)
@@ -145,8 +159,10 @@ def _build_one(args):
         return model_id, time.perf_counter() - t0, 0, 0, detail
 
 
-def build_cache(ids, out_dir: Path, jobs: int = os.cpu_count() or 1, cfg: FeatureConfig = FeatureConfig()):
-    """Compute the missing <id>.npz files with `jobs` processes; returns (built, failed) counts."""
+def build_cache(ids, out_dir: Path, jobs: int = os.cpu_count() or 1, cfg: FeatureConfig = FeatureConfig(),
+                prepared: dict | None = None):
+    """Compute the missing <id>.npz files with `jobs` processes, from the GLBs or from prepared
+    characters ({id: prepare(...)}, e.g. read from a pack); returns (built, failed) counts."""
     import multiprocessing as mp
 
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -157,7 +173,7 @@ def build_cache(ids, out_dir: Path, jobs: int = os.cpu_count() or 1, cfg: Featur
     with open(out_dir / "timings.tsv", "a") as tlog, open(out_dir / "failed.tsv", "a") as flog, \
             mp.get_context("fork").Pool(jobs, maxtasksperchild=50) as pool:
         for n, (mid, dt, nsrc, nv, err) in enumerate(
-                pool.imap_unordered(_build_one, [(i, out_dir, cfg) for i in todo]), 1):
+                pool.imap_unordered(_build_one, [(i, out_dir, cfg, prepared and prepared[i]) for i in todo]), 1):
             if err:
                 failed += 1
                 flog.write(f"{mid}\t{err}\n")
@@ -180,7 +196,13 @@ def main(argv=None):
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="processes (default: one per core)")
     ap.add_argument("--out", default=str(CACHE))
     ap.add_argument("--limit", type=int, default=0, help="build at most this many (0: all)")
+    ap.add_argument("--pack", help="build from this pack (models/rignet/pack.py) instead of the GLBs")
     a = ap.parse_args(argv)
+    prepared = None
+    if a.pack:
+        from .pack import decode
+        prepared = decode(np.load(a.pack))
+        a.ids = a.ids if a.ids != ap.get_default("ids") else sorted(prepared)
     ids = []
     for item in a.ids:
         ids += Path(item).read_text().split() if Path(item).is_file() else [item]
@@ -188,7 +210,7 @@ def main(argv=None):
     ids = list(np.random.default_rng(0).permutation(ids))
     if a.limit:
         ids = ids[: a.limit]
-    built, failed = build_cache(ids, Path(a.out), a.jobs)
+    built, failed = build_cache(ids, Path(a.out), a.jobs, prepared=prepared)
     print(f"build-cache: built {built}, failed {failed}", flush=True)
 
 
