@@ -1,8 +1,8 @@
 """The training set as one compact file, to carry to a machine that has no copy of the data (a lent
 GPU machine takes the working tree plus at most 64 MiB).
 
-    python -m models.rignet.pack --out /work/cache/pack.npz [--ids train.txt val.txt] [--jobs N]
-    python -m models.rignet.features --pack /work/cache/pack.npz --out DIR   # there: the cache
+    python -m models.rignet.pack --out .carry/pack.npz [--train train.txt --val val.txt] [--jobs N]
+    scripts/train-slice models/recipes/joint.py    # there: the cache from the pack, then a slice
 
 It holds each character as `features.prepare` leaves it (repaired, normalised, simplified to the
 vertex budget: the mesh the networks see, with its reference rig), not the derived features: those
@@ -13,7 +13,7 @@ extent, below the 1e-6-of-the-diagonal weld only on meshes smaller than that), f
 and renormalised. A character's features from the pack therefore differ from the GLB's by that
 quantisation, which is far below what the networks resolve.
 
-One .npz of flat arrays: ids; nv, nf, nj (per character); lo, hi (#C x 3 bounding boxes); V (#V x 3
+One .npz of flat arrays: ids, split (the list each id came from: train or val); nv, nf, nj (per character); lo, hi (#C x 3 bounding boxes); V (#V x 3
 uint16), F (#F x 3 uint16), J (#J x 3 f32), parents (#J int16), W_idx (#V x top uint8 joint
 indices), W (#V x top uint16 weights); transform (#C x 4), n_source_vertices (#C), simplified (#C).
 """
@@ -39,8 +39,8 @@ def _prepare_one(args):
         return model_id, f"{type(e).__name__}: {e}"
 
 
-def encode(prepared: dict[str, dict], top: int = TOP) -> dict:
-    """{id: features.prepare(...)} -> the flat arrays of the module doc."""
+def encode(prepared: dict[str, dict], split: dict[str, str] | None = None, top: int = TOP) -> dict:
+    """{id: features.prepare(...)}, {id: "train" | "val"} -> the flat arrays of the module doc."""
     ids = sorted(prepared)
     out = {k: [] for k in ("V", "F", "J", "parents", "W_idx", "W", "lo", "hi", "transform",
                            "n_source_vertices", "simplified", "nv", "nf", "nj")}
@@ -69,6 +69,7 @@ def encode(prepared: dict[str, dict], top: int = TOP) -> dict:
             for k, v in out.items()}
     flat["lo"], flat["hi"] = flat["lo"].astype(np.float32), flat["hi"].astype(np.float32)
     flat["ids"] = np.array(ids)
+    flat["split"] = np.array([(split or {}).get(i, "train") for i in ids])
     return flat
 
 
@@ -93,32 +94,33 @@ def decode(pack) -> dict[str, dict]:
     return out
 
 
-def build_pack(ids, out: Path, jobs: int = os.cpu_count() or 1, cfg: FeatureConfig = FeatureConfig()):
-    """Prepare every id with `jobs` processes and write the pack; -> (#packed, refused ids)."""
+def build_pack(split: dict[str, str], out: Path, jobs: int = os.cpu_count() or 1,
+               cfg: FeatureConfig = FeatureConfig()):
+    """Prepare every id of {id: "train" | "val"} with `jobs` processes and write the pack;
+    -> (#packed, refused ids)."""
     import multiprocessing as mp
 
     with mp.get_context("fork").Pool(jobs) as pool:
-        results = pool.map(_prepare_one, [(i, cfg) for i in ids], chunksize=8)
+        results = pool.map(_prepare_one, [(i, cfg) for i in split], chunksize=8)
     prepared = {i: p for i, p in results if isinstance(p, dict)}
     refused = [f"{i}\t{p}" for i, p in results if not isinstance(p, dict)]
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(out.name + ".tmp.npz")
-    np.savez_compressed(tmp, **encode(prepared))
+    np.savez_compressed(tmp, **encode(prepared, split))
     os.replace(tmp, out)
     return len(prepared), refused
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--ids", nargs="*", default=[str(DATA / "train.txt"), str(DATA / "val.txt")],
-                    help="id lists (files) or ids")
+    ap.add_argument("--train", default=str(DATA / "train.txt"), help="the training id list")
+    ap.add_argument("--val", default=str(DATA / "val.txt"), help="the validation id list")
     ap.add_argument("--out", required=True)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     a = ap.parse_args(argv)
-    ids = []
-    for item in a.ids:
-        ids += Path(item).read_text().split() if Path(item).is_file() else [item]
-    n, refused = build_pack(ids, Path(a.out), a.jobs)
+    split = {i: "val" for i in Path(a.val).read_text().split()}
+    split.update({i: "train" for i in Path(a.train).read_text().split()})
+    n, refused = build_pack(split, Path(a.out), a.jobs)
     size = Path(a.out).stat().st_size
     print(f"pack: {n} characters -> {a.out} ({size / 2**20:.1f} MiB); refused {len(refused)}")
     for line in refused:

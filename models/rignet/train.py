@@ -494,7 +494,13 @@ def train_recipe(path, overrides=(), log=print) -> bool:
     -> whether every stage is finished (False: paused by max_minutes)."""
     net, stages = read_recipe(path)
     extra = dict(_split_pair(p) for p in overrides)
+    budget, t0 = float(extra.get("max_minutes", 0)), time.perf_counter()
     for st in stages:
+        if budget:  # one budget for the whole call, not one per stage
+            left = budget - (time.perf_counter() - t0) / 60
+            if left <= 0:
+                return False
+            extra["max_minutes"] = str(left)
         _, _, _, done = train(net, {**st, **extra}, log)
         if not done:
             return False

@@ -63,3 +63,26 @@ def test_a_cache_builds_from_a_pack(prepared, tmp_path):
     assert (built, failed) == (2, 0)
     z = np.load(tmp_path / "cache" / "quadruped.npz")
     assert z["skin_x"].shape == (len(z["V"]), 43)
+
+
+def test_a_recipe_trains_in_slices_from_a_pack(prepared, tmp_path):
+    # scripts/train-slice as on a lent machine: cache from the pack, then slices until finished.
+    import subprocess
+    carry = tmp_path / "carry"
+    carry.mkdir()
+    np.savez_compressed(carry / "pack.npz", **pack.encode(prepared, {"humanoid": "train", "quadruped": "val"}))
+    recipe = tmp_path / "tiny_root.py"
+    recipe.write_text('net = "root"\nstages = [dict(max_steps=2, batch=1, warmup_steps=1, conv=(8, 16, 16),'
+                      ' code=8, pair=(8, 16), head=(16, 8), log_every=1000)]\n')
+    env = dict(os.environ, RIGNET_CARRY=str(carry), RIGNET_CORE_LIB=str(CORE), PYTHON=sys.executable)
+    statuses = []
+    for _ in range(5):
+        r = subprocess.run(["bash", str(ROOT / "scripts/train-slice"), str(recipe), "1e-6"], cwd=ROOT, env=env,
+                           capture_output=True, text=True)
+        statuses.append(r.returncode)
+        if r.returncode != 3:
+            break
+    assert statuses == [3, 0], (statuses, r.stdout[-800:], r.stderr[-800:])
+    assert (carry / "cache" / "humanoid.npz").exists() and (carry / "cache" / "val.txt").read_text() == "quadruped\n"
+    import torch
+    assert torch.load(carry / "checkpoints" / "root" / "latest.pt", weights_only=False)["step"] == 2
