@@ -11,9 +11,9 @@ other method.
 
 What it computes, exactly:
 - Domain: the surface triangle mesh itself (no tetrahedralisation is available here: the PyPI
-  libigl has no TetGen), i.e. igl.bbw on (V, F) with F triangles, the "surface-only" variant whose
-  cost TOOLCHAIN.md measured. Faces with a repeated vertex or an area below 1e-14 are dropped
-  first (their cotangent weights are infinite); vertices then used by no face are solved as below.
+  libigl has no TetGen), i.e. igl.bbw on (V, F) with F triangles, the "surface-only" variant.
+  Faces with a repeated vertex or an area below 1e-14 are dropped first (their cotangent weights
+  are infinite); vertices then used by no face are solved as below.
 - Weights: one per joint, for its bone as RigNet defines bones (rn_volumetric_geodesic too): the
   segments from the joint to its children, or for a leaf a zero-length bone at the joint (the data
   weight some leaves, e.g. heads).
@@ -29,7 +29,7 @@ What it computes, exactly:
   rows normalised to sum 1 (libigl's normalize_row_sums convention). A vertex left out of the solve
   (no face, or a row summing to 0) takes weight 1 on its nearest bone.
 
-Slow on big meshes (about 10 s at 3.5K vertices and 131 s at 14K with 30 bones, TOOLCHAIN.md), so
+Slow on big meshes (measured: about 10 s at 3.5K vertices and 131 s at 14K with 30 bones), so
 models above --max-vertices are written as "skipped" and the report counts them as invalid.
 
 Usage: baseline_bbw.py --meshes DIR [--out DIR] [--limit N] [--max-vertices N] [--force]
