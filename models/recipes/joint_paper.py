@@ -1,4 +1,4 @@
-# JointNet at the paper's widths (5.99M parameters, about 678 ms a step on one CPU core: a GPU
+# JointNet at the paper's widths (6.0M parameters, about 678 ms a step on one CPU core: a GPU
 # recipe), otherwise as joint.py: 100 epochs of pretraining, then the same mean-shift fine-tune.
 #   python -m models.rignet.train models/recipes/joint_paper.py --config device=cuda max_minutes=9
 net = "joint"
