@@ -66,13 +66,6 @@ inline f4 max4(f4 a, f4 b) { return select4(a > b, a, b); }
 inline int mask4(i4 m) { return (m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8); }
 #endif
 
-// A node of the binary tree the 4-wide one is collapsed from.
-struct BinaryNode {
-  float lo[3], hi[3];
-  int first;  // inner: the left child (the right one follows); leaf: the first triangle
-  int count;  // 0: inner
-};
-
 // Lanes 0-2 are x, y, z (lane 3 unused), so a grow is one min and one max (SSE / simd128).
 struct Box {
   f4 lo = broadcast(std::numeric_limits<float>::infinity());
@@ -148,37 +141,165 @@ void closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
   }
 }
 
-}  // namespace
+// A node of the binary tree the 4-wide one is collapsed from.
+struct BinaryNode {
+  float lo[3], hi[3];
+  int first;  // inner: the left child (the right one follows); leaf: the first triangle
+  int count;  // 0: inner
+};
 
-Bvh::Bvh(const float* V, int /*nV*/, const int* F, int nF) { build(V, F, nF); }
+float half_area(const BinaryNode& b) {
+  float dx = b.hi[0] - b.lo[0], dy = b.hi[1] - b.lo[1], dz = b.hi[2] - b.lo[2];
+  return dx * dy + dy * dz + dz * dx;
+}
 
-void Bvh::build(const float* V, const int* F, int nF) {
-  // 1. Binary binned-SAH tree over the triangles' boxes and centroids.
-  std::vector<f4> lo(nF), hi(nF), cen(nF);
+// Each triangle's bounding box and its centre (the centroid the SAH bins), lanes x, y, z.
+struct TriangleBoxes {
+  std::vector<f4> lo, hi, cen;
+};
+
+TriangleBoxes bound_triangles(const float* V, const int* F, int nF) {
+  TriangleBoxes t{std::vector<f4>(nF), std::vector<f4>(nF), std::vector<f4>(nF)};
   for (int f = 0; f < nF; ++f) {
     f4 p[3];
     for (int k = 0; k < 3; ++k) {
       const float* v = V + 3 * size_t(F[3 * f + k]);
       p[k] = f4{v[0], v[1], v[2], 0.0f};
     }
-    lo[f] = min4(p[0], min4(p[1], p[2]));
-    hi[f] = max4(p[0], max4(p[1], p[2]));
-    cen[f] = broadcast(0.5f) * lo[f] + broadcast(0.5f) * hi[f];
+    t.lo[f] = min4(p[0], min4(p[1], p[2]));
+    t.hi[f] = max4(p[0], max4(p[1], p[2]));
+    t.cen[f] = broadcast(0.5f) * t.lo[f] + broadcast(0.5f) * t.hi[f];
   }
-  std::vector<int> order(nF);
+  return t;
+}
+
+// How far node boxes are padded, so that rounding in the slab test never culls a triangle that
+// the exact triangle test would hit: 1e-6 of the mesh's extent.
+float pad_for_slab_rounding(const TriangleBoxes& t) {
+  Box all;
+  for (size_t f = 0; f < t.lo.size(); ++f) all.grow(t.lo[f], t.hi[f]);
+  float extent = 0;
+  for (int i = 0; i < 3; ++i) extent = std::max(extent, all.hi[i] - all.lo[i]);
+  return 1e-6f * extent;
+}
+
+// The box of the triangles order[begin, end) and the box of their centroids.
+void bound_range(const TriangleBoxes& t, const std::vector<int>& order, int begin, int end,
+                 Box* box, Box* cbox) {
+  for (int k = begin; k < end; ++k) {
+    int f = order[k];
+    box->grow(t.lo[f], t.hi[f]);
+    cbox->grow(t.cen[f], t.cen[f]);
+  }
+}
+
+int widest_axis(const Box& cbox) {
+  int axis = 0;
+  for (int i = 1; i < 3; ++i)
+    if (cbox.hi[i] - cbox.lo[i] > cbox.hi[axis] - cbox.lo[axis]) axis = i;
+  return axis;
+}
+
+// The cheapest SAH split of a node: triangles whose centroid falls in bins 0..bin of `axis` go
+// left. axis -1: no axis has a split with triangles on both sides.
+struct SahSplit {
+  int axis = -1, bin = -1;
+  float cost = std::numeric_limits<float>::infinity();
+  float scale[3];  // bins per unit length on each axis; 0 on a flat one
+};
+
+SahSplit find_sah_split(const TriangleBoxes& t, const std::vector<int>& order, int begin, int end,
+                        const Box& cbox) {
+  SahSplit best;
+  // Bin all three axes in one pass.
+  Box bins[3][kBins];
+  int counts[3][kBins] = {{0}};
+  for (int a = 0; a < 3; ++a) {
+    const float e = cbox.hi[a] - cbox.lo[a];
+    best.scale[a] = e > 0 ? kBins / e : 0;
+  }
+  for (int k = begin; k < end; ++k) {
+    const int f = order[k];
+    for (int a = 0; a < 3; ++a) {
+      const int bi = bin_of(t.cen[f][a], cbox.lo[a], best.scale[a]);
+      ++counts[a][bi];
+      bins[a][bi].grow(t.lo[f], t.hi[f]);
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (!(best.scale[a] > 0)) continue;
+    float right_area[kBins];
+    int right_count[kBins];
+    Box acc;
+    int cnt = 0;
+    for (int i = kBins - 1; i > 0; --i) {
+      acc.grow(bins[a][i].lo, bins[a][i].hi);
+      cnt += counts[a][i];
+      right_area[i] = acc.half_area();
+      right_count[i] = cnt;
+    }
+    acc = Box();
+    cnt = 0;
+    for (int i = 0; i < kBins - 1; ++i) {
+      acc.grow(bins[a][i].lo, bins[a][i].hi);
+      cnt += counts[a][i];
+      if (cnt == 0 || right_count[i + 1] == 0) continue;
+      float cost = acc.half_area() * cnt + right_area[i + 1] * right_count[i + 1];
+      if (cost < best.cost) {
+        best.cost = cost;
+        best.axis = a;
+        best.bin = i;
+      }
+    }
+  }
+  return best;
+}
+
+// SAH: a node of n triangles in `box` stays a leaf when splitting costs more than intersecting
+// them all, as long as it is small enough for a leaf.
+bool sah_prefers_leaf(const SahSplit& split, const Box& box, int n) {
+  const float node_area = box.half_area();
+  const float split_cost = node_area > 0 ? 1.0f + split.cost / node_area : float(n);
+  return split_cost >= float(n) && n <= kMaxLeaf;
+}
+
+// Stable partition of order[begin, end) at the split, through one scratch buffer
+// (std::stable_partition allocates per node). Returns where the right side starts, or -1 when
+// one side is empty.
+int partition_at_split(const TriangleBoxes& t, const SahSplit& split, const Box& cbox,
+                       std::vector<int>& order, std::vector<int>& scratch, int begin, int end) {
+  const float s = split.scale[split.axis], base = cbox.lo[split.axis];
+  int left_end = begin, right_end = 0;
+  for (int k = begin; k < end; ++k) {
+    const int f = order[k];
+    if (bin_of(t.cen[f][split.axis], base, s) <= split.bin) order[left_end++] = f;
+    else scratch[right_end++] = f;
+  }
+  std::copy(scratch.begin(), scratch.begin() + right_end, order.begin() + left_end);
+  return left_end == begin || left_end == end ? -1 : left_end;
+}
+
+// Median split under a total order (centroid, index): deterministic. Returns where the right
+// side starts.
+int partition_at_median(const TriangleBoxes& t, int axis, std::vector<int>& order, int begin,
+                        int end) {
+  std::sort(order.begin() + begin, order.begin() + end, [&](int f, int g) {
+    float cf = t.cen[f][axis], cg = t.cen[g][axis];
+    return cf < cg || (cf == cg && f < g);
+  });
+  return begin + (end - begin) / 2;
+}
+
+// The binary binned-SAH tree over the triangles; order: the triangles in leaf order.
+std::vector<BinaryNode> build_binary_tree(const TriangleBoxes& t, std::vector<int>& order) {
+  const int nF = int(t.lo.size());
+  order.resize(nF);
   std::iota(order.begin(), order.end(), 0);
   std::vector<int> scratch(nF);
   std::vector<BinaryNode> bin;
   bin.reserve(2 * size_t(nF));
   bin.push_back(BinaryNode{});
-
-  // Pad boxes so that rounding in the slab test never culls a triangle that the exact
-  // triangle test would hit.
-  Box all;
-  for (int f = 0; f < nF; ++f) all.grow(lo[f], hi[f]);
-  float extent = 0;
-  for (int i = 0; i < 3; ++i) extent = std::max(extent, all.hi[i] - all.lo[i]);
-  const float pad = 1e-6f * extent;
+  const float pad = pad_for_slab_rounding(t);
 
   struct Task { int node, begin, end, depth; };
   std::vector<Task> tasks{{0, 0, nF, 0}};
@@ -187,11 +308,7 @@ void Bvh::build(const float* V, const int* F, int nF) {
     tasks.pop_back();
     const int n = task.end - task.begin;
     Box box, cbox;
-    for (int k = task.begin; k < task.end; ++k) {
-      int f = order[k];
-      box.grow(lo[f], hi[f]);
-      cbox.grow(cen[f], cen[f]);
-    }
+    bound_range(t, order, task.begin, task.end, &box, &cbox);
     BinaryNode& node = bin[task.node];
     for (int i = 0; i < 3; ++i) {
       node.lo[i] = box.lo[i] - pad;
@@ -199,81 +316,18 @@ void Bvh::build(const float* V, const int* F, int nF) {
     }
     node.first = task.begin;
     node.count = n;
-    int axis = 0;
-    for (int i = 1; i < 3; ++i)
-      if (cbox.hi[i] - cbox.lo[i] > cbox.hi[axis] - cbox.lo[axis]) axis = i;
+    const int axis = widest_axis(cbox);
     if (n <= 2 || !(cbox.hi[axis] > cbox.lo[axis])) continue;  // leaf: nothing to split
 
     int mid = -1;
     if (task.depth < kMaxSahDepth) {
-      // Bin all three axes in one pass.
-      Box bins[3][kBins];
-      int counts[3][kBins] = {{0}};
-      float scale[3];
-      for (int a = 0; a < 3; ++a) {
-        const float e = cbox.hi[a] - cbox.lo[a];
-        scale[a] = e > 0 ? kBins / e : 0;
-      }
-      for (int k = task.begin; k < task.end; ++k) {
-        const int f = order[k];
-        for (int a = 0; a < 3; ++a) {
-          const int bi = bin_of(cen[f][a], cbox.lo[a], scale[a]);
-          ++counts[a][bi];
-          bins[a][bi].grow(lo[f], hi[f]);
-        }
-      }
-      float best_cost = std::numeric_limits<float>::infinity();
-      int best_axis = -1, best_split = -1;
-      for (int a = 0; a < 3; ++a) {
-        if (!(scale[a] > 0)) continue;
-        float right_area[kBins];
-        int right_count[kBins];
-        Box acc;
-        int cnt = 0;
-        for (int i = kBins - 1; i > 0; --i) {
-          acc.grow(bins[a][i].lo, bins[a][i].hi);
-          cnt += counts[a][i];
-          right_area[i] = acc.half_area();
-          right_count[i] = cnt;
-        }
-        acc = Box();
-        cnt = 0;
-        for (int i = 0; i < kBins - 1; ++i) {
-          acc.grow(bins[a][i].lo, bins[a][i].hi);
-          cnt += counts[a][i];
-          if (cnt == 0 || right_count[i + 1] == 0) continue;
-          float cost = acc.half_area() * cnt + right_area[i + 1] * right_count[i + 1];
-          if (cost < best_cost) {
-            best_cost = cost;
-            best_axis = a;
-            best_split = i;
-          }
-        }
-      }
-      if (best_axis >= 0) {
-        const float node_area = box.half_area();
-        const float split_cost = node_area > 0 ? 1.0f + best_cost / node_area : float(n);
-        if (split_cost >= float(n) && n <= kMaxLeaf) continue;  // SAH prefers a leaf
-        const float s = scale[best_axis], base = cbox.lo[best_axis];
-        // Stable partition through one scratch buffer (std::stable_partition allocates per node).
-        int left_end = task.begin, right_end = 0;
-        for (int k = task.begin; k < task.end; ++k) {
-          const int f = order[k];
-          if (bin_of(cen[f][best_axis], base, s) <= best_split) order[left_end++] = f;
-          else scratch[right_end++] = f;
-        }
-        std::copy(scratch.begin(), scratch.begin() + right_end, order.begin() + left_end);
-        mid = left_end;
-        if (mid == task.begin || mid == task.end) mid = -1;
+      const SahSplit split = find_sah_split(t, order, task.begin, task.end, cbox);
+      if (split.axis >= 0) {
+        if (sah_prefers_leaf(split, box, n)) continue;
+        mid = partition_at_split(t, split, cbox, order, scratch, task.begin, task.end);
       }
     }
-    if (mid < 0) {  // median split under a total order (centroid, index): deterministic
-      std::sort(order.begin() + task.begin, order.begin() + task.end, [&](int f, int g) {
-        float cf = cen[f][axis], cg = cen[g][axis];
-        return cf < cg || (cf == cg && f < g);
-      });
-      mid = task.begin + n / 2;
-    }
+    if (mid < 0) mid = partition_at_median(t, axis, order, task.begin, task.end);
     const int left = int(bin.size());
     bin.push_back(BinaryNode{});
     bin.push_back(BinaryNode{});
@@ -282,37 +336,44 @@ void Bvh::build(const float* V, const int* F, int nF) {
     tasks.push_back({left + 1, mid, task.end, task.depth + 1});
     tasks.push_back({left, task.begin, mid, task.depth + 1});
   }
+  return bin;
+}
 
-  // 2. Collapse into 4-wide nodes: open the largest inner child until four slots are used.
-  auto half_area = [](const BinaryNode& b) {
-    float dx = b.hi[0] - b.lo[0], dy = b.hi[1] - b.lo[1], dz = b.hi[2] - b.lo[2];
-    return dx * dy + dy * dz + dz * dx;
-  };
-  nodes_.clear();
-  nodes_.reserve(bin.size() / 2 + 1);
-  nodes_.push_back(Node{});
+// The up to four binary nodes that become the children of binary node b in the 4-wide tree: its
+// two children, then the largest inner one opened until four slots are used. Returns how many.
+int gather_wide_children(const std::vector<BinaryNode>& bin, int b, int cand[4]) {
+  int nc = 0;
+  if (bin[b].count > 0) {
+    cand[nc++] = b;  // a root that is a leaf
+    return nc;
+  }
+  cand[nc++] = bin[b].first;
+  cand[nc++] = bin[b].first + 1;
+  while (nc < 4) {
+    int widest = -1;
+    for (int k = 0; k < nc; ++k)
+      if (bin[cand[k]].count == 0 && (widest < 0 || half_area(bin[cand[k]]) > half_area(bin[cand[widest]])))
+        widest = k;
+    if (widest < 0) break;
+    const int opened = cand[widest];
+    cand[widest] = bin[opened].first;
+    cand[nc++] = bin[opened].first + 1;
+  }
+  return nc;
+}
+
+// The binary tree collapsed into 4-wide nodes, the root first.
+std::vector<WideNode> collapse_to_wide_nodes(const std::vector<BinaryNode>& bin) {
+  std::vector<WideNode> nodes;
+  nodes.reserve(bin.size() / 2 + 1);
+  nodes.push_back(WideNode{});
   std::vector<std::pair<int, int>> work{{0, 0}};  // (binary node, 4-wide node)
   while (!work.empty()) {
     const auto [b, index] = work.back();
     work.pop_back();
-    int cand[4], nc = 0;
-    if (bin[b].count > 0) {
-      cand[nc++] = b;  // a root that is a leaf
-    } else {
-      cand[nc++] = bin[b].first;
-      cand[nc++] = bin[b].first + 1;
-      while (nc < 4) {
-        int widest = -1;
-        for (int k = 0; k < nc; ++k)
-          if (bin[cand[k]].count == 0 && (widest < 0 || half_area(bin[cand[k]]) > half_area(bin[cand[widest]])))
-            widest = k;
-        if (widest < 0) break;
-        const int opened = cand[widest];
-        cand[widest] = bin[opened].first;
-        cand[nc++] = bin[opened].first + 1;
-      }
-    }
-    Node node;
+    int cand[4];
+    const int nc = gather_wide_children(bin, b, cand);
+    WideNode node;
     for (int k = 0; k < 4; ++k) {
       for (int i = 0; i < 3; ++i) {
         node.box[0][i][k] = std::numeric_limits<float>::infinity();
@@ -331,16 +392,25 @@ void Bvh::build(const float* V, const int* F, int nF) {
         node.child[k] = c.first;
         node.count[k] = c.count;
       } else {
-        node.child[k] = int(nodes_.size());
+        node.child[k] = int(nodes.size());
         node.count[k] = 0;
-        nodes_.push_back(Node{});
+        nodes.push_back(WideNode{});
         work.push_back({cand[k], node.child[k]});
       }
     }
-    nodes_[index] = node;
+    nodes[index] = node;
   }
+  return nodes;
+}
 
-  // 3. Triangles in leaf order.
+}  // namespace
+
+Bvh::Bvh(const float* V, int /*nV*/, const int* F, int nF) { build(V, F, nF); }
+
+void Bvh::build(const float* V, const int* F, int nF) {
+  std::vector<int> order;
+  nodes_ = collapse_to_wide_nodes(build_binary_tree(bound_triangles(V, F, nF), order));
+  // The triangles in leaf order, so a leaf's are contiguous.
   tri_.resize(9 * size_t(nF));
   face_.resize(nF);
   tri_vertex_.resize(3 * size_t(nF));
@@ -375,7 +445,7 @@ void Bvh::traverse(const float origin[3], const float dir[3], float t_limit, Lea
       if (leaf(r, e.child, e.count, &t_limit)) return;
       continue;
     }
-    const Node& n = nodes_[e.child];
+    const WideNode& n = nodes_[e.child];
     // Four slab tests at once.
     const f4 x0 = (load4(n.box[sx][0]) - ox) * ix, x1 = (load4(n.box[1 - sx][0]) - ox) * ix;
     const f4 y0 = (load4(n.box[sy][1]) - oy) * iy, y1 = (load4(n.box[1 - sy][1]) - oy) * iy;
@@ -511,7 +581,7 @@ SurfacePoint Bvh::closest_point(const float p[3]) const {
       }
       continue;
     }
-    const Node& n = nodes_[e.child];
+    const WideNode& n = nodes_[e.child];
     const f4 dx = max4(max4(load4(n.box[0][0]) - px, px - load4(n.box[1][0])), zero);
     const f4 dy = max4(max4(load4(n.box[0][1]) - py, py - load4(n.box[1][1])), zero);
     const f4 dz = max4(max4(load4(n.box[0][2]) - pz, pz - load4(n.box[1][2])), zero);

@@ -31,6 +31,13 @@ struct SurfacePoint {
   double dist2 = 0;      // squared distance from the query point
 };
 
+// A node of the 4-wide tree: its four children's boxes side by side.
+struct WideNode {
+  float box[2][3][4];  // [lo, hi][axis][child slot]
+  int child[4];        // inner child: its node index; leaf child: its first triangle
+  int count[4];        // 0: inner child; > 0: leaf of that many triangles; -1: empty slot
+};
+
 class Bvh {
  public:
   // V: #V x 3, F: #F x 3 with indices already checked (check_mesh); nF > 0.
@@ -52,16 +59,11 @@ class Bvh {
   SurfacePoint closest_point(const float p[3]) const;
 
  private:
-  struct Node {
-    float box[2][3][4];  // [lo, hi][axis][child slot]
-    int child[4];        // inner child: its node index; leaf child: its first triangle
-    int count[4];        // 0: inner child; > 0: leaf of that many triangles; -1: empty slot
-  };
   void build(const float* V, const int* F, int nF);
   template <bool kNearestFirst, class Leaf>
   void traverse(const float origin[3], const float dir[3], float t_limit, Leaf&& leaf) const;
 
-  std::vector<Node> nodes_;  // nodes_[0] is the root
+  std::vector<WideNode> nodes_;  // nodes_[0] is the root
   std::vector<float> tri_;       // 9 floats per triangle (its three vertices), in leaf order
   std::vector<int> face_;        // input face index per triangle, in leaf order
   std::vector<int> tri_vertex_;  // 3 vertex indices per triangle, in leaf order
