@@ -55,7 +55,7 @@ if(RIGNET_TESTS)
   # Native vs WebAssembly: the digest tool (tools/rignet_core_digest.cpp, every function of the
   # header on fixed cases) built with em++ too, with the flags of scripts/build-wasm, for Node;
   # WasmDigestMatchesNative fails on any line the two builds print differently. Objects one per
-  # source, so a change rebuilds only its own. Skipped, saying why, without em++ or node.
+  # source, so a change rebuilds only its own. Without em++ or node: skipped, saying why (CI: failed).
   find_program(RIGNET_EMXX em++)
   find_program(RIGNET_NODE node)
   if(RIGNET_EMXX AND RIGNET_NODE AND NOT RIGNET_SANITIZE AND NOT RIGNET_FUZZ)
@@ -93,7 +93,7 @@ if(RIGNET_TESTS)
   else()
     message(STATUS "WasmDigestMatchesNative will be skipped: em++ or node not found")
     add_test(NAME WasmDigestMatchesNative
-             COMMAND sh -c "echo 'WasmDigestMatchesNative skipped: em++ or node not found (scripts/setup installs emscripten)'; exit 77")
+             COMMAND sh -c "echo 'WasmDigestMatchesNative: em++ or node not found (scripts/setup installs emscripten)'; case \"$CI\" in true|1) echo 'CI=true: a failure, not a skip'; exit 1;; esac; exit 77")
     set_tests_properties(WasmDigestMatchesNative PROPERTIES SKIP_RETURN_CODE 77)
   endif()
 endif()
