@@ -61,6 +61,7 @@ static void exercise(const float* V, int nV, const int* F, int nF, const FuzzMes
   rn_skin_features(V, nV, J.data(), parents.data(), nJ, D.data(), 5, bones.data(), feats.data());
   std::vector<float> W(static_cast<size_t>(nV) * nJ, 1.0f / nJ), Wout(W.size());
   rn_skin_postprocess(F, nF, nV, W.data(), nJ, 0.35f, 1, Wout.data());
+  rn_bone_heat(V, nV, F, nF, J.data(), parents.data(), nJ, Wout.data());
   std::vector<int> ti(static_cast<size_t>(nV) * 4);
   std::vector<float> tw(static_cast<size_t>(nV) * 4);
   rn_top_influences(W.data(), nV, nJ, 4, ti.data(), tw.data());

@@ -305,6 +305,15 @@ int rn_skin_features(const float* V, int nV, const float* J, const int* parents,
 int rn_skin_postprocess(const int* F, int nF, int nV, const float* W, int nJ,
                         float relative_threshold, int smooth_iterations, float* W_out);
 
+/* Bone heat skinning weights (Baran and Popovic 2007, Blender's "automatic weights"): per bone,
+ * the surface heat equilibrium (-Laplacian + H) w = H p with the cotangent Laplacian, H = 1 / d^2
+ * at the vertices that see their nearest bone (d its distance) and p = 1 on the bone's such
+ * vertices. Bones as rn_volumetric_geodesic's (joint to children; a leaf: its point).
+ * W_out: #V x #J, rows summing to 1 (a vertex no heat reaches: 1 on its nearest bone).
+ * Errors: as rn_volumetric_geodesic. */
+int rn_bone_heat(const float* V, int nV, const int* F, int nF, const float* J, const int* parents,
+                 int nJ, float* W_out);
+
 /* The k largest influences per vertex (glTF: 4 or 8), renormalised to sum to 1:
  * joints_out: #V x k, largest first (equal weights: lower joint first), weights_out: #V x k.
  * Slots without positive weight are joint 0, weight 0; an all-zero row becomes joint 0 with

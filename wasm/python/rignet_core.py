@@ -58,6 +58,7 @@ _SIGNATURES = {
     "rn_skin_features": [_f32p, _int, _f32p, _i32p, _int, _f32p, _int, _i32p, _f32p],
     "rn_skin_postprocess": [_i32p, _int, _int, _f32p, _int, _float, _int, _f32p],
     "rn_top_influences": [_f32p, _int, _int, _int, _i32p, _f32p],
+    "rn_bone_heat": [_f32p, _int, _i32p, _int, _f32p, _i32p, _int, _f32p],
 }
 
 
@@ -364,6 +365,14 @@ def skin_postprocess(F, W, relative_threshold: float = 0.35, smooth_iterations: 
     _call("rn_skin_postprocess", F, len(F), W.shape[0], W.reshape(-1), W.shape[1],
           relative_threshold, smooth_iterations, out.reshape(-1))
     return out
+
+
+def bone_heat(V, F, J, parents) -> np.ndarray:
+    """-> #V x #J bone heat weights (Baran and Popovic), rows summing to 1."""
+    V, F, J, parents = _points(V), _faces(F), _points(J), _ints(parents)
+    out = np.zeros((max(len(V), 1), max(len(J), 1)), np.float32)
+    _call("rn_bone_heat", V, len(V), F, len(F), J, parents, len(J), out)
+    return out[: len(V), : len(J)]
 
 
 def top_influences(W, k: int = 4):

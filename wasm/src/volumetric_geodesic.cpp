@@ -22,6 +22,7 @@
 #include <cmath>
 #include <vector>
 
+#include "bones.h"
 #include "bvh.h"
 #include "check.h"
 #include "guard.h"
@@ -65,16 +66,7 @@ int rn_volumetric_geodesic(const float* V, int nV, const int* F, int nF, const f
     const rn::MeshGraph graph = rn::build_mesh_graph(V, nV, F, nF, /*bridge_components=*/true);
     rn::Dijkstra dijkstra(graph);
 
-    // Children of each joint (CSR), the segments of its bone.
-    std::vector<int> child_offset(nJ + 1, 0), children(nJ > 0 ? nJ - 1 : 0);
-    for (int j = 0; j < nJ; ++j)
-      if (parents[j] >= 0) ++child_offset[parents[j] + 1];
-    for (int j = 0; j < nJ; ++j) child_offset[j + 1] += child_offset[j];
-    {
-      std::vector<int> fill(child_offset.begin(), child_offset.end() - 1);
-      for (int j = 0; j < nJ; ++j)
-        if (parents[j] >= 0) children[fill[parents[j]]++] = j;
-    }
+    const rn::Bones bones(J, parents, nJ);
 
     std::vector<double> bone_dist(nV);
     std::vector<int> blocker_of(nV);  // per bone: the face that hid each vertex, -1 if none
@@ -85,24 +77,14 @@ int rn_volumetric_geodesic(const float* V, int nV, const int* F, int nF, const f
     seeds.reserve(nV);
 
     for (int j = 0; j < nJ; ++j) {
-      const Vec3 joint = rn::load_vec3(J + 3 * j);
       // 1. Closest bone point and visibility of every vertex.
       visible_dist.clear();
       std::fill(blocker_of.begin(), blocker_of.end(), -1);
       int last_blocker = -1;
       for (int v = 0; v < nV; ++v) {
         const Vec3 q = rn::load_vec3(V + 3 * size_t(v));
-        Vec3 p = joint;
-        double best = rn::squared_norm(q - joint);
-        for (int c = child_offset[j]; c < child_offset[j + 1]; ++c) {
-          const Vec3 on = rn::closest_point_on_segment(q, joint, rn::load_vec3(J + 3 * children[c]));
-          const double d2 = rn::squared_norm(q - on);
-          if (d2 < best) {
-            best = d2;
-            p = on;
-          }
-        }
-        const double d = std::sqrt(best);
+        const Vec3 p = bones.closest_point(j, q);
+        const double d = std::sqrt(rn::squared_norm(q - p));
         bone_dist[v] = d;
         bool seen = true;
         if (d > 0) {

@@ -358,5 +358,11 @@ int main() {
     mix(weights);
   }
   print("rn_top_influences");
+  {
+    std::vector<float> heat(size_t(nV) * nJ);
+    mix(rn_bone_heat(V, nV, F, nF, J.data(), parents.data(), nJ, heat.data()));
+    mix(heat);
+  }
+  print("rn_bone_heat");
   return 0;
 }
