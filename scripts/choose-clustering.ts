@@ -1,7 +1,7 @@
 /**
  * Choose the mean-shift density threshold (and, with --grid-h, the bandwidth) on val.txt, as RigNet
  * tunes its threshold on its validation set: for each model the joint network runs once
- * (RigSession), then every (h, threshold) of a grid is clustered and scored by IoU and CD-J2J
+ * (TuningSession), then every (h, threshold) of a grid is clustered and scored by IoU and CD-J2J
  * against the reference joints (METRICS.md). Every row is printed; the best mean IoU (ties: lower
  * CD-J2J) among the candidates with at least 1.05 x the references' joints per model (see below) is
  * written to web/src/rig/clusteringDefaults.ts, which the pipeline uses by default. The candidates
@@ -15,13 +15,13 @@
  */
 import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
-import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
-import { readModel } from '../web/src/cli/modelFiles.ts';
+import { openModelFiles } from '../web/src/cli/modelFiles.ts';
+import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
 import { skeletonMetrics } from '../web/src/eval/skeletonMetrics.ts';
-import { RigSession } from '../web/src/rig/rig.ts';
+import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
+import { TuningSession } from './tuning/tuningSession.ts';
 
 // 0: the network's learnt h; last, so the network has run (session.networkBandwidth is known).
 const BANDWIDTHS = [0.035, 0.04, 0.045, 0.05, 0.06, 0.08, 0];
@@ -38,13 +38,12 @@ const sums = new Map<string, { iou: number; j2j: number; joints: number; n: numb
 let referenceJoints = 0;
 let learnt = 0;
 for (const entry of entries) {
-  const model = await readModel([entry.path]);
-  const ref = referenceRig(model.object);
+  const ref = referenceRig(await openModelFiles([entry.path]));
   const s = ref.scale, scale = (a: Float32Array) => a.map((x) => x * s);
   const refJoints = scale(ref.skeleton.joints);
   const diameters = env.core.localShapeDiameter(scale(ref.mesh.positions), ref.mesh.faces, refJoints, ref.skeleton.parents);
   referenceJoints += refJoints.length / 3;
-  const session = RigSession.create(env, ref.mesh);
+  const session = TuningSession.create(env, ref.mesh);
   for (const h of BANDWIDTHS) {
     // Explicit, so a default already in clusteringDefaults.ts cannot stand in for the learnt h
     // (0 comes last: by then the network has run and its h is known).

@@ -1,7 +1,7 @@
 /**
  * Choose the skinning post-processing on val.txt, on the reference skeletons as Table 2 is scored:
  * the one-ring smoothing passes and the threshold (influences below that fraction of a vertex's
- * largest weight are dropped). Per model the skin network runs once (RigSession.skinPostprocessed),
+ * largest weight are dropped). Per model the skin network runs once (TuningSession.skinPostprocessed),
  * every setting of the grid is scored with METRICS.md's skinning figures, and every row is printed.
  * The setting with the best min(precision, recall), where the two meet, is written to
  * web/src/rig/skinningDefaults.ts, which the pipeline uses by default.
@@ -9,14 +9,14 @@
  */
 import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
-import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
-import { readModel } from '../web/src/cli/modelFiles.ts';
+import { openModelFiles } from '../web/src/cli/modelFiles.ts';
+import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
 import { denseWeights } from '../web/src/eval/denseWeights.ts';
 import { skinningScorer } from '../web/src/eval/evaluateModel.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
-import { RigSession } from '../web/src/rig/rig.ts';
+import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
+import { TuningSession } from './tuning/tuningSession.ts';
 
 const SMOOTHING = [0, 1, 2, 3, 4];
 const THRESHOLDS = [0.35, 0.5, 0.6, 0.7, 0.8];
@@ -30,10 +30,9 @@ const data = fileURLToPath(new URL('../../shared/data/rignet-v1', import.meta.ur
 const entries = datasetEntries(data, 'val.txt', limit);
 const sums = GRID.map(() => ({ precision: 0, recall: 0, avgL1: 0, avgDistance: 0, maxDistance: 0 }));
 for (const entry of entries) {
-  const model = await readModel([entry.path]);
-  const ref = referenceRig(model.object);
+  const ref = referenceRig(await openModelFiles([entry.path]));
   const { score } = skinningScorer(env.core, ref);
-  const session = RigSession.create(env, ref.mesh);
+  const session = TuningSession.create(env, ref.mesh);
   const nV = ref.mesh.positions.length / 3, nJ = ref.skeleton.parents.length;
   const influences = await session.skinPostprocessed(ref.skeleton, GRID);
   influences.forEach((inf, g) => {

@@ -10,9 +10,9 @@
 import { existsSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { prepareAvatar } from '../web/src/avatar/avatarRig.ts';
-import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
-import { readModel } from '../web/src/cli/modelFiles.ts';
+import { openModelFiles } from '../web/src/cli/modelFiles.ts';
+import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
 import { formatRunHeader, runInfo } from '../web/src/cli/runHeader.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
 import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
@@ -36,8 +36,7 @@ const say = (line: string) => {
 };
 for (const entry of datasetEntries(data)) {
   try {
-    const model = await readModel([entry.path]);
-    const ref = referenceRig(model.object, 'deforming');
+    const ref = referenceRig(await openModelFiles([entry.path]), 'deforming');
     const refAvatar = prepareAvatar(await skin(env, ref.mesh, ref.skeleton));
     const predicted = await rig(env, ref.mesh);
     const avatar = prepareAvatar(predicted);

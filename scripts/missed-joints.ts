@@ -7,13 +7,13 @@
  *   npx tsx scripts/missed-joints.ts [--limit N]     (needs ../shared/data; default: all of val.txt)
  */
 import { fileURLToPath } from 'node:url';
-import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
-import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
-import { readModel } from '../web/src/cli/modelFiles.ts';
+import { openModelFiles } from '../web/src/cli/modelFiles.ts';
+import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
 import { fillMissingDiameters } from '../web/src/eval/shapeDiameters.ts';
 import { matchedReferenceJoints } from '../web/src/eval/skeletonMetrics.ts';
+import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
 import { RigSession } from '../web/src/rig/rig.ts';
 
 const NAME_WORDS = ['finger', 'thumb', 'hand', 'arm', 'shoulder', 'spine', 'neck', 'head', 'eye', 'jaw', 'hair', 'hip', 'leg', 'foot', 'toe', 'tail'];
@@ -36,8 +36,7 @@ const count = (t: Tally, key: string, matched: boolean) => {
 };
 let models = 0;
 for (const entry of entries) {
-  const model = await readModel([entry.path]);
-  const ref = referenceRig(model.object);
+  const ref = referenceRig(await openModelFiles([entry.path]));
   const s = ref.scale, scale = (a: Float32Array) => a.map((x) => x * s);
   const reference = scale(ref.skeleton.joints), parents = ref.skeleton.parents;
   const diameters = fillMissingDiameters(env.core.localShapeDiameter(scale(ref.mesh.positions), ref.mesh.faces, reference, parents));

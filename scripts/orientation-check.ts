@@ -13,13 +13,12 @@
  */
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { datasetEntries } from '../web/src/cli/evalDataset.ts';
 import { loadCore } from '../web/src/core/loadCore.ts';
 import type { RignetCore } from '../web/src/core/rignetCore.ts';
-import { datasetEntries } from '../web/src/cli/evalDataset.ts';
-import { extractMesh } from '../web/src/load/extractMesh.ts';
-import { parseModel } from '../web/src/load/loadModel.ts';
 import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
 import { DEFAULT_FEATURES } from '../web/src/nets/netSession.ts';
+import { openModel } from '../web/src/pipeline/openModel.ts';
 import {
   FEATURE_NAMES, UP_CANDIDATES, UPRIGHT_MARGIN, UPRIGHT_WEIGHTS, groundMeasures, orientationWarnings, uprightFeatures,
 } from '../web/src/rig/orientation.ts';
@@ -58,9 +57,8 @@ const core = await loadCore();
 /** The network-resolution mesh of one model, normalised, as preprocess() builds it. */
 async function netMesh(path: string, name: string): Promise<{ positions: Float32Array; faces: Int32Array }> {
   const bytes = readFileSync(path);
-  const model = await parseModel([{ name, data: bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer }]);
-  const e = extractMesh(model.object, { weld: 'all' });
-  const r = core.repairMesh(e.positions, Int32Array.from(e.indices), 1e-6);
+  const { mesh } = await openModel([{ name, data: bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer }]);
+  const r = core.repairMesh(mesh.positions, mesh.faces, 1e-6);
   const normalized = core.applyNormalization(r.positions, core.normalization(r.positions));
   if (normalized.length / 3 <= DEFAULT_FEATURES.vertex_budget) return { positions: normalized, faces: r.faces };
   return core.simplify(normalized, r.faces, DEFAULT_FEATURES.vertex_budget);

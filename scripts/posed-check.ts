@@ -10,19 +10,19 @@
  *   npx tsx scripts/posed-check.ts [--limit N] [--degrees DEG]   (needs ../shared/data; default 100 models, 20 degrees)
  */
 import { fileURLToPath } from 'node:url';
-import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
-import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
+import { poseTransforms } from '../web/src/base/forwardKinematics.ts';
+import { linearBlendSkinning } from '../web/src/base/linearBlendSkinning.ts';
+import type { TriangleMesh } from '../web/src/base/types.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
-import { readModel } from '../web/src/cli/modelFiles.ts';
+import { openModelFiles } from '../web/src/cli/modelFiles.ts';
+import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
 import { symmetricChamfer } from '../web/src/eval/chamfer.ts';
-import { poseTransforms } from '../web/src/eval/forwardKinematics.ts';
-import { linearBlendSkinning } from '../web/src/eval/linearBlendSkinning.ts';
 import { randomPoses } from '../web/src/eval/randomPoses.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
-import { countMatchedJoints } from '../web/src/eval/skeletonMetrics.ts';
 import { fillMissingDiameters } from '../web/src/eval/shapeDiameters.ts';
+import { countMatchedJoints } from '../web/src/eval/skeletonMetrics.ts';
+import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
 import { RigSession } from '../web/src/rig/rig.ts';
-import type { TriangleMesh } from '../web/src/rig/types.ts';
 
 const arg = (name: string, fallback: number) => {
   const i = process.argv.indexOf(name);
@@ -36,7 +36,7 @@ const data = fileURLToPath(new URL('../../shared/data/rignet-v1', import.meta.ur
 const sums = { bind: { iou: 0, j2j: 0, joints: 0 }, posed: { iou: 0, j2j: 0, joints: 0 } };
 let models = 0;
 for (const [index, entry] of datasetEntries(data, 'val.txt', limit).entries()) {
-  const ref = referenceRig((await readModel([entry.path])).object);
+  const ref = referenceRig(await openModelFiles([entry.path]));
   const { joints, parents } = ref.skeleton;
   const nJ = parents.length;
   const rotations = randomPoses(nJ, 1, 7000 + index, degrees)[0]!;

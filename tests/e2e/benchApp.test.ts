@@ -7,9 +7,8 @@ import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 import { meshGlb, meshOfSize } from '../../web/src/bench/benchMeshes.ts';
 import { runApp } from '../../web/src/cli/browserBenchRunner.ts';
-import { readModel } from '../../web/src/cli/modelFiles.ts';
+import { openModelFiles } from '../../web/src/cli/modelFiles.ts';
 import { loadCore } from '../../web/src/core/loadCore.ts';
-import { extractMesh } from '../../web/src/load/extractMesh.ts';
 import { REPO_ROOT, startDevServer } from './harness.ts';
 
 const SAMPLE = join(REPO_ROOT, 'web/public/samples/humanoid.glb');
@@ -25,8 +24,7 @@ describe('bench: the app on a dropped file', () => {
   });
 
   it.skipIf(!HAVE_NETWORKS)(`opens, rigs and draws a 1K-vertex .glb, with the peak memory of each step${reason}`, async () => {
-    const e = extractMesh((await readModel([SAMPLE])).object, { weld: 'all' });
-    const mesh = meshOfSize(await loadCore(), { positions: e.positions, faces: Int32Array.from(e.indices) }, 1000);
+    const mesh = meshOfSize(await loadCore(), (await openModelFiles([SAMPLE])).mesh, 1000);
     const glb = Buffer.from(meshGlb(mesh, 'bench-1000'));
     server = await startDevServer();
     const app = await runApp(server.url, 'bench-1000.glb', glb, 170_000);

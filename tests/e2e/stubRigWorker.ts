@@ -1,7 +1,7 @@
 /**
  * Stand-ins for the rigging worker, served in place of rigWorker.ts so the page's side of rigging
  * (progress bars, Cancel, errors, re-clustering, updates) can be tested without trained networks.
- * Each speaks the real protocol (worker/protocol.ts).
+ * Each speaks the real protocol (rig/workerProtocol.ts).
  *
  * - 'chain': answers every request with a chain of joints up the middle of the mesh, as many as
  *   0.2 / bandwidth (so the level-of-detail slider visibly changes the count), each vertex bound

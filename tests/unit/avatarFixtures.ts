@@ -3,10 +3,10 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { Matrix4, type Object3D } from 'three';
 import { rebindRig } from '../../web/src/avatar/bindPose.ts';
+import type { RigResult } from '../../web/src/base/types.ts';
 import { extractMesh, type ExtractedMesh } from '../../web/src/load/extractMesh.ts';
 import { parseModel } from '../../web/src/load/loadModel.ts';
 import { readSkeleton } from '../../web/src/load/readSkeleton.ts';
-import type { RigResult } from '../../web/src/rig/types.ts';
 
 export const HUMANOID = 'web/public/samples/humanoid.glb';
 export const QUADRUPED = 'web/public/samples/quadruped.glb';
@@ -40,7 +40,7 @@ export function rigOf(object: Object3D): LoadedRig {
     object,
     extracted,
     rig: {
-      mesh: { positions: extracted.positions, faces: new Int32Array(extracted.indices) },
+      mesh: extracted,
       vertexMap: Int32Array.from({ length: vertexCount }, (_, v) => v),
       skeleton: reading.skeleton,
       influences: reading.influences,

@@ -7,8 +7,8 @@ import { consistentLabels, labelsFromNames } from '../../web/src/avatar/boneName
 import { assignChain, detectHumanoid } from '../../web/src/avatar/detectHumanoid.ts';
 import { AVATAR_REQUIRED, HUMAN_BONES, humanBoneParent, mirrorBone, VRM_REQUIRED, type HumanBoneName } from '../../web/src/avatar/humanoidLabels.ts';
 import { boneFromMixamoName, mixamoName } from '../../web/src/avatar/mixamoNames.ts';
-import { endFlags } from '../../web/src/avatar/skeletonTopology.ts';
-import type { Skeleton } from '../../web/src/rig/types.ts';
+import { endFlags } from '../../web/src/base/skeletonTopology.ts';
+import type { Skeleton } from '../../web/src/base/types.ts';
 import { haveShared, HUMANOID, loadRig, QUADRUPED, QUATERNIUS, transformedRig } from './avatarFixtures.ts';
 
 /** joint name in the input -> its label. */
@@ -71,7 +71,7 @@ describe('humanoid labels on the built-in humanoid sample', () => {
 
   it('makes the hips the root when the input is rooted elsewhere, keeping every vertex on its bone', async () => {
     const { rig } = await loadRig(HUMANOID);
-    const { setRoot } = await import('../../web/src/app/skeletonEdits.ts');
+    const { setRoot } = await import('../../web/src/base/skeletonEdits.ts');
     const chest = rig.skeleton.names.indexOf('chest');
     const avatar = prepareAvatar({ ...rig, skeleton: setRoot(rig.skeleton, chest) });
     const hips = avatar.labels.indexOf('hips');
@@ -84,7 +84,7 @@ describe('humanoid labels on the built-in humanoid sample', () => {
 describe('missing bones are inserted', () => {
   it('adds a neck between the chest and a head hanging straight from it, taking the upper part of its weights', async () => {
     const { rig } = await loadRig(HUMANOID);
-    const { deleteJoint } = await import('../../web/src/app/skeletonEdits.ts');
+    const { deleteJoint } = await import('../../web/src/base/skeletonEdits.ts');
     const neck = rig.skeleton.names.indexOf('neck');
     const chest = rig.skeleton.names.indexOf('chest');
     // Drop the neck; its weights go to the chest, as a rig without a neck would have them.

@@ -7,18 +7,19 @@ import { buildAvatarObject } from '../../web/src/avatar/avatarObject.ts';
 import { prepareAvatar } from '../../web/src/avatar/avatarRig.ts';
 import { blendPositions, kinematicTransforms, movedJoints, rebindRigged } from '../../web/src/avatar/bindPose.ts';
 import { insertJoint, removeJoint, reroot } from '../../web/src/avatar/rigEdits.ts';
-import { buildSkinnedObject } from '../../web/src/export/buildSkinnedObject.ts';
+import { poseTransforms } from '../../web/src/base/forwardKinematics.ts';
+import { linearBlendSkinning } from '../../web/src/base/linearBlendSkinning.ts';
+import type { RigResult } from '../../web/src/base/types.ts';
 import { denseWeights } from '../../web/src/eval/denseWeights.ts';
-import { poseTransforms } from '../../web/src/eval/forwardKinematics.ts';
-import { linearBlendSkinning } from '../../web/src/eval/linearBlendSkinning.ts';
-import type { RigResult } from '../../web/src/rig/types.ts';
+import { buildSkinnedObject } from '../../web/src/export/buildSkinnedObject.ts';
+import { extractMesh } from '../../web/src/load/extractMesh.ts';
 import { HUMANOID, loadRig, maxAbsDifference, QUADRUPED, rigOf } from './avatarFixtures.ts';
 import { chainRig, cylinderModel } from './exportFixtures.ts';
 
 /** The humanoid sample with its arms lowered by `degrees` and that made its bind pose: an A-pose model. */
 async function aPoseSample(degrees: number) {
   const { object, rig } = await loadRig(HUMANOID);
-  const rigged = buildSkinnedObject(object, rig);
+  const rigged = buildSkinnedObject(object, rig, { extracted: extractMesh(object) });
   const s = rig.skeleton;
   const turns = new Map<number, Matrix4>([
     [s.names.indexOf('upper_arm_L'), new Matrix4().makeRotationZ((-degrees * Math.PI) / 180)],

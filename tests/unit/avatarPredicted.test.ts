@@ -6,13 +6,13 @@ import { describe, expect, it } from 'vitest';
 import { prepareAvatar } from '../../web/src/avatar/avatarRig.ts';
 import { humanoidFrameOrReason } from '../../web/src/avatar/detectHumanoid.ts';
 import { VRM_REQUIRED, type HumanBoneName } from '../../web/src/avatar/humanoidLabels.ts';
-import { mergeJoints, reattachJoint } from '../../web/src/avatar/rigEdits.ts';
 import { cleanRig } from '../../web/src/avatar/rigCleanup.ts';
+import { mergeJoints, reattachJoint } from '../../web/src/avatar/rigEdits.ts';
+import type { RigResult, Skeleton } from '../../web/src/base/types.ts';
 import { nodeEnvironment } from '../../web/src/cli/nodeEnvironment.ts';
 import { extractMesh } from '../../web/src/load/extractMesh.ts';
 import { parseModel } from '../../web/src/load/loadModel.ts';
 import { rig as rigMesh } from '../../web/src/rig/rig.ts';
-import type { RigResult, Skeleton } from '../../web/src/rig/types.ts';
 import { bytes, HUMANOID } from './avatarFixtures.ts';
 
 type P = [number, number, number];
@@ -141,7 +141,7 @@ describe.skipIf(!haveModels)('the built-in sample rigged by the networks (needs 
   it('reads as a humanoid: every VRM-required bone, left at +x, legs below the hips, head on top', async () => {
     const model = await parseModel([{ name: 'humanoid.glb', data: bytes(HUMANOID) }]);
     const e = extractMesh(model.object);
-    const predicted = await rigMesh(await nodeEnvironment(), { positions: e.positions, faces: Int32Array.from(e.indices) });
+    const predicted = await rigMesh(await nodeEnvironment(), e);
     const avatar = prepareAvatar(predicted);
     expect(avatar.humanoid, avatar.notes.join('; ')).toBe(true);
     for (const bone of VRM_REQUIRED) labelled(avatar, bone);

@@ -15,7 +15,7 @@ import { motionFromFile } from '../../web/src/avatar/modelClip.ts';
 import { builtInClip } from '../../web/src/avatar/proceduralClips.ts';
 import { retargetClip } from '../../web/src/avatar/retargetClip.ts';
 import type { SourceMotion } from '../../web/src/avatar/sourceMotion.ts';
-import type { RiggedObject } from '../../web/src/export/buildSkinnedObject.ts';
+import type { RiggedObject } from '../../web/src/base/riggedObject.ts';
 import { BVH, correlation, haveShared, HUMANOID, loadRig, QUADRUPED, QUATERNIUS } from './avatarFixtures.ts';
 
 interface Character { avatar: AvatarRig; rigged: RiggedObject }

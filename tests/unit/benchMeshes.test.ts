@@ -3,6 +3,7 @@
 import { fileURLToPath } from 'node:url';
 import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
+import type { TriangleMesh } from '../../web/src/base/types';
 import { BENCH_SIZES, decodeMesh, encodeMesh, meshGlb, meshOfSize, midpointSubdivide } from '../../web/src/bench/benchMeshes';
 import { benchScenes } from '../../web/src/bench/benchScenes';
 import { timedCore } from '../../web/src/bench/timedCore';
@@ -10,7 +11,6 @@ import { loadCore } from '../../web/src/core/loadCore';
 import type { RignetCore } from '../../web/src/core/rignetCore';
 import { extractMesh } from '../../web/src/load/extractMesh';
 import { parseModel } from '../../web/src/load/loadModel';
-import type { TriangleMesh } from '../../web/src/rig/types';
 
 let core: RignetCore;
 let sample: TriangleMesh;
@@ -20,7 +20,7 @@ beforeAll(async () => {
   const b = readFileSync(fileURLToPath(new URL('../../web/public/samples/humanoid.glb', import.meta.url)));
   const model = await parseModel([{ name: 'humanoid.glb', data: b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength) as ArrayBuffer }]);
   const e = extractMesh(model.object, { weld: 'all' });
-  sample = { positions: e.positions, faces: Int32Array.from(e.indices) };
+  sample = e;
 });
 
 describe('bench meshes', () => {
@@ -62,7 +62,7 @@ describe('bench meshes', () => {
     expect(model.warnings).toEqual([]);
     const e = extractMesh(model.object);
     expect(e.positions).toEqual(mesh.positions);
-    expect(Int32Array.from(e.indices)).toEqual(mesh.faces);
+    expect(e.faces).toEqual(mesh.faces);
     const normal = e.parts[0]!.mesh.geometry.getAttribute('normal');
     expect(normal.count).toBe(mesh.positions.length / 3);
     for (let v = 0; v < normal.count; v += 97) expect(Math.hypot(normal.getX(v), normal.getY(v), normal.getZ(v))).toBeCloseTo(1, 5);

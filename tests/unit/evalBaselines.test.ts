@@ -1,10 +1,10 @@
 // The evaluation's own building blocks: the inverse-distance skinning floor on a 2-bone
 // cylinder, the deforming-joint subset of a game rig, and dense weights through vertex and joint maps.
 import { describe, expect, it } from 'vitest';
+import type { Skeleton } from '../../web/src/base/types';
 import { deformingJoints } from '../../web/src/eval/deformingJoints';
 import { denseWeights } from '../../web/src/eval/denseWeights';
 import { inverseDistanceSkinning } from '../../web/src/eval/inverseDistanceSkinning';
-import type { Skeleton } from '../../web/src/rig/types';
 
 /** Rings of `segments` vertices of radius r around the y axis at the given heights. */
 function cylinderVertices(heights: number[], r = 0.1, segments = 8): Float32Array {

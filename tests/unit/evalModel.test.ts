@@ -4,12 +4,12 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
-import type { RignetCore } from '../../web/src/core/rignetCore';
+import type { Skeleton } from '../../web/src/base/types';
 import { loadCore } from '../../web/src/core/loadCore';
+import type { RignetCore } from '../../web/src/core/rignetCore';
 import { evaluateModel, type RiggingMethod } from '../../web/src/eval/evaluateModel';
 import { referenceRig, type ReferenceRig } from '../../web/src/eval/referenceRig';
-import { parseModel } from '../../web/src/load/loadModel';
-import type { Skeleton } from '../../web/src/rig/types';
+import { openModel } from '../../web/src/pipeline/openModel';
 
 const SAMPLE = fileURLToPath(new URL('../../web/public/samples/humanoid.glb', import.meta.url));
 
@@ -19,8 +19,7 @@ let reference: ReferenceRig;
 beforeAll(async () => {
   core = await loadCore();
   const b = readFileSync(SAMPLE);
-  const model = await parseModel([{ name: 'humanoid.glb', data: b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength) as ArrayBuffer }]);
-  reference = referenceRig(model.object);
+  reference = referenceRig(await openModel([{ name: 'humanoid.glb', data: b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength) as ArrayBuffer }]));
 });
 
 function given(skeleton: Skeleton, weights: Float32Array): RiggingMethod {

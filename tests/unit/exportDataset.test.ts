@@ -4,6 +4,7 @@ import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { Vector3, type Object3D } from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { describe, expect, it } from 'vitest';
+import type { RigResult } from '../../web/src/base/types.ts';
 import { buildSkinnedObject } from '../../web/src/export/buildSkinnedObject.ts';
 import { exportGlb } from '../../web/src/export/exportGlb.ts';
 import { formatRigInfo, parseRigInfo } from '../../web/src/export/rigInfo.ts';
@@ -11,7 +12,6 @@ import { formatIssues, validateGlb } from '../../web/src/export/validateGlb.ts';
 import { extractMesh } from '../../web/src/load/extractMesh.ts';
 import { parseModel } from '../../web/src/load/loadModel.ts';
 import { readSkeleton, type SkeletonReading } from '../../web/src/load/readSkeleton.ts';
-import type { RigResult } from '../../web/src/rig/types.ts';
 import { maxDifference } from './exportFixtures.ts';
 
 const DATASET = '/work/shared/data/rignet-v1/glb';
@@ -54,7 +54,7 @@ function asRigResult(object: Object3D, read: SkeletonReading): RigResult {
   const merged = extractMesh(object);
   const vertexCount = merged.positions.length / 3;
   return {
-    mesh: { positions: merged.positions, faces: new Int32Array(merged.indices) },
+    mesh: merged,
     vertexMap: Int32Array.from({ length: vertexCount }, (_, v) => v),
     skeleton: read.skeleton,
     influences: read.influences,
@@ -97,7 +97,7 @@ describe.skipIf(datasetFiles.length === 0)('real rigs from the RigNet data set',
   it('re-rigs a data-set model into a valid GLB that reads back the same', async () => {
     const object = await load(`${DATASET}/${datasetFiles[1]}`);
     const read = readSkeleton(object);
-    const { group } = buildSkinnedObject(object, asRigResult(object, read));
+    const { group } = buildSkinnedObject(object, asRigResult(object, read), { extracted: extractMesh(object) });
     const glb = await exportGlb(group);
     const report = await validateGlb(glb);
     expect(report.errors, formatIssues(report.messages)).toBe(0);
@@ -116,7 +116,7 @@ describe.skipIf(!existsSync(QUATERNIUS))('a game character with materials', () =
     const read = readSkeleton(object);
     expectWellFormed(read, extractMesh(object).positions.length / 3);
     expect(read.influences.k).toBeGreaterThan(4);
-    const { group, meshes } = buildSkinnedObject(object, asRigResult(object, read));
+    const { group, meshes } = buildSkinnedObject(object, asRigResult(object, read), { extracted: extractMesh(object) });
     const glb = await exportGlb(group, { influences: 8 });
     const report = await validateGlb(glb);
     expect(report.errors, formatIssues(report.messages)).toBe(0);

@@ -1,8 +1,8 @@
 // Hand-built rigs for the export tests: a cylinder standing on y, cut by a chain of joints along
 // its axis, weights falling off smoothly with height; and helpers to pose and deform.
 import { CylinderGeometry, Group, Mesh, MeshStandardMaterial, Quaternion, Vector3, type Object3D, type SkinnedMesh } from 'three';
+import type { RigResult } from '../../web/src/base/types.ts';
 import { extractMesh } from '../../web/src/load/extractMesh.ts';
-import type { RigResult } from '../../web/src/rig/types.ts';
 
 /** A cylinder 3 high (x 2 by its parent's scale), placed off the origin through two transforms. */
 export function cylinderModel(): Group {
@@ -73,7 +73,7 @@ export function chainRig(source: Object3D, options: ChainOptions): RigResult {
     });
   }
   return {
-    mesh: { positions, faces: new Int32Array(merged.indices.map((i) => vertexMap[i]!)) },
+    mesh: { positions, faces: merged.faces.map((i) => vertexMap[i]!) },
     vertexMap,
     skeleton: { joints, parents, names: [...Array(jointCount).keys()].map((j) => `j${j}`), root },
     influences: { k, joints: jointsOut, weights },

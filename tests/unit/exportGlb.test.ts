@@ -32,7 +32,7 @@ describe('buildSkinnedObject', () => {
   it('binds world-space meshes to bones at the joints, deforming nothing in the rest pose', () => {
     const source = cylinderModel();
     const rig = chainRig(source, { joints: 3, k: 3 });
-    const { group, skeleton, bones, meshes } = buildSkinnedObject(source, rig);
+    const { group, skeleton, bones, meshes } = buildSkinnedObject(source, rig, { extracted: extractMesh(source) });
 
     expect(group.children.filter((c) => (c as Bone).isBone)).toHaveLength(1);
     expect(bones.map((b) => b.name)).toEqual(['j0', 'j1', 'j2']);
@@ -52,11 +52,11 @@ describe('buildSkinnedObject', () => {
   it('puts the root bone first whatever its index, and refuses a rig for another mesh', () => {
     const source = cylinderModel();
     const rig = chainRig(source, { joints: 3, k: 2, root: 1 });
-    const { skeleton, bones } = buildSkinnedObject(source, rig);
+    const { skeleton, bones } = buildSkinnedObject(source, rig, { extracted: extractMesh(source) });
     expect(skeleton.bones.map((b) => b.name)).toEqual(['j1', 'j0', 'j2']);
     expect(bones[0]!.parent).toBe(bones[1]);
     const wrong = { ...rig, vertexMap: rig.vertexMap.subarray(1) };
-    expect(() => buildSkinnedObject(source, wrong)).toThrow(/maps \d+ input vertices but the model has \d+/);
+    expect(() => buildSkinnedObject(source, wrong, { extracted: extractMesh(source) })).toThrow(/maps \d+ input vertices but the model has \d+/);
   });
 });
 
@@ -65,7 +65,7 @@ describe('exportGlb', () => {
     it(`round-trips joints, names, parents and weights through a valid GLB (root ${root})`, async () => {
       const source = cylinderModel();
       const rig = chainRig(source, { joints: 3, k: 3, root });
-      const built = buildSkinnedObject(source, rig);
+      const built = buildSkinnedObject(source, rig, { extracted: extractMesh(source) });
       const glb = await exportGlb(built.group);
       await expectValid(glb);
       const json = glbJson(glb);
@@ -98,7 +98,7 @@ describe('exportGlb', () => {
 
   it("keeps GLTFExporter's notes off the console: what it does by itself is dropped, the rest become warnings", async () => {
     const source = cylinderModel();
-    const built = buildSkinnedObject(source, chainRig(source, { joints: 3, k: 3 }));
+    const built = buildSkinnedObject(source, chainRig(source, { joints: 3, k: 3 }), { extracted: extractMesh(source) });
     const mesh = built.meshes[0]!;
     const normal = mesh.geometry.getAttribute('normal');
     for (let i = 0; i < normal.count; i++) normal.setXYZ(i, 3 * normal.getX(i), 3 * normal.getY(i), 3 * normal.getZ(i)); // it renormalises these
@@ -122,7 +122,7 @@ describe('exportGlb', () => {
   it('deforms the re-imported mesh exactly as the original under the same pose', async () => {
     const source = cylinderModel();
     const rig = chainRig(source, { joints: 3, k: 3 });
-    const { group } = buildSkinnedObject(source, rig);
+    const { group } = buildSkinnedObject(source, rig, { extracted: extractMesh(source) });
     const back = await reimport(await exportGlb(group));
     const rotations = { j0: [new Vector3(1, 0, 0), 0.3], j1: [new Vector3(0, 0, 1), 0.9], j2: [new Vector3(1, 1, 0), -0.6] } as const;
     const rest = deformedPositions(group);
@@ -136,7 +136,7 @@ describe('exportGlb', () => {
   it('writes 8 influences as JOINTS_0/1 and WEIGHTS_0/1, and 4 renormalised ones', async () => {
     const source = cylinderModel();
     const rig = chainRig(source, { joints: 10, k: 8, spread: 3 });
-    const { group } = buildSkinnedObject(source, rig);
+    const { group } = buildSkinnedObject(source, rig, { extracted: extractMesh(source) });
 
     const glb8 = await exportGlb(group, { influences: 8 });
     await expectValid(glb8);
@@ -161,7 +161,7 @@ describe('exportGlb', () => {
   it('bakes an animation clip that plays back on the re-imported bones', async () => {
     const source = cylinderModel();
     const rig = chainRig(source, { joints: 4, k: 3 });
-    const { group } = buildSkinnedObject(source, rig);
+    const { group } = buildSkinnedObject(source, rig, { extracted: extractMesh(source) });
     const clip = motionTestClip(rig.skeleton);
     const glb = await exportGlb(group, { animation: clip });
     await expectValid(glb);

@@ -1,9 +1,10 @@
 // The motion-test clip: one track per non-root joint, swinging chain after chain.
 import { AnimationMixer, Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
+import type { Skeleton } from '../../web/src/base/types.ts';
 import { buildSkinnedObject } from '../../web/src/export/buildSkinnedObject.ts';
 import { jointChains, motionTestClip } from '../../web/src/export/motionTest.ts';
-import type { Skeleton } from '../../web/src/rig/types.ts';
+import { extractMesh } from '../../web/src/load/extractMesh.ts';
 import { chainRig, cylinderModel } from './exportFixtures.ts';
 
 // hips -> spine -> chest -> {neck -> head, arm_L -> hand_L, arm_R -> hand_R}; hips -> leg
@@ -65,7 +66,7 @@ describe('motionTestClip', () => {
   it('plays on a rigged object, moving one chain at a time', () => {
     const source = cylinderModel();
     const rig = chainRig(source, { joints: 4, k: 3, root: 1 });
-    const { group, bones } = buildSkinnedObject(source, rig);
+    const { group, bones } = buildSkinnedObject(source, rig, { extracted: extractMesh(source) });
     const clip = motionTestClip(rig.skeleton);
     expect(jointChains(rig.skeleton.parents, 1)).toEqual([[0], [2, 3]]);
     const mixer = new AnimationMixer(group);

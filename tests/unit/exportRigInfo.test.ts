@@ -1,7 +1,7 @@
 // rig_info text: formatting, parsing, and errors that name the line.
 import { describe, expect, it } from 'vitest';
+import { RigError } from '../../web/src/base/rigError.ts';
 import { formatRigInfo, parseRigInfo } from '../../web/src/export/rigInfo.ts';
-import { RigError } from '../../web/src/core/rigError.ts';
 
 const SMALL = `joints hips 0 1 0
 joints spine 0 1.5 0.1

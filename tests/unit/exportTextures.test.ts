@@ -7,6 +7,7 @@ import { buildSkinnedObject } from '../../web/src/export/buildSkinnedObject.ts';
 import { exportGlb } from '../../web/src/export/exportGlb.ts';
 import { installNodeExportPolyfills } from '../../web/src/export/nodeExportPolyfills.ts';
 import { formatIssues, validateGlb } from '../../web/src/export/validateGlb.ts';
+import { extractMesh } from '../../web/src/load/extractMesh.ts';
 import { parseModel } from '../../web/src/load/loadModel.ts';
 import { file, redBox, solidPng, toGltfWithBin, toObj } from '../fixtures/testModels.ts';
 import { chainRig, cylinderModel } from './exportFixtures.ts';
@@ -35,7 +36,7 @@ function holdsBytes({ json, bin }: Glb, image: number, bytes: ArrayBuffer): bool
 }
 
 async function rigAndExport(object: Object3D): Promise<{ glb: ArrayBuffer; warnings: string[] }> {
-  const { group } = buildSkinnedObject(object, chainRig(object, { joints: 3, k: 2 }));
+  const { group } = buildSkinnedObject(object, chainRig(object, { joints: 3, k: 2 }), { extracted: extractMesh(object) });
   const warnings: string[] = [];
   const glb = await exportGlb(group, { warnings });
   const report = await validateGlb(glb);

@@ -4,11 +4,11 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
+import type { TriangleMesh } from '../../web/src/base/types';
 import { loadCore } from '../../web/src/core/loadCore';
 import type { RignetCore } from '../../web/src/core/rignetCore';
 import { extractMesh } from '../../web/src/load/extractMesh';
 import { parseModel } from '../../web/src/load/loadModel';
-import type { TriangleMesh } from '../../web/src/rig/types';
 
 let core: RignetCore;
 let full: TriangleMesh;
@@ -18,7 +18,7 @@ beforeAll(async () => {
   const b = readFileSync(fileURLToPath(new URL('../../web/public/samples/humanoid.glb', import.meta.url)));
   const model = await parseModel([{ name: 'humanoid.glb', data: b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength) as ArrayBuffer }]);
   const e = extractMesh(model.object, { weld: 'all' });
-  full = { positions: e.positions, faces: Int32Array.from(e.indices) };
+  full = e;
 });
 
 /** Deterministic rows summing to 1 over nJ joints, peaked at a joint that varies with height. */

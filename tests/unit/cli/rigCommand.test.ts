@@ -6,14 +6,14 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
+import { nodeEnvironment } from '../../../web/src/cli/nodeEnvironment';
+import { SAMPLE_PATH } from '../../../web/src/cli/rigCommand';
 import { buildSkinnedObject } from '../../../web/src/export/buildSkinnedObject';
 import { exportGlb } from '../../../web/src/export/exportGlb';
 import { validateGlb } from '../../../web/src/export/validateGlb';
 import { extractMesh } from '../../../web/src/load/extractMesh';
 import { parseModel } from '../../../web/src/load/loadModel';
 import { readSkeleton } from '../../../web/src/load/readSkeleton';
-import { nodeEnvironment } from '../../../web/src/cli/nodeEnvironment';
-import { SAMPLE_PATH } from '../../../web/src/cli/rigCommand';
 import { rig } from '../../../web/src/rig/rig';
 import { box, meshObject, stlBinary, uvSphere } from '../../fixtures/badInputs';
 
@@ -25,13 +25,13 @@ async function chainRiggedGlb(rings: number, segments: number, nJ: number): Prom
   const nV = e.positions.length / 3;
   const joints = new Float32Array(3 * nJ).map((_, i) => (i % 3 === 1 ? -0.9 + (1.8 * Math.floor(i / 3)) / nJ : 0));
   const built = buildSkinnedObject(source, {
-    mesh: { positions: e.positions, faces: Int32Array.from(e.indices) },
+    mesh: e,
     vertexMap: Int32Array.from({ length: nV }, (_, v) => v),
     skeleton: { joints, parents: Int32Array.from({ length: nJ }, (_, j) => (j === 0 ? -1 : 0)), names: Array.from({ length: nJ }, (_, j) => `j${j}`), root: 0 },
     influences: { k: 1, joints: new Uint16Array(nV), weights: new Float32Array(nV).fill(1) },
     seconds: { preprocess: 0, joints: 0, connectivity: 0, skinning: 0 },
     warnings: [],
-  });
+  }, { extracted: e });
   return exportGlb(built.group);
 }
 
@@ -76,7 +76,7 @@ describe.skipIf(!haveModels)('rignet rig / skin (needs models/onnx/*.onnx)', () 
     const bytes = readFileSync(SAMPLE_PATH);
     const model = await parseModel([{ name: 'humanoid.glb', data: bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer }]);
     const e = extractMesh(model.object, { weld: 'all' });
-    const r = await rig(await nodeEnvironment(), { positions: e.positions, faces: Int32Array.from(e.indices) });
+    const r = await rig(await nodeEnvironment(), e);
     expect(JSON.parse(readFileSync(summary, 'utf8')).joints).toBe(r.skeleton.parents.length);
   }, 180_000);
 

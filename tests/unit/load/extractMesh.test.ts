@@ -18,10 +18,10 @@ function bounds(positions: Float32Array): { min: number[]; max: number[] } {
   return { min, max };
 }
 
-function signedVolume(positions: Float32Array, indices: Uint32Array): number {
+function signedVolume(positions: Float32Array, faces: Int32Array): number {
   let v = 0;
-  for (let t = 0; t < indices.length; t += 3) {
-    const [a, b, c] = [indices[t]! * 3, indices[t + 1]! * 3, indices[t + 2]! * 3];
+  for (let t = 0; t < faces.length; t += 3) {
+    const [a, b, c] = [faces[t]! * 3, faces[t + 1]! * 3, faces[t + 2]! * 3];
     const [ax, ay, az, bx, by, bz, cx, cy, cz] = [a, a + 1, a + 2, b, b + 1, b + 2, c, c + 1, c + 2].map((k) => positions[k]!);
     v += (ax! * (by! * cz! - bz! * cy!) - ay! * (bx! * cz! - bz! * cx!) + az! * (bx! * cy! - by! * cx!)) / 6;
   }
@@ -77,7 +77,7 @@ function referenceExtract(object: Object3D, weldAll: boolean) {
     }
     parts.push({ vertexOffset, vertexCount: positions.length / 3 - vertexOffset, triangleOffset, triangleCount: indices.length / 3 - triangleOffset, vertexMap: map });
   }
-  return { positions: new Float32Array(positions), indices: new Uint32Array(indices), parts };
+  return { positions: new Float32Array(positions), faces: new Int32Array(indices), parts };
 }
 
 /** A seeded soup of triangles over a small grid of positions: many exact duplicates, some -0. */
@@ -118,7 +118,7 @@ describe('extractMesh', () => {
       const got = extractMesh(root, { weld });
       const want = referenceExtract(root, weld === 'all');
       expect(got.positions).toEqual(want.positions);
-      expect(got.indices).toEqual(want.indices);
+      expect(got.faces).toEqual(want.faces);
       expect(got.parts.map(({ mesh: _, ...rest }) => rest)).toEqual(want.parts);
     }
     // The soup really welds: far fewer vertices than corners.
@@ -130,7 +130,7 @@ describe('extractMesh', () => {
     const { object } = await parseModel([file('scene.glb', await toGlb(transformedScene()))]);
     const mesh = extractMesh(object);
     expect(mesh.positions.length).toBe(48 * 3);
-    expect(mesh.indices.length).toBe(24 * 3);
+    expect(mesh.faces.length).toBe(24 * 3);
     const b = bounds(mesh.positions);
     [2, -2, -1].forEach((v, k) => expect(b.min[k]).toBeCloseTo(v, 5));
     [6, 2, 1].forEach((v, k) => expect(b.max[k]).toBeCloseTo(v, 5));
@@ -138,24 +138,24 @@ describe('extractMesh', () => {
       [0, 24, 0, 12], [24, 24, 12, 12],
     ]);
     expect(mesh.parts[1]!.vertexMap[0]).toBe(24);
-    expect(Math.max(...mesh.indices)).toBe(47);
+    expect(Math.max(...mesh.faces)).toBe(47);
     // Outward-facing triangles: a closed mesh's signed volume is its volume (2x4x2 + 2x2x2).
-    expect(signedVolume(mesh.positions, mesh.indices)).toBeCloseTo(16 + 8, 4);
+    expect(signedVolume(mesh.positions, mesh.faces)).toBeCloseTo(16 + 8, 4);
   });
 
   it("welds an STL's unindexed triangles into a connected mesh", async () => {
     const { object } = await parseModel([file('scene.stl', toStl(transformedScene(), true))]);
     const mesh = extractMesh(object);
     expect(mesh.positions.length / 3).toBe(16); // 8 corners per box
-    expect(mesh.indices.length / 3).toBe(24);
+    expect(mesh.faces.length / 3).toBe(24);
     expect(mesh.parts[0]!.vertexMap.length).toBe(72);
-    expect(signedVolume(mesh.positions, mesh.indices)).toBeCloseTo(24, 4);
+    expect(signedVolume(mesh.positions, mesh.faces)).toBeCloseTo(24, 4);
   });
 
   it("welds everything with weld: 'all'", () => {
     const mesh = extractMesh(new Mesh(new BoxGeometry(1, 1, 1)), { weld: 'all' });
     expect(mesh.positions.length / 3).toBe(8);
-    expect(mesh.indices.length / 3).toBe(12);
+    expect(mesh.faces.length / 3).toBe(12);
   });
 
   it('drops triangles that welding collapses, and skips lines, points and hidden meshes', () => {
@@ -168,7 +168,7 @@ describe('extractMesh', () => {
     hidden.visible = false;
     root.add(hidden);
     const mesh = extractMesh(root);
-    expect(Array.from(mesh.indices)).toEqual([0, 1, 2]);
+    expect(Array.from(mesh.faces)).toEqual([0, 1, 2]);
     expect(mesh.positions.length / 3).toBe(4);
     expect(mesh.parts).toHaveLength(1);
   });
@@ -177,7 +177,7 @@ describe('extractMesh', () => {
     const box = new Mesh(new BoxGeometry(2, 2, 2));
     box.scale.set(-1, 1, 1);
     const mesh = extractMesh(box);
-    expect(signedVolume(mesh.positions, mesh.indices)).toBeCloseTo(8, 5);
+    expect(signedVolume(mesh.positions, mesh.faces)).toBeCloseTo(8, 5);
   });
 
   it('takes a posed skinned mesh in its bind pose', () => {

@@ -5,6 +5,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import * as ort from 'onnxruntime-web';
 import { beforeAll, describe, expect, it } from 'vitest';
+import type { TriangleMesh } from '../../../web/src/base/types';
 import { loadCore } from '../../../web/src/core/loadCore';
 import { extractMesh } from '../../../web/src/load/extractMesh';
 import { parseModel } from '../../../web/src/load/loadModel';
@@ -12,7 +13,6 @@ import { readSkeleton } from '../../../web/src/load/readSkeleton';
 import { loadNets } from '../../../web/src/nets/loadNets';
 import type { OrtModule } from '../../../web/src/nets/netSession';
 import { rig, RigSession, skin, type RigEnvironment } from '../../../web/src/rig/rig';
-import type { TriangleMesh } from '../../../web/src/rig/types';
 
 const root = new URL('../../../', import.meta.url);
 const haveModels = ['joint', 'bone', 'root', 'skin'].every((n) => existsSync(fileURLToPath(new URL(`models/onnx/${n}.onnx`, root))));
@@ -21,7 +21,7 @@ async function sample(name: string) {
   const bytes = readFileSync(fileURLToPath(new URL(`web/public/samples/${name}.glb`, root)));
   const model = await parseModel([{ name: `${name}.glb`, data: bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer }]);
   const extracted = extractMesh(model.object, { weld: 'all' });
-  const mesh: TriangleMesh = { positions: extracted.positions, faces: Int32Array.from(extracted.indices) };
+  const mesh: TriangleMesh = extracted;
   return { mesh, reference: readSkeleton(model.object, { extracted }) };
 }
 
@@ -78,17 +78,6 @@ describe.skipIf(!haveModels)('pipeline on the samples (needs models/onnx)', () =
     }
     // The dominant joint agrees with the reference on most of the body.
     expect(agree / nV).toBeGreaterThan(0.7);  // measured 0.88 and 0.75 with the first two exports
-  }, 60_000);
-
-  it('post-processings from one network run: the default is skin()\'s, a higher threshold keeps fewer influences', async () => {
-    const { mesh, reference } = await sample('humanoid');
-    const session = RigSession.create(env, mesh);
-    const [byDefault, loose, strict] = await session.skinPostprocessed(reference.skeleton,
-      [{}, { relativeThreshold: 0.2, smoothingIterations: 1 }, { relativeThreshold: 0.9, smoothingIterations: 1 }]);
-    expect(byDefault!.weights).toEqual((await skin(env, mesh, reference.skeleton)).influences.weights);
-    const influences = (w: Float32Array) => w.filter((x) => x > 0).length;
-    expect(influences(strict!.weights)).toBeLessThan(influences(loose!.weights));
-    expect(influences(strict!.weights)).toBeGreaterThanOrEqual(mesh.positions.length / 3);  // one per vertex at least
   }, 60_000);
 
   it('a mesh facing sideways (+x) is turned for the networks and rigs as it does upright', async () => {

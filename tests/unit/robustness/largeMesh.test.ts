@@ -8,13 +8,13 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
+import { RigError } from '../../../web/src/base/rigError.ts';
 import { loadCore } from '../../../web/src/core/loadCore.ts';
-import { RigError } from '../../../web/src/core/rigError.ts';
 import type { RignetCore } from '../../../web/src/core/rignetCore.ts';
 import { DEFAULT_FEATURES } from '../../../web/src/nets/netSession.ts';
-import { MAX_INPUT_VERTICES, preprocess } from '../../../web/src/rig/preprocess.ts';
-import { clusterJoints, MAX_WEIGHT_ENTRIES } from '../../../web/src/rig/clusterJoints.ts';
 import type { Nets } from '../../../web/src/nets/netSession.ts';
+import { clusterJoints, MAX_WEIGHT_ENTRIES } from '../../../web/src/rig/clusterJoints.ts';
+import { MAX_INPUT_VERTICES, preprocess } from '../../../web/src/rig/preprocess.ts';
 import { skin } from '../../../web/src/rig/rig.ts';
 import { box, glbOf, sampleMesh, subdivide, uvSphere } from '../../fixtures/badInputs.ts';
 
@@ -22,7 +22,7 @@ const BIN = fileURLToPath(new URL('../../../bin/rignet.mjs', import.meta.url));
 const MODELS = ['joint', 'bone', 'root', 'skin'].map((n) => fileURLToPath(new URL(`../../../models/onnx/${n}.onnx`, import.meta.url)));
 const haveModels = MODELS.every(existsSync);
 
-/** The rig worker's time limit (web/src/worker/rigClient.ts): the app gives up after this. */
+/** The rig worker's time limit (web/src/rig/rigClient.ts): the app gives up after this. */
 const WORKER_LIMIT_MS = 120_000;
 
 let core: RignetCore;

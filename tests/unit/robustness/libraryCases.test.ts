@@ -6,8 +6,9 @@ import { existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import * as ort from 'onnxruntime-web';
 import { beforeAll, describe, expect, it } from 'vitest';
+import { RigError } from '../../../web/src/base/rigError.ts';
+import type { TriangleMesh } from '../../../web/src/base/types.ts';
 import { loadCore } from '../../../web/src/core/loadCore.ts';
-import { RigError } from '../../../web/src/core/rigError.ts';
 import type { RignetCore } from '../../../web/src/core/rignetCore.ts';
 import { extractMesh } from '../../../web/src/load/extractMesh.ts';
 import { LoadError, parseModel } from '../../../web/src/load/loadModel.ts';
@@ -15,7 +16,6 @@ import { loadNets } from '../../../web/src/nets/loadNets.ts';
 import { DEFAULT_FEATURES, type OrtModule } from '../../../web/src/nets/netSession.ts';
 import { preprocess } from '../../../web/src/rig/preprocess.ts';
 import { rig, type RigEnvironment } from '../../../web/src/rig/rig.ts';
-import type { TriangleMesh } from '../../../web/src/rig/types.ts';
 import {
   REFUSED_CASES, RIGGABLE_CASES, box, glbOf, mapPositions, objText, sampleBytes, sampleMesh, type InputFile,
 } from '../../fixtures/badInputs.ts';
@@ -26,7 +26,7 @@ const haveModels = MODELS.every(existsSync);
 async function load(file: InputFile): Promise<TriangleMesh> {
   const model = await parseModel([file]);
   const e = extractMesh(model.object, { weld: 'all' });
-  return { positions: e.positions, faces: Int32Array.from(e.indices) };
+  return e;
 }
 
 function expectFinite(a: ArrayLike<number>, what: string) {

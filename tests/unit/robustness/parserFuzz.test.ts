@@ -6,10 +6,10 @@
 import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
 import { extractMesh } from '../../../web/src/load/extractMesh.ts';
 import { LoadError, parseModel } from '../../../web/src/load/loadModel.ts';
-import { toPly } from '../../fixtures/testModels.ts';
 import {
   bytes, joinGlb, meshObject, objText, plyText, sampleBytes, sampleMesh, splitGlb, stlBinary, type RawMesh,
 } from '../../fixtures/badInputs.ts';
+import { toPly } from '../../fixtures/testModels.ts';
 
 const PER_FORMAT = 75; // x 4 formats = 300 buffers
 const TIME_LIMIT_MS = 3000; // per buffer; the slowest seen is recorded in the log line
@@ -114,7 +114,7 @@ async function check(name: string, data: Uint8Array): Promise<void> {
     const e = extractMesh(model.object, { weld: 'all' });
     const nV = e.positions.length / 3;
     for (let i = 0; i < e.positions.length; i++) if (!Number.isFinite(e.positions[i])) throw new Error(`${name}: position ${i} is ${e.positions[i]}`);
-    for (let i = 0; i < e.indices.length; i++) if (e.indices[i]! >= nV) throw new Error(`${name}: index ${i} is ${e.indices[i]} of ${nV} vertices`);
+    for (let i = 0; i < e.faces.length; i++) if (e.faces[i]! >= nV) throw new Error(`${name}: index ${i} is ${e.faces[i]} of ${nV} vertices`);
     outcomes.parsed++;
   }
   const ms = performance.now() - started;

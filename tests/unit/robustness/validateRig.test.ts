@@ -2,10 +2,10 @@
 // or written. Each broken result here must fail loudly, as a RigError of stage 'validate' (which the
 // CLI maps to exit 1: a bug, not the user's input), with a message that names the fault.
 import { describe, expect, it } from 'vitest';
-import { RigError } from '../../../web/src/core/rigError.ts';
-import type { Skeleton, SkinInfluences } from '../../../web/src/rig/types.ts';
-import { validateInfluences, validateSkeleton } from '../../../web/src/rig/validateRig.ts';
+import { RigError } from '../../../web/src/base/rigError.ts';
+import type { Skeleton, SkinInfluences } from '../../../web/src/base/types.ts';
 import { exitCodeFor } from '../../../web/src/cli/exitCode.ts';
+import { validateInfluences, validateSkeleton } from '../../../web/src/rig/validateRig.ts';
 
 /** A valid 4-joint chain 0 <- 1 <- 2 <- 3 (root 0). */
 function chain(): Skeleton {

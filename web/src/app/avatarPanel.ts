@@ -17,12 +17,12 @@ import { HUMAN_BONES, missingBones, type HumanBoneName } from '../avatar/humanoi
 import { motionFromFile } from '../avatar/modelClip.ts';
 import { BUILT_IN_CLIPS, clipsFor, type BuiltInClip } from '../avatar/proceduralClips.ts';
 import type { SourceMotion } from '../avatar/sourceMotion.ts';
-import type { RiggedObject } from '../export/buildSkinnedObject.ts';
+import type { RiggedObject } from '../base/riggedObject.ts';
+import type { RigResult } from '../base/types.ts';
 import type { ExtractedMesh } from '../load/extractMesh.ts';
-import type { RigResult } from '../rig/types.ts';
 import type { Viewer } from '../view/viewer.ts';
-import type { StatusKind } from './statusLine.ts';
 import { offerDownload } from './offerDownload.ts';
+import type { StatusKind } from './statusLine.ts';
 
 export interface AvatarSource {
   object: Object3D;

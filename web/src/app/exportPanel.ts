@@ -7,10 +7,10 @@
  * the view shows at the moment (a pose, a heat map). The exporter and the validator are loaded on
  * first use: the validator alone is larger than the rest of the page.
  */
-import type { RiggedObject } from '../export/buildSkinnedObject.ts';
+import type { RiggedObject } from '../base/riggedObject.ts';
+import type { RigResult } from '../base/types.ts';
 import { motionTestClip } from '../export/motionTest.ts';
 import { formatRigInfo } from '../export/rigInfo.ts';
-import type { RigResult } from '../rig/types.ts';
 import { offerDownload } from './offerDownload.ts';
 
 export interface ExportSource {

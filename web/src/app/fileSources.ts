@@ -1,29 +1,8 @@
 /**
- * Where model files come from in the page: the file picker, a drop onto the page, or a URL (the
- * built-in sample). Each gives the bytes as ModelFile[] for parseModel.
+ * Where model files come from in the page: the file picker or a drop onto the page (each hands
+ * over File objects; load/browserFiles.ts reads them, or fetches a URL, into ModelFile[]).
  */
-import type { ModelFile } from '../load/loadModel.ts';
-import { ACCEPTED_EXTENSIONS, baseName } from '../load/modelFormat.ts';
-
-export async function readFiles(files: Iterable<File>): Promise<ModelFile[]> {
-  return Promise.all([...files].map(async (f) => ({ name: f.name, data: await f.arrayBuffer() })));
-}
-
-/** Fetches one model file by URL; a missing file is an error naming it, not an HTML page parsed as a model. */
-export async function fetchModelFile(url: string): Promise<ModelFile> {
-  const name = baseName(new URL(url, document.baseURI).pathname) || url;
-  let response: Response;
-  try {
-    response = await fetch(url);
-  } catch (cause) {
-    throw new Error(`${name}: could not be fetched (${(cause as Error).message})`, { cause });
-  }
-  // Dev servers answer unknown paths with index.html, status 200.
-  if (!response.ok || (response.headers.get('content-type') ?? '').includes('text/html')) {
-    throw new Error(`${name}: could not be fetched (${response.ok ? 'not found' : `HTTP ${response.status}`})`);
-  }
-  return { name, data: await response.arrayBuffer() };
-}
+import { ACCEPTED_EXTENSIONS } from '../load/modelFormat.ts';
 
 /** Sets up the picker: the button opens it, chosen files go to onFiles. */
 export function installFilePicker(button: HTMLElement, input: HTMLInputElement, onFiles: (files: File[]) => void): void {

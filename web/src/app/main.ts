@@ -6,9 +6,11 @@
  * document.body.dataset.state is 'loading', 'ready' or 'error' (after the frame is drawn), and
  * data-model names what is shown: the end-to-end tests wait on these.
  */
-import { LoadError, parseModel, type LoadedModel, type ModelFile } from '../load/loadModel.ts';
+import { fetchModelFile, readFiles } from '../load/browserFiles.ts';
+import { LoadError, type LoadedModel, type ModelFile } from '../load/loadModel.ts';
+import { openModel, type OpenedModel } from '../pipeline/openModel.ts';
 import { Viewer } from '../view/viewer.ts';
-import { fetchModelFile, installDropZone, installFilePicker, readFiles } from './fileSources.ts';
+import { installDropZone, installFilePicker } from './fileSources.ts';
 import { RigWorkspace } from './rigWorkspace.ts';
 import { StatusLine } from './statusLine.ts';
 
@@ -41,9 +43,9 @@ async function open(source: () => Promise<ModelFile[]>, label: string): Promise<
   const load = ++latestLoad;
   document.body.dataset.state = 'loading';
   status.show(`Loading ${label}…`);
-  let model: LoadedModel;
+  let opened: OpenedModel;
   try {
-    model = await parseModel(await source());
+    opened = await openModel(await source());
   } catch (error) {
     if (load !== latestLoad) return;
     const message = error instanceof LoadError || error instanceof Error ? error.message : String(error);
@@ -53,8 +55,9 @@ async function open(source: () => Promise<ModelFile[]>, label: string): Promise<
     return;
   }
   if (load !== latestLoad) return;
+  const { model } = opened;
   viewer.setObject(model.object);
-  workspace.setModel(model);
+  workspace.setModel(opened);
   viewer.renderNow();
   const summary = describe(model);
   if (model.warnings.length > 0) status.show(`${summary}. ${model.warnings.join('; ')}`, 'warning');

@@ -7,8 +7,8 @@
  * gesture (from the first move to its release) and Reset pose are reported through onPoseEdit
  * with the pose before them, so the app can undo them.
  */
+import type { Skeleton } from '../base/types.ts';
 import { motionTestClip } from '../export/motionTest.ts';
-import type { Skeleton } from '../rig/types.ts';
 import { samePose, type Angles, type PosePreview } from '../view/posePreview.ts';
 
 function byId<T extends HTMLElement>(id: string): T {

@@ -2,8 +2,8 @@
  * The words the rigging workspace shows users: a RigError as one line naming where it happened and
  * what went wrong, run times, warnings as a sentence.
  */
-import type { RigError } from '../core/rigError.ts';
-import type { RigResult } from '../rig/types.ts';
+import type { RigError } from '../base/rigError.ts';
+import type { RigResult } from '../base/types.ts';
 
 const STAGE_LABEL: Record<string, string> = {
   load: 'Loading', preprocess: 'Preparing the mesh', joints: 'Finding joints', connectivity: 'Connecting bones',

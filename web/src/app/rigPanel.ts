@@ -6,11 +6,11 @@
  * (a log slider, 1e-6 .. 1e-2) and left/right symmetry; and the model's up axis, which changes what
  * the networks see, so changing it after a rig rigs again. It only shows state and reports clicks.
  */
-import type { ClusterOptions } from '../rig/clusterJoints.ts';
+import type { StageName } from '../base/types.ts';
 import { DEFAULT_THRESHOLD } from '../rig/clusteringDefaults.ts';
+import type { ClusterOptions } from '../rig/clusterJoints.ts';
 import type { UpAxis } from '../rig/orientation.ts';
 import type { RigOptions } from '../rig/rig.ts';
-import type { StageName } from '../rig/types.ts';
 
 export interface RigPanelEvents {
   rig(options: RigOptions): void;

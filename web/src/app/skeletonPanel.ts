@@ -5,7 +5,7 @@
  * bones and compute new weights, or re-connect the joints into bones first. It only shows state
  * and reports clicks; the workspace makes the edits.
  */
-import type { Skeleton } from '../rig/types.ts';
+import type { Skeleton } from '../base/types.ts';
 import type { HeatmapMode } from '../view/weightHeatmap.ts';
 
 export interface SkeletonPanelEvents {

@@ -9,12 +9,12 @@
  * passes the Khronos validator with no errors, or the export fails.
  */
 import type { AnimationClip, Object3D } from 'three';
-import { RigError } from '../core/rigError.ts';
-import type { RiggedObject } from '../export/buildSkinnedObject.ts';
+import { RigError } from '../base/rigError.ts';
+import type { RiggedObject } from '../base/riggedObject.ts';
+import type { RigResult } from '../base/types.ts';
 import { exportGlb } from '../export/exportGlb.ts';
 import type { InfluenceSlots } from '../export/skinAttributes.ts';
 import type { ExtractedMesh } from '../load/extractMesh.ts';
-import type { RigResult } from '../rig/types.ts';
 import { buildAvatarObject } from './avatarObject.ts';
 import { prepareAvatar, type AvatarRig } from './avatarRig.ts';
 import { exportMixamoGlb } from './mixamoExport.ts';
@@ -86,7 +86,7 @@ export async function writeAvatarProfile(
 }
 
 /** prepareAvatar + buildAvatarObject + clip + profile, for a model and the rig computed on it. */
-export async function exportAvatar(source: Object3D, input: RigResult, extracted: ExtractedMesh | undefined, request: AvatarExportRequest): Promise<AvatarExport> {
+export async function exportAvatar(source: Object3D, input: RigResult, extracted: ExtractedMesh, request: AvatarExportRequest): Promise<AvatarExport> {
   const avatar = prepareAvatar(input, { tPose: request.tPose ?? request.profile === 'vrm', height: request.height });
   if (request.profile !== 'avatar' && !avatar.humanoid) {
     throw new RigError('export', 'NOT_HUMANOID', `The ${request.profile} profile needs a humanoid (a biped with arms); this character is not one. Use --profile avatar.`);

@@ -8,20 +8,21 @@
  * the avatar's joints with identity rotations, meshes with identity transforms, one root.
  */
 import type { Object3D } from 'three';
-import { buildSkinnedObject, type RiggedObject } from '../export/buildSkinnedObject.ts';
+import type { RiggedObject } from '../base/riggedObject.ts';
+import type { RigResult } from '../base/types.ts';
+import { buildSkinnedObject } from '../export/buildSkinnedObject.ts';
 import type { ExtractedMesh } from '../load/extractMesh.ts';
-import type { RigResult } from '../rig/types.ts';
 import { inputFrameRig, type AvatarRig } from './avatarRig.ts';
 import { rebindRigged } from './bindPose.ts';
 
 export interface AvatarObjectOptions {
   /** The merge the input rig was computed on (as for buildSkinnedObject). */
-  extracted?: ExtractedMesh;
+  extracted: ExtractedMesh;
 }
 
 /** `input` is the rig prepareAvatar was given (its mesh is the one the weights belong to). */
-export function buildAvatarObject(source: Object3D, input: RigResult, avatar: AvatarRig, options: AvatarObjectOptions = {}): RiggedObject {
-  const built = buildSkinnedObject(source, inputFrameRig(avatar, input), options.extracted ? { extracted: options.extracted } : {});
+export function buildAvatarObject(source: Object3D, input: RigResult, avatar: AvatarRig, options: AvatarObjectOptions): RiggedObject {
+  const built = buildSkinnedObject(source, inputFrameRig(avatar, input), options);
   rebindRigged(built, avatar.bindTransforms, avatar.result.skeleton);
   return built;
 }

@@ -10,7 +10,8 @@
  * model's full-resolution meshes. relabel() is the user's correction of one joint's label.
  */
 import { Matrix4, Vector3 } from 'three';
-import type { RigResult } from '../rig/types.ts';
+import { endFlags, weightedFlags, type Point3 } from '../base/skeletonTopology.ts';
+import type { RigResult } from '../base/types.ts';
 import { movedJoints, rebindRig } from './bindPose.ts';
 import { creatureNames, humanoidNames } from './creatureNames.ts';
 import { detectHumanoid, humanoidFrameOrReason, type Insertion } from './detectHumanoid.ts';
@@ -18,7 +19,6 @@ import { AVATAR_REQUIRED, missingBones, VRM_REQUIRED, type HumanBoneName, type J
 import { restPoseTransform, type RestPoseOptions } from './restPose.ts';
 import { cleanRig, planCleanup } from './rigCleanup.ts';
 import { insertJoint, reattachJoint, reroot } from './rigEdits.ts';
-import { endFlags, weightedFlags, type Point3 } from './skeletonTopology.ts';
 import { tPoseTransforms } from './tPose.ts';
 
 export interface AvatarOptions extends RestPoseOptions {

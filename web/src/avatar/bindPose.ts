@@ -10,9 +10,9 @@
  * meshes, rebindRigged), so the two stay the same character.
  */
 import { Matrix3, Matrix4, Vector3, type SkinnedMesh } from 'three';
-import type { RiggedObject } from '../export/buildSkinnedObject.ts';
+import type { RiggedObject } from '../base/riggedObject.ts';
+import type { RigResult, Skeleton, SkinInfluences } from '../base/types.ts';
 import { rememberedInfluences } from '../export/skinAttributes.ts';
-import type { RigResult, Skeleton, SkinInfluences } from '../rig/types.ts';
 
 const _v = new Vector3();
 const _n = new Vector3();

@@ -9,7 +9,7 @@
  * ("mixamorig:LeftForeArm", "LeftUpLeg", which CMU files use too), then generic words with a side
  * ("upper_arm_L", "ShoulderL", "L_Thigh", "Left Knee").
  */
-import type { Skeleton } from '../rig/types.ts';
+import type { Skeleton } from '../base/types.ts';
 import {
   HUMAN_BONES, humanBoneParent, VRM_REQUIRED, type HumanBoneName, type JointLabels,
 } from './humanoidLabels.ts';

@@ -7,7 +7,7 @@
  */
 import { Group } from 'three';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
-import { RigError } from '../core/rigError.ts';
+import { RigError } from '../base/rigError.ts';
 import { sourceMotion, type SourceMotion } from './sourceMotion.ts';
 
 export function bvhMotion(text: string, name = 'motion.bvh'): SourceMotion {

@@ -14,9 +14,9 @@
  *     tip); tips are head_end. A limb's joints count outwards from the body: leg_front_L_1, ...;
  *     a side branch inside a limb (toes, fingers) is <limb>_<joint>_<letter><n>.
  */
-import type { Skeleton } from '../rig/types.ts';
+import { distance, jointBounds, neighbourLists, position, treeLeaves, treePath } from '../base/skeletonTopology.ts';
+import type { Skeleton } from '../base/types.ts';
 import type { JointLabels } from './humanoidLabels.ts';
-import { distance, jointBounds, neighbourLists, position, treeLeaves, treePath } from './skeletonTopology.ts';
 
 export function creatureNames(s: Skeleton, ends: Uint8Array): string[] {
   const n = s.parents.length;

@@ -17,9 +17,9 @@
  *     against human proportions): legs, spine, neck and head, arms, fingers. A required bone with
  *     no joint becomes an Insertion: a joint to add on the segment between two labelled ones.
  */
-import type { Skeleton } from '../rig/types.ts';
+import { jointBounds, meetingJoint, neighbourLists, position, treeLeaves, treePath, type Point3 } from '../base/skeletonTopology.ts';
+import type { Skeleton } from '../base/types.ts';
 import type { HumanBoneName, JointLabels } from './humanoidLabels.ts';
-import { jointBounds, meetingJoint, neighbourLists, position, treeLeaves, treePath, type Point3 } from './skeletonTopology.ts';
 
 /** A joint to add: on the straight segment from joint `from` (towards the hips) to joint `to`, at fraction t. */
 export interface Insertion {

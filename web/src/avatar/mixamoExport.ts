@@ -7,8 +7,8 @@
  * animation baked in refers to nodes by index and is unaffected.
  */
 import type { AnimationClip } from 'three';
-import { RigError } from '../core/rigError.ts';
-import type { RiggedObject } from '../export/buildSkinnedObject.ts';
+import { RigError } from '../base/rigError.ts';
+import type { RiggedObject } from '../base/riggedObject.ts';
 import { exportGlb } from '../export/exportGlb.ts';
 import type { InfluenceSlots } from '../export/skinAttributes.ts';
 import type { AvatarRig } from './avatarRig.ts';

@@ -8,7 +8,7 @@
 import type { AnimationClip, Bone, Object3D } from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { FBXLoader } from 'three/examples/jsm/loaders/FBXLoader.js';
-import { RigError } from '../core/rigError.ts';
+import { RigError } from '../base/rigError.ts';
 import { bvhMotion } from './bvhClip.ts';
 import { isHumanBoneName, type JointLabels } from './humanoidLabels.ts';
 import { sourceMotion, type SourceMotion } from './sourceMotion.ts';

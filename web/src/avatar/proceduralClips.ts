@@ -9,11 +9,11 @@
  * whatever rest they have (T- or A-pose), so the same clip suits both. Both loop seamlessly.
  */
 import { AnimationClip, Quaternion, QuaternionKeyframeTrack, Vector3, VectorKeyframeTrack } from 'three';
+import { childLists } from '../base/skeletonTopology.ts';
+import type { Skeleton } from '../base/types.ts';
 import { motionTestClip } from '../export/motionTest.ts';
-import type { Skeleton } from '../rig/types.ts';
 import { jointsByBone, type HumanBoneName } from './humanoidLabels.ts';
 import type { RetargetTarget } from './retargetClip.ts';
-import { childLists } from './skeletonTopology.ts';
 
 export type BuiltInClip = 'idle' | 'walk' | 'swing';
 

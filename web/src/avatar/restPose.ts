@@ -13,10 +13,10 @@
  *    height is given.
  */
 import { Box3, Matrix4, Vector3 } from 'three';
-import type { RigResult, Skeleton } from '../rig/types.ts';
+import { position, treePath, weightedFlags } from '../base/skeletonTopology.ts';
+import type { RigResult, Skeleton } from '../base/types.ts';
 import { findHumanoidFrame, type HumanoidFrame } from './detectHumanoid.ts';
 import { planCleanup } from './rigCleanup.ts';
-import { position, treePath, weightedFlags } from './skeletonTopology.ts';
 
 export type UpAxis = '+x' | '-x' | '+y' | '-y' | '+z' | '-z';
 

@@ -17,10 +17,10 @@
 import {
   AnimationClip, AnimationMixer, LoopOnce, Matrix4, Quaternion, QuaternionKeyframeTrack, Vector3, VectorKeyframeTrack,
 } from 'three';
-import { RigError } from '../core/rigError.ts';
-import type { Skeleton } from '../rig/types.ts';
+import { RigError } from '../base/rigError.ts';
+import { childLists } from '../base/skeletonTopology.ts';
+import type { Skeleton } from '../base/types.ts';
 import { jointsByBone, type HumanBoneName, type JointLabels } from './humanoidLabels.ts';
-import { childLists } from './skeletonTopology.ts';
 import type { SourceMotion } from './sourceMotion.ts';
 
 export interface RetargetTarget {

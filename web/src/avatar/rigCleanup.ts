@@ -17,10 +17,10 @@
  *     to the shoulders may be, which costs the clavicles, not the arms.
  * RigNet's own rigs pass through steps 1-3 unchanged: every joint but the tips carries weight.
  */
-import { deleteJoint, mergeSkeletonJoints, setParent } from '../app/skeletonEdits.ts';
-import type { RigResult, Skeleton } from '../rig/types.ts';
+import { deleteJoint, mergeSkeletonJoints, setParent } from '../base/skeletonEdits.ts';
+import { childLists, distance, jointBounds, position, subtree, weightedFlags, type Point3 } from '../base/skeletonTopology.ts';
+import type { RigResult, Skeleton } from '../base/types.ts';
 import { mergeJoints, removeJoints, reparentJoint } from './rigEdits.ts';
-import { childLists, distance, jointBounds, position, subtree, weightedFlags, type Point3 } from './skeletonTopology.ts';
 
 /** Below this fraction of the joints' height above their lowest, a joint stands on the ground. */
 const GROUND = 0.1;

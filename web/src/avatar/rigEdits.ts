@@ -13,9 +13,9 @@
  * The input is never changed. New joints are appended, so existing joint indices stay valid
  * (except after removeJoint, which shifts later joints down by one).
  */
-import { addJoint, deleteJoint, mergeSkeletonJoints, setParent, setRoot } from '../app/skeletonEdits.ts';
-import type { RigResult, SkinInfluences } from '../rig/types.ts';
-import { childLists, type Point3 } from './skeletonTopology.ts';
+import { addJoint, deleteJoint, mergeSkeletonJoints, setParent, setRoot } from '../base/skeletonEdits.ts';
+import { childLists, type Point3 } from '../base/skeletonTopology.ts';
+import type { RigResult, SkinInfluences } from '../base/types.ts';
 
 /** Most influences a vertex keeps after an edit (two glTF sets). */
 const MAX_K = 8;

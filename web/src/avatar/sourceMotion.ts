@@ -9,8 +9,8 @@
  * aligns them by their labelled hips, legs and head.
  */
 import { Matrix4, Quaternion, Vector3, type AnimationClip, type Object3D } from 'three';
-import { RigError } from '../core/rigError.ts';
-import type { Skeleton } from '../rig/types.ts';
+import { RigError } from '../base/rigError.ts';
+import type { Skeleton } from '../base/types.ts';
 import { consistentLabels, labelsFromNames } from './boneNameLabels.ts';
 import { detectHumanoid, findHumanoidFrame } from './detectHumanoid.ts';
 import type { JointLabels } from './humanoidLabels.ts';

@@ -6,7 +6,7 @@
  * so vertices that follow both the chest and the upper arm blend the two, as a pose would.
  */
 import { Matrix4, Quaternion, Vector3 } from 'three';
-import type { Skeleton } from '../rig/types.ts';
+import type { Skeleton } from '../base/types.ts';
 import { kinematicTransforms } from './bindPose.ts';
 import { jointsByBone, type JointLabels } from './humanoidLabels.ts';
 

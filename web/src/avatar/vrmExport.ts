@@ -10,8 +10,8 @@
  * +Z, metres, and VRM asks for a T-pose rest (prepareAvatar's tPose option).
  */
 import type { AnimationClip } from 'three';
-import { RigError } from '../core/rigError.ts';
-import type { RiggedObject } from '../export/buildSkinnedObject.ts';
+import { RigError } from '../base/rigError.ts';
+import type { RiggedObject } from '../base/riggedObject.ts';
 import { exportGlb } from '../export/exportGlb.ts';
 import type { InfluenceSlots } from '../export/skinAttributes.ts';
 import type { AvatarRig } from './avatarRig.ts';

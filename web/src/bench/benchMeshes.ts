@@ -9,8 +9,8 @@
  * builds its inputs in a process it does not measure and hands them over as bytes (encodeMesh /
  * decodeMesh): the measured process holds only what the pipeline itself uses.
  */
+import type { TriangleMesh } from '../base/types';
 import type { RignetCore } from '../core/rignetCore';
-import type { TriangleMesh } from '../rig/types';
 
 /** Targets of `rignet bench` (vertices). */
 export const BENCH_SIZES = [1000, 5000, 20000, 100000];

@@ -6,7 +6,7 @@
  * - "limbs": 13 capped cylinders (radius 0.05, length 0.45) radiating from (0, 0.5, 0) along
  *   Fibonacci-sphere directions; a root and 3 joints along each limb (40 joints).
  */
-import type { TriangleMesh } from '../rig/types';
+import type { TriangleMesh } from '../base/types';
 
 export interface BenchScene {
   name: 'sphere' | 'limbs';

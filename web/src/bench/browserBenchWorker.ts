@@ -13,11 +13,9 @@
  */
 import * as ort from 'onnxruntime-web/wasm';
 import { loadCore } from '../core/loadCore';
-import { extractMesh } from '../load/extractMesh';
-import { parseModel } from '../load/loadModel';
 import { loadNets } from '../nets/loadNets';
+import { openModel } from '../pipeline/openModel';
 import { rig, type RigEnvironment } from '../rig/rig';
-import type { TriangleMesh } from '../rig/types';
 import { decodeMesh, meshOfSize } from './benchMeshes';
 import type { BrowserBench, SizedTimings } from './benchReport';
 import { benchPipeline } from './pipelineBench';
@@ -45,8 +43,7 @@ async function bench(sizes: number[], runs: number, sampleUrl: string, pageOrigi
   const env: RigEnvironment = { core, nets };
 
   const bytes = await (await fetch(sampleUrl)).arrayBuffer();
-  const extracted = extractMesh((await parseModel([{ name: 'humanoid.glb', data: bytes }])).object, { weld: 'all' });
-  const sample: TriangleMesh = { positions: extracted.positions, faces: Int32Array.from(extracted.indices) };
+  const sample = (await openModel([{ name: 'humanoid.glb', data: bytes }])).mesh;
   post({ type: 'progress', text: 'first rig' });
   await rig(env, sample);
   const firstRigMs = sinceNavigation(pageOrigin);

@@ -5,8 +5,8 @@
  * the two sets of rows line up; a few steps the native binary does not time (simplify, mean-shift,
  * spanning tree, skin features and post-processing) come after them.
  */
+import { median } from '../base/median';
 import type { RignetCore } from '../core/rignetCore';
-import { median } from '../eval/median';
 import type { BenchScene } from './benchScenes';
 
 export interface CoreStepTiming {

@@ -4,9 +4,9 @@
  * of a stage not spent in the core is the networks and the TypeScript around them. Runs the same in
  * Node and in a browser page (the caller measures memory, which each measures its own way).
  */
-import { median } from '../eval/median';
+import { median } from '../base/median';
+import type { StageName, TriangleMesh } from '../base/types';
 import { RigSession, type RigEnvironment } from '../rig/rig';
-import type { StageName, TriangleMesh } from '../rig/types';
 import { timedCore } from './timedCore';
 
 export const STAGES: StageName[] = ['preprocess', 'joints', 'connectivity', 'skinning'];

@@ -14,17 +14,16 @@ import { existsSync, mkdtempSync, readdirSync, readFileSync, rmSync, statSync, w
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { benchCoreSteps, type CoreStepTiming } from '../bench/coreStepsBench.ts';
+import type { TriangleMesh } from '../base/types.ts';
 import { BENCH_SIZES, decodeMesh, encodeMesh, meshOfSize } from '../bench/benchMeshes.ts';
 import { formatBenchMarkdown, type BenchReport, type SizedTimings } from '../bench/benchReport.ts';
 import { benchScenes } from '../bench/benchScenes.ts';
+import { benchCoreSteps, type CoreStepTiming } from '../bench/coreStepsBench.ts';
 import { benchPipeline } from '../bench/pipelineBench.ts';
 import { loadCore } from '../core/loadCore.ts';
-import { extractMesh } from '../load/extractMesh.ts';
-import type { TriangleMesh } from '../rig/types.ts';
 import { runBrowserBenchmark } from './browserBenchRunner.ts';
 import { numberOption, UsageError, type ParsedCommand } from './cliArgs.ts';
-import { readModel, writeOutput } from './modelFiles.ts';
+import { openModelFiles, writeOutput } from './modelFiles.ts';
 import { nodeEnvironment } from './nodeEnvironment.ts';
 import { SAMPLE_PATH } from './rigCommand.ts';
 import { formatRunHeader, runInfo } from './runHeader.ts';
@@ -165,7 +164,5 @@ function artefacts(): { name: string; bytes: number }[] {
 }
 
 async function sampleMesh(): Promise<TriangleMesh> {
-  const model = await readModel([SAMPLE_PATH]);
-  const e = extractMesh(model.object, { weld: 'all' });
-  return { positions: e.positions, faces: Int32Array.from(e.indices) };
+  return (await openModelFiles([SAMPLE_PATH])).mesh;
 }

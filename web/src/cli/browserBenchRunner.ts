@@ -28,8 +28,7 @@ import { fileURLToPath } from 'node:url';
 import { encodeMesh, meshGlb, meshOfSize } from '../bench/benchMeshes.ts';
 import type { AppBench, BrowserBench } from '../bench/benchReport.ts';
 import { loadCore } from '../core/loadCore.ts';
-import { extractMesh } from '../load/extractMesh.ts';
-import { readModel } from './modelFiles.ts';
+import { openModelFiles } from './modelFiles.ts';
 import { SAMPLE_PATH } from './rigCommand.ts';
 
 const REPO_ROOT = fileURLToPath(new URL('../../..', import.meta.url));
@@ -115,8 +114,7 @@ async function freePort(): Promise<number> {
  * them, and the largest as a .glb for the app path. */
 async function benchInputs(sizes: number[]): Promise<{ meshes: Map<number, Buffer>; glb: { size: number; bytes: Buffer } }> {
   const core = await loadCore();
-  const e = extractMesh((await readModel([SAMPLE_PATH])).object, { weld: 'all' });
-  const sample = { positions: e.positions, faces: Int32Array.from(e.indices) };
+  const sample = (await openModelFiles([SAMPLE_PATH])).mesh;
   const meshes = new Map<number, Buffer>();
   const largest = Math.max(...sizes);
   let glb: Buffer | undefined;

@@ -2,12 +2,12 @@
  * The `rignet` subcommands: what each takes and does. Each `run` gets its parsed arguments and
  * returns the exit code (0 ok, 1 failure, 2 bad usage via UsageError).
  */
-import type { OptionSpec, ParsedCommand } from './cliArgs.ts';
-import { BENCH_DETAILS, BENCH_OPTIONS, runBench } from './benchCommand.ts';
-import { EVAL_DETAILS, EVAL_OPTIONS, runEval } from './evalCommand.ts';
-import { runRig, runSkin } from './rigCommand.ts';
 import { DEFAULT_BANDWIDTH, DEFAULT_THRESHOLD } from '../rig/clusteringDefaults.ts';
 import { UP_AXES } from '../rig/orientation.ts';
+import { BENCH_DETAILS, BENCH_OPTIONS, runBench } from './benchCommand.ts';
+import type { OptionSpec, ParsedCommand } from './cliArgs.ts';
+import { EVAL_DETAILS, EVAL_OPTIONS, runEval } from './evalCommand.ts';
+import { runRig, runSkin } from './rigCommand.ts';
 
 export interface Command {
   name: string;

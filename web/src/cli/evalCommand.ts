@@ -8,16 +8,16 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { basename, resolve } from 'node:path';
 import { loadCore } from '../core/loadCore.ts';
-import { evaluateModel, METHOD_TASKS, METHODS, type MethodName, type ModelEvaluation } from '../eval/evaluateModel.ts';
 import { formatEvalMarkdown, summariseEvaluations, type EvalReport } from '../eval/evalReport.ts';
+import { evaluateModel, METHOD_TASKS, METHODS, type MethodName, type ModelEvaluation } from '../eval/evaluateModel.ts';
+import { referenceRig, type ReferenceRig } from '../eval/referenceRig.ts';
 import { CHOSEN_ON_MODELS, DEFAULT_BANDWIDTH, DEFAULT_THRESHOLD, LEARNT_BANDWIDTH_WHEN_CHOSEN } from '../rig/clusteringDefaults.ts';
 import { SKIN_CHOSEN_ON_MODELS, SKIN_RELATIVE_THRESHOLD, SKIN_SMOOTHING_ITERATIONS } from '../rig/skinningDefaults.ts';
-import { referenceRig, type ReferenceRig } from '../eval/referenceRig.ts';
 import { readBbwWeights, writeMeshDump } from './bbwExchange.ts';
 import { numberOption, UsageError, type ParsedCommand } from './cliArgs.ts';
-import { errorLine } from './exitCode.ts';
 import { datasetEntries } from './evalDataset.ts';
-import { readModel, writeOutput } from './modelFiles.ts';
+import { errorLine } from './exitCode.ts';
+import { openModelFiles, writeOutput } from './modelFiles.ts';
 import { nodeEnvironment } from './nodeEnvironment.ts';
 import { formatRunHeader, runInfo, runInfoLines } from './runHeader.ts';
 
@@ -80,7 +80,7 @@ export async function runEval(args: ParsedCommand): Promise<number> {
     let reference: ReferenceRig | undefined;
     let failure: string | undefined;
     try {
-      reference = referenceRig((await readModel([entry.path])).object, joints);
+      reference = referenceRig(await openModelFiles([entry.path]), joints);
     } catch (error) {
       failure = `reference: ${errorLine(error).replace(/^error: /, '')}`;
     }

@@ -2,7 +2,7 @@
  * Exit codes of the CLI: 0 success; 2 the input or the usage was refused (one line "error: ...");
  * 1 an internal failure (a bug: a failed internal check, a crash of a dependency).
  */
-import { RigError } from '../core/rigError.ts';
+import { RigError } from '../base/rigError.ts';
 import { LoadError } from '../load/loadError.ts';
 import { UsageError } from './cliArgs.ts';
 

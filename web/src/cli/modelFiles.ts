@@ -5,9 +5,11 @@
 import { readFile, stat, writeFile } from 'node:fs/promises';
 import { basename } from 'node:path';
 import { MAX_MODEL_BYTES, parseModel, tooLarge, type LoadedModel, type ModelFile } from '../load/loadModel.ts';
+import { openModel, type OpenedModel } from '../pipeline/openModel.ts';
 import { UsageError } from './cliArgs.ts';
 
-export async function readModel(paths: string[]): Promise<LoadedModel> {
+/** The files at `paths` (a model and its side files) as bytes, refused before reading when too large. */
+export async function readModelFiles(paths: string[]): Promise<ModelFile[]> {
   const files: ModelFile[] = [];
   for (const path of paths) {
     const info = await stat(path).catch(() => undefined);
@@ -18,9 +20,19 @@ export async function readModel(paths: string[]): Promise<LoadedModel> {
     const data = await readFile(path);
     files.push({ name: basename(path), data: data.buffer.slice(data.byteOffset, data.byteOffset + data.byteLength) as ArrayBuffer });
   }
+  return files;
+}
+
+/** parseModel with three's console notes kept as the model's warnings (withLoaderLogs). */
+export async function parseQuietly(files: ModelFile[]): Promise<LoadedModel> {
   const { value: model, logs } = await withLoaderLogs(() => parseModel(files));
   model.warnings.push(...logs);
   return model;
+}
+
+/** The model at `paths` opened as the pipeline opens it (openModel), read the CLI's way. */
+export async function openModelFiles(paths: string[]): Promise<OpenedModel> {
+  return openModel(await readModelFiles(paths), parseQuietly);
 }
 
 /**

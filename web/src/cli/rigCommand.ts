@@ -7,20 +7,18 @@
 import { readFile } from 'node:fs/promises';
 import { basename } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { AVATAR_PROFILES, exportAvatar, type AvatarExportRequest, type AvatarProfile } from '../avatar/avatarExport.ts';
+import { AVATAR_PROFILES, exportAvatar, type AvatarExport, type AvatarExportRequest, type AvatarProfile } from '../avatar/avatarExport.ts';
 import { motionFromFile } from '../avatar/modelClip.ts';
 import { BUILT_IN_CLIPS, type BuiltInClip } from '../avatar/proceduralClips.ts';
-import { RigError } from '../core/rigError.ts';
-import { buildSkinnedObject } from '../export/buildSkinnedObject.ts';
-import { exportGlb } from '../export/exportGlb.ts';
+import { RigError } from '../base/rigError.ts';
 import { formatIssues, validateGlb } from '../export/validateGlb.ts';
-import { extractMesh } from '../load/extractMesh.ts';
 import { readSkeleton } from '../load/readSkeleton.ts';
-import { rig, skin, type RigOptions } from '../rig/rig.ts';
+import { networkRigger, type Rigger } from '../pipeline/rigger.ts';
+import { glbWriter, rigModelFile, type RigWriter } from '../pipeline/rigModelFile.ts';
 import { UP_AXES, type UpAxis } from '../rig/orientation.ts';
-import type { RigResult, TriangleMesh } from '../rig/types.ts';
+import { skin, type RigOptions } from '../rig/rig.ts';
 import { numberOption, UsageError, type ParsedCommand } from './cliArgs.ts';
-import { readModel, writeOutput } from './modelFiles.ts';
+import { parseQuietly, readModelFiles, writeOutput } from './modelFiles.ts';
 import { nodeEnvironment } from './nodeEnvironment.ts';
 
 export const SAMPLE_PATH = fileURLToPath(new URL('../../public/samples/humanoid.glb', import.meta.url));
@@ -90,40 +88,33 @@ function upOption(up: unknown): UpAxis | undefined {
   return up as UpAxis;
 }
 
-function triangleMesh(e: ReturnType<typeof extractMesh>): TriangleMesh {
-  return { positions: e.positions, faces: Int32Array.from(e.indices) };
-}
-
-async function writeRig(out: string, args: ParsedCommand, source: import('three').Object3D,
-  extracted: ReturnType<typeof extractMesh>, result: RigResult, started: number, inputName: string,
-  avatar: AvatarExportRequest | null = null): Promise<number> {
-  let glb: ArrayBuffer;
-  let joints = result.skeleton.parents.length;
-  const warnings = [...result.warnings];
-  let profile: Record<string, unknown> = {};
-  if (avatar) {
-    const made = await exportAvatar(source, result, extracted, avatar);
-    glb = made.bytes;
-    joints = made.avatar.result.skeleton.parents.length;
-    warnings.push(...made.notes);
-    profile = { profile: avatar.profile, humanoid: made.avatar.humanoid, labels: made.avatar.labels.filter(Boolean).length };
-  } else {
-    const built = buildSkinnedObject(source, result, { extracted });
-    warnings.push(...built.warnings);
-    glb = await exportGlb(built.group, { influences: 4, warnings });
-    const validation = await validateGlb(glb);
+/** Rigs the model (plain GLB or an avatar profile), checks the file, writes it and the summary. */
+async function writeRig(out: string, args: ParsedCommand, inputs: string[], rigger: Rigger, started: number,
+  avatar: AvatarExportRequest | null): Promise<number> {
+  let made: AvatarExport | undefined;
+  const write: RigWriter = avatar
+    ? async (opened, result) => {
+      made = await exportAvatar(opened.model.object, result, opened.mesh, avatar);
+      return { rigged: made.rigged, bytes: made.bytes, warnings: made.notes };
+    }
+    : glbWriter({ influences: 4 });
+  const rigged = await rigModelFile(await readModelFiles(inputs), rigger, { parse: parseQuietly, write });
+  const { result, warnings } = rigged;
+  if (!made) {
+    const validation = await validateGlb(rigged.bytes);
     if (validation.errors > 0) {
       throw new RigError('validate', 'INVALID_GLB', `the exported GLB fails the glTF validator: ${formatIssues(validation.messages.filter((i) => i.severity === 'error')).split('\n')[0]}`);
     }
   }
-  await writeOutput(out, glb);
+  await writeOutput(out, rigged.bytes);
   for (const w of warnings) process.stderr.write(`warning: ${w}\n`);
+  const profile = made ? { profile: avatar!.profile, humanoid: made.avatar.humanoid, labels: made.avatar.labels.filter(Boolean).length } : {};
   const summary = {
-    input: inputName,
+    input: rigged.model.fileName,
     output: out,
     vertices: result.mesh.positions.length / 3,
     faces: result.mesh.faces.length / 3,
-    joints,
+    joints: made ? made.avatar.result.skeleton.parents.length : result.skeleton.parents.length,
     ...profile,
     seconds: { ...result.seconds, total: (performance.now() - started) / 1000 },
     warnings,
@@ -138,30 +129,26 @@ export async function runRig(args: ParsedCommand): Promise<number> {
   const out = outPath('rig', args);
   const avatar = await avatarRequest('rig', args);
   const inputs = args.positionals.length ? args.positionals : [SAMPLE_PATH];
-  const options = rigOptions(args);
-  const model = await readModel(inputs);
-  const extracted = extractMesh(model.object, { weld: 'all' });
-  const env = await nodeEnvironment();
-  const result = await rig(env, triangleMesh(extracted), options);
-  result.warnings.unshift(...model.warnings);
-  return writeRig(out, args, model.object, extracted, result, started, model.fileName, avatar);
+  return writeRig(out, args, inputs, networkRigger(nodeEnvironment, rigOptions(args)), started, avatar);
 }
+
+/** skin() on the file's own skeleton; the reading's repairs lead the warnings. */
+const fileSkeletonSkinner: Rigger = async (opened, onProgress) => {
+  let reading;
+  try {
+    reading = readSkeleton(opened.model.object, { extracted: opened.mesh });
+  } catch (e) {
+    throw new RigError('load', 'NO_SKELETON', `${opened.model.fileName}: no skeleton to keep (${(e as Error).message}); use rignet rig instead`);
+  }
+  const result = await skin(await nodeEnvironment(), opened.mesh, reading.skeleton, onProgress);
+  result.warnings.unshift(...reading.warnings);
+  return result;
+};
 
 export async function runSkin(args: ParsedCommand): Promise<number> {
   const started = performance.now();
   const out = outPath('skin', args);
   const avatar = await avatarRequest('skin', args);
   if (args.positionals.length === 0) throw new UsageError('skin: give a rigged model (GLB/glTF or FBX with a skeleton)');
-  const model = await readModel(args.positionals);
-  const extracted = extractMesh(model.object, { weld: 'all' });
-  let reading;
-  try {
-    reading = readSkeleton(model.object, { extracted });
-  } catch (e) {
-    throw new RigError('load', 'NO_SKELETON', `${model.fileName}: no skeleton to keep (${(e as Error).message}); use rignet rig instead`);
-  }
-  const env = await nodeEnvironment();
-  const result = await skin(env, triangleMesh(extracted), reading.skeleton);
-  result.warnings.unshift(...reading.warnings);
-  return writeRig(out, args, model.object, extracted, result, started, model.fileName, avatar);
+  return writeRig(out, args, args.positionals, fileSkeletonSkinner, started, avatar);
 }

@@ -2,8 +2,8 @@
 // TypeScript wrapper the pipeline uses.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import { RigError } from '../base/rigError';
 import { loadCore } from './loadCore';
-import { RigError } from './rigError';
 
 // A unit cube as 6 separate quads (24 vertices, coincident at the corners): welding gives 8.
 function splitCube(): { positions: Float32Array; faces: Int32Array } {
@@ -106,23 +106,19 @@ describe('rignet core (wasm in Node)', () => {
     expect(() => core.vertexThickness(cube.positions, cube.faces, 0)).toThrow(RigError);
   });
 
-  it('casts a cone of rays behind each vertex: one ray is the thickness, more look towards the middle', async () => {
+  it('weights a unit cube by bone heat: rows of 1, the lower bone heavier at the lower corners', async () => {
     const core = await loadCore();
-    const { positions, faces } = splitCube();
-    const cube = core.repairMesh(positions, faces, 1e-6);
-    const { normals, thickness } = core.vertexThickness(cube.positions, cube.faces, 2);
-    const one = core.coneThickness(cube.positions, cube.faces, normals, 2, 1, 30);
-    const nine = core.coneThickness(cube.positions, cube.faces, normals, 2, 9, 30);
-    for (let v = 0; v < 8; v++) {
-      expect(one[4 * v + 3]).toBeCloseTo(thickness[v]!, 5);
-      for (let c = 0; c < 3; c++) expect(one[4 * v + c]).toBeCloseTo(-normals[3 * v + c]! * thickness[v]! / 2, 5);
-      // The corner's cone stays in the cube: its mean middle is inside, nearer the centre.
-      const mid = [0, 1, 2].map((c) => cube.positions[3 * v + c]! + nine[4 * v + c]!);
-      expect(Math.hypot(...mid.map((x) => x - 0.5))).toBeLessThan(Math.hypot(0.5, 0.5, 0.5) * 0.8);
-      expect(nine[4 * v + 3]).toBeGreaterThan(0.5);
-      expect(nine[4 * v + 3]).toBeLessThanOrEqual(2);
+    const r = core.repairMesh(splitCube().positions, splitCube().faces);
+    const joints = Float32Array.of(0.5, 0.2, 0.5, 0.5, 0.8, 0.5);  // a bone up the middle, then a leaf
+    const W = core.boneHeat(r.positions, r.faces, joints, Int32Array.of(-1, 0));
+    expect(W.length).toBe(2 * r.report.vertices);
+    const lower: number[] = [], upper: number[] = [];
+    for (let v = 0; v < r.report.vertices; v++) {
+      expect(W[2 * v]! + W[2 * v + 1]!).toBeCloseTo(1, 5);
+      (r.positions[3 * v + 1]! === 0 ? lower : upper).push(W[2 * v]!);
     }
-    expect(() => core.coneThickness(cube.positions, cube.faces, normals, 1, 0, 30)).toThrow(RigError);
-    expect(() => core.coneThickness(cube.positions, cube.faces, normals, 1, 9, 90)).toThrow(RigError);
+    expect(lower.length).toBe(4);
+    expect(Math.min(...lower)).toBeGreaterThan(Math.max(...upper));
+    expect(() => core.boneHeat(r.positions, r.faces, joints, Int32Array.of(-1, -1))).toThrow(RigError);
   });
 });

@@ -7,7 +7,7 @@
  * with -1 at the root. Everything is in the units of the input (normalised space for RigNet's steps).
  */
 import type { RignetCoreModule } from '../../../wasm/dist/rignet_core.mjs';
-import { RigError, type RigStage } from './rigError';
+import { RigError, type RigStage } from '../base/rigError';
 
 export const REPORT_FIELDS = [
   'vertices', 'faces', 'welded', 'degenerateFaces', 'duplicateFaces', 'unreferenced',
@@ -300,6 +300,16 @@ export class RignetCore {
     });
   }
 
+  /** Bone heat weights (Baran and Popovic; Blender's automatic weights): #V x #J, rows summing to 1. */
+  boneHeat(positions: ArrayLike<number>, faces: ArrayLike<number>, joints: ArrayLike<number>, parents: ArrayLike<number>): Float32Array {
+    const nV = positions.length / 3, nJ = parents.length;
+    return this.meshCall('rn_bone_heat', positions, faces, (h, call, mesh) => {
+      const out = h.alloc(nV * nJ * 4);
+      call('rn_bone_heat', ...mesh, h.input(f32(joints)), h.input(i32(parents)), nJ, out);
+      return h.read(Float32Array, out, nV * nJ);
+    });
+  }
+
   attentionMask(positions: ArrayLike<number>, faces: ArrayLike<number>, joints: ArrayLike<number>, parents: ArrayLike<number>, nRays = 14, radius = 0.02): Uint8Array {
     const nV = positions.length / 3, nJ = parents.length;
     return this.meshCall('rn_attention_mask', positions, faces, (h, call, mesh) => {
@@ -327,17 +337,6 @@ export class RignetCore {
       const normals = h.alloc(nV * 12), thickness = h.alloc(nV * 4);
       call('rn_vertex_thickness', ...mesh, maxThickness, normals, thickness);
       return { normals: h.read(Float32Array, normals, 3 * nV), thickness: h.read(Float32Array, thickness, nV) };
-    });
-  }
-
-  /** #V x 4 per vertex: the mean offset to the middle of a cone of nRays rays into the shape (the
-   * axis -normal, the rest halfAngle degrees about it) and their mean length; 0 where none hits. */
-  coneThickness(positions: ArrayLike<number>, faces: ArrayLike<number>, normals: ArrayLike<number>, maxThickness = 1, nRays = 9, halfAngle = 30): Float32Array {
-    const nV = positions.length / 3;
-    return this.meshCall('rn_cone_thickness', positions, faces, (h, call, mesh) => {
-      const out = h.alloc(nV * 16);
-      call('rn_cone_thickness', ...mesh, h.input(f32(normals)), maxThickness, nRays, halfAngle, out);
-      return h.read(Float32Array, out, 4 * nV);
     });
   }
 

@@ -12,9 +12,9 @@ export { extractMesh, type ExtractedMesh, type ExtractOptions, type MeshPart } f
 // Rigging: in this thread (the caller brings the core and the networks) or in a worker
 export { rig, skin, RigSession, type RigEnvironment, type RigOptions, type ProgressCallback } from '../rig/rig.ts';
 export type { ClusterOptions } from '../rig/clusterJoints.ts';
-export type { RigResult, Skeleton, SkinInfluences, StageName, TriangleMesh } from '../rig/types.ts';
-export { RigError, type RigStage } from '../core/rigError.ts';
-export { RigClient } from '../worker/rigClient.ts';
+export type { RigResult, Skeleton, SkinInfluences, StageName, TriangleMesh } from '../base/types.ts';
+export { RigError, type RigStage } from '../base/rigError.ts';
+export { RigClient } from '../rig/rigClient.ts';
 // The environment rig()/skin()/RigSession need, without a worker: the wasm core, and the networks
 // on an onnxruntime module the caller imports ('onnxruntime-web/wasm' in a page).
 export { loadCore } from '../core/loadCore.ts';
@@ -22,7 +22,8 @@ export { loadNets } from '../nets/loadNets.ts';
 export type { Nets, OrtModule } from '../nets/netSession.ts';
 
 // Export
-export { buildSkinnedObject, type BuildOptions, type RiggedObject } from '../export/buildSkinnedObject.ts';
+export { buildSkinnedObject, type BuildOptions } from '../export/buildSkinnedObject.ts';
+export type { RiggedObject } from '../base/riggedObject.ts';
 export { exportGlb, type ExportGlbOptions } from '../export/exportGlb.ts';
 export { validateGlb, type GlbValidation, type IssueSeverity, type ValidationIssue } from '../export/validateGlb.ts';
 

@@ -1,28 +1,30 @@
 /**
- * <rignet-viewer>: the rigging pipeline as one HTML element. It loads a model (the `src` URL, or
- * load(files | url)), shows it in the three.js Viewer inside its shadow DOM, rigs it in a Web
- * Worker (RigClient; rig() or the `auto-rig` attribute), draws the skeleton overlay over the
- * rigged model, and writes the rig as a GLB (exportGlb()).
+ * <rignet-viewer>: the rigging pipeline (pipeline/) as one HTML element, a stage at a time. It
+ * opens a model (the `src` URL, or load(files | url)), shows it in the three.js Viewer inside its
+ * shadow DOM, rigs it in a Web Worker (RigClient; rig() or the `auto-rig` attribute), draws the
+ * skeleton overlay over the rigged model, and writes the rig as a GLB (exportGlb()).
  *
- * Attributes: src, auto-rig, bandwidth, threshold, symmetry ("off" disables it), up (+y -y +z -z +x -x). They are read when
- * a load or a rig starts; changing `src` loads the new model.
+ * Attributes: src, auto-rig, bandwidth, threshold, symmetry ("off" disables it), up (+y -y +z -z
+ * +x -x). They are read when a load or a rig starts; changing `src` loads the new model.
  * Events (bubbling, composed): rignet-progress {stage, fraction}, rignet-rigged {result},
  * rignet-error {stage, code, message}. Every failure of a method is also its promise's rejection.
  * Registered as "rignet-viewer" by importing embed/index.ts.
  */
-import { fetchModelFile } from '../app/fileSources.ts';
-import { RigError, type RigStage } from '../core/rigError.ts';
-import { buildSkinnedObject, type RiggedObject } from '../export/buildSkinnedObject.ts';
+import { RigError, type RigStage } from '../base/rigError.ts';
+import type { RiggedObject } from '../base/riggedObject.ts';
+import type { RigResult, StageName } from '../base/types.ts';
 import { exportGlb, type ExportGlbOptions } from '../export/exportGlb.ts';
-import { extractMesh, type ExtractedMesh } from '../load/extractMesh.ts';
-import { LoadError, parseModel, type LoadedModel, type ModelFile } from '../load/loadModel.ts';
+import { fetchModelFile, readFiles } from '../load/browserFiles.ts';
+import { LoadError, type LoadedModel, type ModelFile } from '../load/loadModel.ts';
+import { openModel, type OpenedModel } from '../pipeline/openModel.ts';
+import { riggedObject } from '../pipeline/riggedObject.ts';
+import { workerRigger } from '../pipeline/rigger.ts';
 import { UP_AXES, type UpAxis } from '../rig/orientation.ts';
 import type { RigOptions } from '../rig/rig.ts';
-import type { RigResult, StageName, TriangleMesh } from '../rig/types.ts';
+import { RigClient } from '../rig/rigClient.ts';
 import { SkeletonOverlay } from '../view/skeletonOverlay.ts';
 import { Viewer } from '../view/viewer.ts';
 import { boundingRadius } from '../view/weightProblems.ts';
-import { RigClient } from '../worker/rigClient.ts';
 
 export interface RignetProgressDetail { stage: StageName; fraction: number }
 export interface RignetRiggedDetail { result: RigResult }
@@ -62,9 +64,7 @@ export class RignetViewerElement extends ElementBase {
   private viewer: Viewer | null = null;
   private readonly overlay = new SkeletonOverlay();
   private client: RigClient | null = null;
-  private model: LoadedModel | null = null;
-  private extracted: ExtractedMesh | null = null;
-  private mesh: TriangleMesh | null = null;
+  private opened: OpenedModel | null = null;
   private rigged: RiggedObject | null = null;
   private last: RigResult | null = null;
   /** Each load gets a number: a slower, older load or rig that finishes late is dropped. */
@@ -92,7 +92,7 @@ export class RignetViewerElement extends ElementBase {
 
   /** The loaded model (three.js object, format, stats), or null. */
   get loadedModel(): LoadedModel | null {
-    return this.model;
+    return this.opened?.model ?? null;
   }
 
   connectedCallback(): void {
@@ -123,21 +123,19 @@ export class RignetViewerElement extends ElementBase {
     if (this.rigging > 0) this.client?.cancel();
     this.rigging = 0;
     this.clearRig();
-    let model: LoadedModel;
+    let opened: OpenedModel;
     try {
-      model = await parseModel(isUrl ? [await fetchModelFile(String(source))] : await readSources(source));
+      opened = await openModel(isUrl ? [await fetchModelFile(String(source))] : await readFiles(source));
     } catch (error) {
       throw this.fail(asRigError(error, 'load'), generation);
     }
     if (generation !== this.generation) throw new RigError('load', 'CANCELLED', 'another model was loaded meanwhile');
     const viewer = this.ensureViewer();
-    this.model = model;
-    this.extracted = extractMesh(model.object, { weld: 'all' });
-    this.mesh = { positions: this.extracted.positions, faces: Int32Array.from(this.extracted.indices) };
-    viewer.setObject(model.object);
+    this.opened = opened;
+    viewer.setObject(opened.model.object);
     viewer.renderNow();
     if (this.hasAttribute('auto-rig')) this.rig().catch(() => {});
-    return model;
+    return opened.model;
   }
 
   /**
@@ -147,13 +145,13 @@ export class RignetViewerElement extends ElementBase {
    */
   async rig(options: RigOptions = {}): Promise<RigResult> {
     const generation = this.generation;
-    const mesh = this.mesh;
-    if (!mesh || !this.model) throw this.fail(new RigError('load', 'NO_MODEL', 'no model is loaded yet'), generation);
+    const opened = this.opened;
+    if (!opened) throw this.fail(new RigError('load', 'NO_MODEL', 'no model is loaded yet'), generation);
     this.client ??= new RigClient(createRigWorker, TIME_LIMIT_MS);
     let result: RigResult;
     this.rigging++;
     try {
-      result = await this.client.rig(mesh, { ...this.attributeOptions(), ...options }, (stage, fraction) => {
+      result = await workerRigger(this.client, { ...this.attributeOptions(), ...options })(opened, (stage, fraction) => {
         if (generation === this.generation) this.emit('rignet-progress', { stage, fraction });
       });
     } catch (error) {
@@ -206,11 +204,11 @@ export class RignetViewerElement extends ElementBase {
   }
 
   private show(result: RigResult): void {
-    const model = this.model!;
+    const opened = this.opened!;
     const viewer = this.ensureViewer();
     this.clearRig();
-    this.rigged = buildSkinnedObject(model.object, result, { extracted: this.extracted! });
-    model.object.visible = false;
+    this.rigged = riggedObject(opened, result);
+    opened.model.object.visible = false;
     viewer.overlay.add(this.rigged.group);
     this.overlay.setSkeleton(result.skeleton, boundingRadius(result.mesh.positions));
     this.overlay.visible = true;
@@ -226,7 +224,7 @@ export class RignetViewerElement extends ElementBase {
       for (const mesh of this.rigged.meshes) mesh.geometry.dispose();
       this.rigged = null;
     }
-    if (this.model) this.model.object.visible = true;
+    if (this.opened) this.opened.model.object.visible = true;
     this.viewer?.requestRender();
   }
 
@@ -251,11 +249,6 @@ function asRigError(error: unknown, stage: RigStage): RigError {
   if (error instanceof RigError) return error;
   if (error instanceof LoadError) return new RigError('load', 'LOAD_FAILED', error.message);
   return new RigError(stage, stage === 'load' ? 'LOAD_FAILED' : 'INTERNAL', (error as Error)?.message ?? String(error));
-}
-
-async function readSources(files: FileList | Iterable<File | ModelFile>): Promise<ModelFile[]> {
-  return Promise.all(Array.from(files as Iterable<File | ModelFile>, async (f) => (
-    f instanceof File ? { name: f.name, data: await f.arrayBuffer() } : f)));
 }
 
 declare global {

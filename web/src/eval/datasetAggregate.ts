@@ -2,7 +2,7 @@
  * A data set's row of the report (METRICS.md): the mean of each figure over the valid models, how
  * many models were invalid (never silently dropped), and the median seconds per model.
  */
-import { median } from './median';
+import { median } from '../base/median';
 import type { InvalidModel } from './skeletonMetrics';
 
 /** The numeric figures of a metrics record (SkeletonMetrics, SkinningMetrics, ...). */

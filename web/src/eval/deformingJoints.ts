@@ -7,7 +7,7 @@
  * The kept set is the smallest subtree holding every weighted joint: each weighted joint and its
  * ancestors up to (and including) the lowest common ancestor of all of them, which becomes the root.
  */
-import type { Skeleton, SkinInfluences } from '../rig/types';
+import type { Skeleton, SkinInfluences } from '../base/types';
 
 export interface JointSubset {
   skeleton: Skeleton;

@@ -3,7 +3,7 @@
  * optionally through a vertex map (the pipeline's repaired mesh numbers vertices its own way) and a
  * joint map (a reference restricted to its deforming joints).
  */
-import type { SkinInfluences } from '../rig/types';
+import type { SkinInfluences } from '../base/types';
 
 export interface DenseWeightOptions {
   /** #V output vertices: the row of influences each takes; -1 leaves the row zero. Default identity. */

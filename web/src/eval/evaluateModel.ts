@@ -9,10 +9,10 @@
  * scripts/baseline_bbw.py, handed in). A method that throws makes only its own row invalid, with
  * the error as the reason; one bad model or method never stops a data set's run.
  */
+import type { Skeleton, TriangleMesh } from '../base/types';
 import type { RignetCore } from '../core/rignetCore';
 import type { RigEnvironment } from '../rig/rig';
 import { rig, skin } from '../rig/rig';
-import type { Skeleton, TriangleMesh } from '../rig/types';
 import { denseWeights } from './denseWeights';
 import { geometricSkeleton } from './geometricSkeleton';
 import { inverseDistanceSkinning } from './inverseDistanceSkinning';

@@ -12,8 +12,8 @@
  * 4. Root: the joint nearest the mesh centroid; bones: the minimum spanning tree of the joints on
  *    Euclidean distance (rn_minimum_spanning_tree, no symmetry).
  */
+import type { Skeleton, TriangleMesh } from '../base/types';
 import type { RignetCore } from '../core/rignetCore';
-import type { Skeleton, TriangleMesh } from '../rig/types';
 
 export interface GeometricSkeletonOptions {
   /** Mean-shift bandwidth in the normalised frame. */

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
+import { mulberry32 } from '../base/seededRandom';
 import { hungarian } from './hungarian';
-import { mulberry32 } from './seededRandom';
 
 /** Minimum total cost over all injective maps of the smaller side into the larger (brute force). */
 function bruteForceMinimum(cost: Float64Array, rows: number, columns: number): number {

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
+import { mulberry32 } from '../base/seededRandom';
 import { DEFAULT_POSE_COUNT, randomPoses } from './randomPoses';
-import { mulberry32 } from './seededRandom';
 
 describe('randomPoses', () => {
   it('is deterministic for a seed and differs between seeds', () => {

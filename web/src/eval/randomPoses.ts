@@ -2,23 +2,17 @@
  * The random poses of the deformation metric (METRICS.md, skinning avg / max dist): every joint
  * rotated about its own position by a random axis and an angle uniform in [-30, 30] degrees.
  *
- * The paper's poses are not published; ours are fixed by a seed (mulberry32, seededRandom.ts) so
+ * The paper's poses are not published; ours are fixed by a seed (mulberry32, base/seededRandom.ts) so
  * every method and every run is measured under the same poses.
  */
-import { mulberry32 } from './seededRandom';
+import type { JointRotations } from '../base/forwardKinematics';
+import { mulberry32 } from '../base/seededRandom';
 
 /** Poses per model and the seed used by the skinning metrics unless told otherwise. */
 export const DEFAULT_POSE_COUNT = 10;
 export const DEFAULT_POSE_SEED = 2020;
 export const MAX_POSE_ANGLE_DEGREES = 30;
 
-/** One pose: a local rotation per joint, about the joint's rest position. */
-export interface JointRotations {
-  /** #J x 3 unit rotation axes. */
-  axes: Float64Array;
-  /** #J angles in degrees, in [-maxAngle, maxAngle]. */
-  anglesDegrees: Float64Array;
-}
 
 /**
  * poseCount poses of jointCount joints, drawn from one mulberry32 stream seeded with seed; the same

@@ -3,14 +3,13 @@
  * dense weights on that mesh, and the metric frame's scale (METRICS.md: 1 / the longest side of the
  * reference mesh's bounding box).
  *
- * The mesh is extractMesh's merge welded by position (as `rignet rig` reads a file), so the
+ * The mesh is the opened model's (pipeline/openModel.ts: merged, welded by position), so the
  * pipeline sees exactly what a user's file gives it and the weights live on the same vertices.
  * For game rigs the reference keeps only its deforming joints (deformingJoints.ts).
  */
-import type { Object3D } from 'three';
-import { extractMesh } from '../load/extractMesh';
+import type { Skeleton, TriangleMesh } from '../base/types';
 import { readSkeleton } from '../load/readSkeleton';
-import type { Skeleton, TriangleMesh } from '../rig/types';
+import type { OpenedModel } from '../pipeline/openModel';
 import { deformingJoints } from './deformingJoints';
 import { denseWeights } from './denseWeights';
 import { normalisationScale } from './normalisation';
@@ -33,10 +32,8 @@ export interface ReferenceRig {
   warnings: string[];
 }
 
-export function referenceRig(object: Object3D, joints: ReferenceJoints = 'all'): ReferenceRig {
-  const extracted = extractMesh(object, { weld: 'all' });
-  const reading = readSkeleton(object, { extracted });
-  const mesh = { positions: extracted.positions, faces: Int32Array.from(extracted.indices) };
+export function referenceRig({ model, mesh }: OpenedModel, joints: ReferenceJoints = 'all'): ReferenceRig {
+  const reading = readSkeleton(model.object, { extracted: mesh });
   const nV = mesh.positions.length / 3;
   const fileJoints = reading.skeleton.parents.length;
   let skeleton = reading.skeleton;

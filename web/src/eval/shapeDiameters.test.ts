@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
+import { median } from '../base/median';
 import { fillMissingDiameters } from './shapeDiameters';
-import { median } from './median';
 
 describe('fillMissingDiameters', () => {
   it('replaces NaN by the median of the finite diameters', () => {

@@ -4,7 +4,7 @@
  * distance of 14 rays in the plane perpendicular to the joint's bone, NaN when no ray hits, e.g. a
  * joint outside the mesh); this file applies the metric's fallback for the joints without one.
  */
-import { median } from './median';
+import { median } from '../base/median';
 
 /**
  * raw: #G diameters, NaN (or any non-finite value) where no ray hit.

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { poseTransforms } from './forwardKinematics';
-import { linearBlendSkinning } from './linearBlendSkinning';
+import { poseTransforms } from '../base/forwardKinematics';
+import { linearBlendSkinning } from '../base/linearBlendSkinning';
 import { randomPoses } from './randomPoses';
 import { influencePrecisionRecall, skinningMetrics, type SkinningInput } from './skinningMetrics';
 

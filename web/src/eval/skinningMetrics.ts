@@ -6,8 +6,8 @@
  *
  * Distances are in the normalised frame (see normalisation.ts).
  */
-import { poseTransforms } from './forwardKinematics';
-import { linearBlendSkinning } from './linearBlendSkinning';
+import { poseTransforms } from '../base/forwardKinematics';
+import { linearBlendSkinning } from '../base/linearBlendSkinning';
 import { DEFAULT_POSE_COUNT, DEFAULT_POSE_SEED, randomPoses } from './randomPoses';
 
 /** A (vertex, joint) pair is an influence when its weight exceeds this (after post-processing). */

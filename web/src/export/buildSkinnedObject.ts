@@ -14,33 +14,22 @@
  * Source vertices that repair dropped (or left without weight) take the nearest joint, weight 1.
  */
 import { Bone, Group, Matrix4, Skeleton as ThreeSkeleton, SkinnedMesh, Vector3, type BufferGeometry, type Object3D } from 'three';
-import { RigError } from '../core/rigError.ts';
-import { extractMesh, type ExtractedMesh, type MeshPart } from '../load/extractMesh.ts';
-import type { RigResult, SkinInfluences, Skeleton } from '../rig/types.ts';
-import { boneNames } from './boneNames.ts';
+import { RigError } from '../base/rigError.ts';
+import type { RiggedObject } from '../base/riggedObject.ts';
+import type { RigResult, SkinInfluences, Skeleton } from '../base/types.ts';
+import { boneNames } from '../load/boneNames.ts';
+import type { ExtractedMesh, MeshPart } from '../load/extractMesh.ts';
 import { MAX_INFLUENCES, rememberInfluences, skinAttributes } from './skinAttributes.ts';
 
 export interface BuildOptions {
-  /** The merge the rig was computed on (extractMesh(source) with the pipeline's options).
-   * Defaults to extractMesh(source), which is right when the pipeline used the default options. */
-  extracted?: ExtractedMesh;
-}
-
-export interface RiggedObject {
-  /** The one root: bones and skinned meshes, identity transform. */
-  group: Group;
-  skeleton: ThreeSkeleton;
-  /** bones[j] is the bone of rig joint j (skeleton.bones is in another order: root first). */
-  bones: Bone[];
-  meshes: SkinnedMesh[];
-  /** Things dropped on the way (morph targets), for the user. */
-  warnings: string[];
+  /** The merge the rig was computed on: extractMesh(source) with the options the pipeline used,
+   * so each source vertex finds its weights through the same vertex maps. */
+  extracted: ExtractedMesh;
 }
 
 const SKIN_ATTRIBUTE = /^(skinIndex|skinWeight|joints_\d+|weights_\d+)$/;
 
-export function buildSkinnedObject(source: Object3D, rig: RigResult, options: BuildOptions = {}): RiggedObject {
-  const extracted = options.extracted ?? extractMesh(source);
+export function buildSkinnedObject(source: Object3D, rig: RigResult, { extracted }: BuildOptions): RiggedObject {
   checkSizes(extracted, rig);
   const warnings: string[] = [];
 

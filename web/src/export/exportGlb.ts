@@ -15,7 +15,7 @@
  */
 import { Matrix4, Scene, type AnimationClip, type BufferAttribute, type BufferGeometry, type InterleavedBufferAttribute, type Material, type Mesh, type Object3D, type SkinnedMesh } from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
-import { RigError } from '../core/rigError.ts';
+import { RigError } from '../base/rigError.ts';
 import { canEncodeImages, embeddableMaterial, embedOriginalImages, type ExporterPlugin, type GLTFWriterLike } from './nodeTextures.ts';
 import { attributeInfluences, rememberedInfluences, skinAttributes, type InfluenceSlots } from './skinAttributes.ts';
 

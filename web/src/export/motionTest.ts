@@ -12,9 +12,9 @@
  * plays in the preview (AnimationMixer on the rigged group) and bakes into the GLB (exportGlb).
  */
 import { AnimationClip, Quaternion, QuaternionKeyframeTrack, Vector3 } from 'three';
-import { mulberry32 } from '../eval/seededRandom.ts';
-import type { Skeleton } from '../rig/types.ts';
-import { boneNames } from './boneNames.ts';
+import { mulberry32 } from '../base/seededRandom.ts';
+import type { Skeleton } from '../base/types.ts';
+import { boneNames } from '../load/boneNames.ts';
 
 export interface MotionTestOptions {
   /** Seed of the axes and amplitudes (default 1). */

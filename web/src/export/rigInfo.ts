@@ -7,9 +7,9 @@
  * The reference writes joints, root, skin, hier in that order; the parser takes any order. Names
  * cannot hold whitespace, so formatRigInfo writes them as boneNames() makes them.
  */
-import { RigError } from '../core/rigError.ts';
-import type { SkinInfluences, Skeleton } from '../rig/types.ts';
-import { boneNames } from './boneNames.ts';
+import { RigError } from '../base/rigError.ts';
+import type { SkinInfluences, Skeleton } from '../base/types.ts';
+import { boneNames } from '../load/boneNames.ts';
 
 export interface RigInfo {
   skeleton: Skeleton;

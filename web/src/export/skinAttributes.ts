@@ -7,7 +7,8 @@
  * beside them here, so the exporter can write 4 or 8 per vertex without losing precision.
  */
 import { BufferAttribute, type BufferGeometry } from 'three';
-import type { SkinInfluences } from '../rig/types.ts';
+import type { SkinInfluences } from '../base/types.ts';
+import { influenceSets } from '../load/influenceSets.ts';
 
 export type InfluenceSlots = 4 | 8;
 
@@ -66,23 +67,6 @@ function strided<T extends Uint16Array | Float32Array>(source: T, first: number)
   const out = new (source.constructor as new (n: number) => T)(count * 4);
   for (let v = 0; v < count; v++) for (let c = 0; c < 4; c++) out[v * 4 + c] = source[v * 8 + first + c]!;
   return out;
-}
-
-/** The (index, weight) attribute pairs of a geometry: skinIndex/skinWeight, then joints_n/weights_n
- * (the names GLTFLoader gives JOINTS_n/WEIGHTS_n). */
-export function influenceSets(geometry: BufferGeometry): [BufferAttribute, BufferAttribute][] {
-  const sets: [BufferAttribute, BufferAttribute][] = [];
-  const index = geometry.getAttribute('skinIndex');
-  const weight = geometry.getAttribute('skinWeight');
-  if (!index || !weight) return sets;
-  sets.push([index as BufferAttribute, weight as BufferAttribute]);
-  for (let n = 1; ; n++) {
-    const moreIndex = geometry.getAttribute(`joints_${n}`);
-    const moreWeight = geometry.getAttribute(`weights_${n}`);
-    if (!moreIndex || !moreWeight) break;
-    sets.push([moreIndex as BufferAttribute, moreWeight as BufferAttribute]);
-  }
-  return sets;
 }
 
 /** A geometry's influences as its attributes hold them (skeleton bone indices), duplicates summed,

@@ -8,6 +8,7 @@
  * vertices unless `weld: 'all'`. Triangles that welding collapses are dropped. Runs in Node.
  */
 import { Vector3, type BufferGeometry, type Matrix4, type Mesh, type Object3D } from 'three';
+import type { TriangleMesh } from '../base/types.ts';
 
 export interface MeshPart {
   /** The source mesh (a SkinnedMesh for skinned input): later stages write weights back onto it. */
@@ -22,11 +23,9 @@ export interface MeshPart {
   vertexMap: Uint32Array;
 }
 
-export interface ExtractedMesh {
-  /** #V x 3 vertex positions, world space, in the model's own units. */
-  positions: Float32Array;
-  /** #F x 3 vertex indices into positions, counter-clockwise as in the source. */
-  indices: Uint32Array;
+/** The merged mesh (positions world space, in the model's own units; faces counter-clockwise as
+ * in the source): the triangle mesh the pipeline rigs, with where each part of it came from. */
+export interface ExtractedMesh extends TriangleMesh {
   /** One entry per source mesh, in traversal order. */
   parts: MeshPart[];
 }
@@ -50,7 +49,7 @@ export function extractMesh(object: Object3D, options: ExtractOptions = {}): Ext
     vertexCapacity += count;
     cornerCapacity += cornerCount(mesh.geometry);
   }
-  const out: Merged = { positions: new Float32Array(3 * vertexCapacity), vertices: 0, indices: new Uint32Array(cornerCapacity), corners: 0 };
+  const out: Merged = { positions: new Float32Array(3 * vertexCapacity), vertices: 0, faces: new Int32Array(cornerCapacity), corners: 0 };
   const parts: MeshPart[] = [];
   for (const mesh of meshes) {
     const geometry = mesh.geometry as BufferGeometry;
@@ -70,15 +69,15 @@ export function extractMesh(object: Object3D, options: ExtractOptions = {}): Ext
     });
   }
   const positions = out.vertices === vertexCapacity ? out.positions : out.positions.slice(0, 3 * out.vertices);
-  const indices = out.corners === cornerCapacity ? out.indices : out.indices.slice(0, out.corners);
-  return { positions, indices, parts };
+  const faces = out.corners === cornerCapacity ? out.faces : out.faces.slice(0, out.corners);
+  return { positions, faces, parts };
 }
 
-/** The merge being built: positions[0, 3 vertices) and indices[0, corners) are filled. */
+/** The merge being built: positions[0, 3 vertices) and faces[0, corners) are filled. */
 interface Merged {
   positions: Float32Array;
   vertices: number;
-  indices: Uint32Array;
+  faces: Int32Array;
   corners: number;
 }
 
@@ -179,16 +178,16 @@ function appendVertices(geometry: BufferGeometry, matrixWorld: Matrix4, weld: bo
 function appendTriangles(geometry: BufferGeometry, vertexMap: Uint32Array, flip: boolean, out: Merged): void {
   const index = geometry.getIndex();
   const count = index ? index.count : geometry.getAttribute('position').count;
-  const indices = out.indices;
+  const faces = out.faces;
   let at = out.corners;
   for (let t = 0; t + 2 < count; t += 3) {
     const a = vertexMap[index ? index.getX(t) : t]!;
     const b = vertexMap[index ? index.getX(t + 1) : t + 1]!;
     const c = vertexMap[index ? index.getX(t + 2) : t + 2]!;
     if (a === b || b === c || a === c) continue;
-    indices[at] = a;
-    indices[at + 1] = flip ? c : b;
-    indices[at + 2] = flip ? b : c;
+    faces[at] = a;
+    faces[at + 1] = flip ? c : b;
+    faces[at + 2] = flip ? b : c;
     at += 3;
   }
   out.corners = at;

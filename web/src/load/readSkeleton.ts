@@ -10,11 +10,11 @@
  * from (or the root) rigidly. Used by `rignet skin` and to read reference rigs for evaluation.
  */
 import { Matrix4, Vector3, type Object3D, type SkinnedMesh } from 'three';
-import { RigError } from '../core/rigError.ts';
-import { boneNames } from '../export/boneNames.ts';
-import { influenceSets } from '../export/skinAttributes.ts';
-import type { SkinInfluences, Skeleton } from '../rig/types.ts';
+import { RigError } from '../base/rigError.ts';
+import type { SkinInfluences, Skeleton } from '../base/types.ts';
+import { boneNames } from './boneNames.ts';
 import { extractMesh, type ExtractedMesh, type MeshPart } from './extractMesh.ts';
+import { influenceSets } from './influenceSets.ts';
 
 export interface ReadSkeletonOptions {
   /** The merge to put the weights on; defaults to extractMesh(object). */

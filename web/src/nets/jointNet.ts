@@ -17,8 +17,7 @@ export interface JointNetInput {
   /** #V x ring_k and #V x geo_k neighbour lists. */
   oneRing: Int32Array;
   geoNeighbors: Int32Array;
-  /** #V x 4 outward normal and inward thickness (#V x 8: then the cone's offset and length, when
-   * the features ask for the cone); fed only to a network trained with them. */
+  /** #V x 4 outward normal and inward thickness; fed only to a network trained with them. */
   surface: Float32Array;
 }
 

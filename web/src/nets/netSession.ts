@@ -6,7 +6,7 @@
  * metadata (feature_config), so the app always computes what the network was trained on.
  */
 import type * as Ort from 'onnxruntime-web';
-import { RigError } from '../core/rigError';
+import { RigError } from '../base/rigError';
 
 export type OrtModule = typeof Ort;
 export const NET_NAMES = ['joint', 'bone', 'root', 'skin'] as const;
@@ -24,15 +24,12 @@ export interface FeatureConfig {
   skin_k: number;
   outside_samples: number;
   surface_max_thickness: number;
-  /** > 0: the joint network also takes the cone of rays behind each vertex (surface #V x 8). */
-  surface_cone_rays: number;
-  surface_cone_angle: number;
 }
 
 export const DEFAULT_FEATURES: FeatureConfig = {
   vertex_budget: 3000, ring_k: 10, geo_radius: 0.06, geo_k: 11, seed: 0,
   attn_rays: 14, attn_radius: 0.02, skin_k: 5, outside_samples: 10,
-  surface_max_thickness: 1, surface_cone_rays: 0, surface_cone_angle: 30,
+  surface_max_thickness: 1,
 };
 
 export interface Nets {

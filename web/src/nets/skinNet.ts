@@ -2,8 +2,7 @@
 import { runNet, type Nets } from './netSession';
 
 /** features #V x (3 + 8k) -> #V x k probabilities. surface: #V x 4 outward normal and inward
- * thickness (preprocess.ts; its first 4 columns when it also holds the joint network's cone), fed
- * only to a network trained with them. */
+ * thickness (preprocess.ts), fed only to a network trained with them. */
 export async function runSkinNet(nets: Nets, features: Float32Array, oneRing: Int32Array, geoNeighbors: Int32Array, k: number, surface: Float32Array): Promise<Float32Array> {
   const nV = oneRing.length / nets.features.ring_k;
   const inputs: Parameters<typeof runNet>[2] = {
@@ -11,16 +10,7 @@ export async function runSkinNet(nets: Nets, features: Float32Array, oneRing: In
     one_ring: { data: oneRing, dims: [nV, oneRing.length / nV] },
     geo_neighbors: { data: geoNeighbors, dims: [nV, geoNeighbors.length / nV] },
   };
-  if (nets.sessions.skin.inputNames.includes('surface')) inputs.surface = { data: firstColumns(surface, nV, 4), dims: [nV, 4] };
+  if (nets.sessions.skin.inputNames.includes('surface')) inputs.surface = { data: surface, dims: [nV, 4] };
   const out = await runNet(nets, 'skin', inputs);
   return out.skin_weights;
-}
-
-/** The first w columns of an #n-row matrix (itself when it has no more). */
-function firstColumns(m: Float32Array, n: number, w: number): Float32Array {
-  const width = m.length / n;
-  if (width === w) return m;
-  const out = new Float32Array(n * w);
-  for (let i = 0; i < n; i++) out.set(m.subarray(width * i, width * i + w), w * i);
-  return out;
 }

@@ -5,8 +5,8 @@
  * mode mirrors across x = 0. Re-running this with another h or threshold needs no network: the
  * viewer's level-of-detail control calls it directly.
  */
+import { RigError } from '../base/rigError';
 import type { RignetCore } from '../core/rignetCore';
-import { RigError } from '../core/rigError';
 import type { JointField } from '../nets/jointNet';
 import { DEFAULT_BANDWIDTH, DEFAULT_THRESHOLD } from './clusteringDefaults';
 import type { NetMesh } from './preprocess';

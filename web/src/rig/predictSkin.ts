@@ -9,12 +9,12 @@
  * Two steps, so that post-processings can be compared on one network run
  * (scripts/choose-skinning.ts).
  */
+import type { SkinInfluences } from '../base/types';
 import type { RignetCore } from '../core/rignetCore';
 import type { Nets } from '../nets/netSession';
 import { runSkinNet } from '../nets/skinNet';
 import type { Prepared } from './preprocess';
 import { SKIN_RELATIVE_THRESHOLD, SKIN_SMOOTHING_ITERATIONS } from './skinningDefaults';
-import type { SkinInfluences } from './types';
 
 export const INFLUENCES_PER_VERTEX = 8;
 

@@ -7,11 +7,11 @@
  *
  * The networks' frame is the normalised one, turned when `turned`: toNetFrame / fromNetFrame.
  */
+import { RigError } from '../base/rigError';
+import type { TriangleMesh } from '../base/types';
 import type { RignetCore, Normalization, RepairReport } from '../core/rignetCore';
-import { RigError } from '../core/rigError';
 import type { FeatureConfig } from '../nets/netSession';
 import { EXPECTED, orientationWarnings, quarterTurnAboutY, symmetryPlane, turnedSymmetryErrors, turnUpToY, UP_AXES, type UpAxis } from './orientation';
-import type { TriangleMesh } from './types';
 
 /** The network-resolution mesh, normalised, with its neighbour lists. */
 export interface NetMesh {
@@ -20,8 +20,7 @@ export interface NetMesh {
   oneRing: Int32Array;
   geoNeighbors: Int32Array;
   /** #V x 4: outward normal and inward thickness per vertex (rn_vertex_thickness), the joint
-   * network's extra input when it was trained with one; #V x 8 with the cone's offset and length
-   * after them (rn_cone_thickness) when the features ask for the cone. */
+   * network's extra input when it was trained with one. */
   surface: Float32Array;
   /** #V of the full-resolution mesh the skinning weights are carried back to (memory budget). */
   fullVertices: number;
@@ -100,17 +99,13 @@ export function preprocess(core: RignetCore, input: TriangleMesh, features: Feat
   return { mesh, vertexMap: repaired.vertexMap, report: repaired.report, up, transform, turned, normalized, net, transfer, warnings };
 }
 
-/** #V x 4 rows [normal xyz, thickness] (x 8: [..., cone offset xyz, cone length] when the
- * features ask for the cone), as models/rignet/features.py surface() builds them. */
+/** #V x 4 rows [normal xyz, thickness], as models/rignet/features.py surface() builds them. */
 function surfaceOf(c: RignetCore, positions: Float32Array, faces: Int32Array, f: FeatureConfig): Float32Array {
   const { normals, thickness } = c.vertexThickness(positions, faces, f.surface_max_thickness);
-  const cone = f.surface_cone_rays > 0 ? c.coneThickness(positions, faces, normals, f.surface_max_thickness, f.surface_cone_rays, f.surface_cone_angle) : null;
-  const w = cone ? 8 : 4;
-  const out = new Float32Array(thickness.length * w);
+  const out = new Float32Array(thickness.length * 4);
   for (let v = 0; v < thickness.length; v++) {
-    out.set(normals.subarray(3 * v, 3 * v + 3), w * v);
-    out[w * v + 3] = thickness[v]!;
-    if (cone) out.set(cone.subarray(4 * v, 4 * v + 4), w * v + 4);
+    out.set(normals.subarray(3 * v, 3 * v + 3), 4 * v);
+    out[4 * v + 3] = thickness[v]!;
   }
   return out;
 }

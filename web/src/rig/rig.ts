@@ -5,17 +5,17 @@
  * re-skin an edited skeleton, without re-running what did not change.
  * Works the same in a Web Worker, a page or Node: the caller passes the core and the networks.
  */
+import { RigError } from '../base/rigError';
+import type { RigResult, Skeleton, SkinInfluences, StageName, TriangleMesh } from '../base/types';
 import type { RignetCore } from '../core/rignetCore';
-import { RigError } from '../core/rigError';
 import { runJointNet, type JointField } from '../nets/jointNet';
 import type { Nets } from '../nets/netSession';
-import { clusterAtThresholds, clusterJoints, jointCountProblem, weightBudgetExceeded, type ClusterOptions } from './clusterJoints';
 import { DEFAULT_BANDWIDTH } from './clusteringDefaults';
+import { clusterJoints, weightBudgetExceeded, type ClusterOptions } from './clusterJoints';
 import { connectJoints } from './connectJoints';
-import { skinField, skinInfluences, type SkinField, type SkinPostprocessing } from './predictSkin';
-import { fromNetFrame, preprocess, toNetFrame, type Prepared } from './preprocess';
 import type { UpAxis } from './orientation';
-import type { RigResult, Skeleton, SkinInfluences, StageName, TriangleMesh } from './types';
+import { skinField, skinInfluences, type SkinField } from './predictSkin';
+import { fromNetFrame, preprocess, toNetFrame, type NetMesh, type Prepared } from './preprocess';
 import { validateInfluences, validateSkeleton } from './validateRig';
 
 export interface RigEnvironment {
@@ -67,11 +67,6 @@ export class RigSession {
     return this.field ? DEFAULT_BANDWIDTH ?? this.field.bandwidth : undefined;
   }
 
-  /** The joint network's own learnt h (whatever the default is), once the network has run. */
-  get networkBandwidth(): number | undefined {
-    return this.field?.bandwidth;
-  }
-
   /** Joints in input units (#J x 3). Runs the joint network once per session. */
   async joints(o: ClusterOptions = {}): Promise<Float32Array> {
     this.onProgress('joints', STAGE_SHARE.joints[0]);
@@ -82,15 +77,6 @@ export class RigSession {
     const normalized = clusterJoints(this.env.core, net, this.field, o, this.clusterWarnings);
     this.seconds.joints = now() - t;
     return fromNetFrame(this.env.core, this.prepared, normalized);
-  }
-
-  /** Joints in input units at each density threshold (one mean-shift convergence for all), or the
-   * error joints() would throw at that threshold; no fallback. For choosing the defaults on val. */
-  async jointsAtThresholds(o: Omit<ClusterOptions, 'threshold'>, thresholds: readonly number[]): Promise<(Float32Array | RigError)[]> {
-    const net = this.prepared.net;
-    this.field ??= await runJointNet(this.env.nets, net);
-    return clusterAtThresholds(this.env.core, this.field, net, o, thresholds).map((joints) =>
-      jointCountProblem(joints.length / 3, net) ?? fromNetFrame(this.env.core, this.prepared, joints));
   }
 
   /** Connect joints (input units) into a skeleton. */
@@ -108,34 +94,14 @@ export class RigSession {
 
   /** Skinning weights for a skeleton (input units) on the repaired full-resolution mesh. */
   async skin(skeleton: Skeleton): Promise<SkinInfluences> {
-    this.checkSkinnable(skeleton);
+    checkSkinnable(skeleton, this.prepared.net);
     this.onProgress('skinning', STAGE_SHARE.skinning[0]);
     const t = now();
-    const influences = skinInfluences(this.env.core, this.prepared, await this.skinField(skeleton));
+    const influences = skinInfluences(this.env.core, this.prepared, await skinFieldOf(this.env, this.prepared, skeleton));
     this.seconds.skinning = now() - t;
     validateInfluences(influences, this.prepared.mesh.positions.length / 3, skeleton.parents.length);
     this.onProgress('skinning', 1);
     return influences;
-  }
-
-  /** The weights under each post-processing, from one network run. For choosing the defaults on val. */
-  async skinPostprocessed(skeleton: Skeleton, settings: readonly SkinPostprocessing[]): Promise<SkinInfluences[]> {
-    this.checkSkinnable(skeleton);
-    const field = await this.skinField(skeleton);
-    return settings.map((o) => skinInfluences(this.env.core, this.prepared, field, o));
-  }
-
-  /** Before any work (and any progress): the skeleton is valid and its weights fit in memory. */
-  private checkSkinnable(skeleton: Skeleton): void {
-    validateSkeleton(skeleton);
-    // The same memory budget rig's joints meet (clusterJoints), for a skeleton from a file or edits.
-    const tooLarge = weightBudgetExceeded(skeleton.parents.length, this.prepared.net.fullVertices);
-    if (tooLarge) throw new RigError('skinning', 'TOO_LARGE', `${tooLarge}; decimate the mesh, or use a skeleton with fewer joints`);
-  }
-
-  private async skinField(skeleton: Skeleton): Promise<SkinField> {
-    const normalized = toNetFrame(this.env.core, this.prepared, skeleton.joints);
-    return skinField(this.env.core, this.env.nets, this.prepared, normalized, skeleton.parents);
   }
 
   result(skeleton: Skeleton, influences: SkinInfluences): RigResult {
@@ -148,6 +114,19 @@ export class RigSession {
       warnings: [...this.prepared.warnings, ...this.clusterWarnings],
     };
   }
+}
+
+/** Before any skinning work (and any progress): the skeleton is valid and its weights fit in memory. */
+export function checkSkinnable(skeleton: Skeleton, net: NetMesh): void {
+  validateSkeleton(skeleton);
+  // The same memory budget rig's joints meet (clusterJoints), for a skeleton from a file or edits.
+  const tooLarge = weightBudgetExceeded(skeleton.parents.length, net.fullVertices);
+  if (tooLarge) throw new RigError('skinning', 'TOO_LARGE', `${tooLarge}; decimate the mesh, or use a skeleton with fewer joints`);
+}
+
+/** The skin network's weights for a skeleton in input units. */
+export function skinFieldOf(env: RigEnvironment, prepared: Prepared, skeleton: Skeleton): Promise<SkinField> {
+  return skinField(env.core, env.nets, prepared, toNetFrame(env.core, prepared, skeleton.joints), skeleton.parents);
 }
 
 /** Rig a mesh end to end: joints, hierarchy, root and weights for the full-resolution mesh. */

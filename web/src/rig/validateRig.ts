@@ -2,8 +2,8 @@
  * Every rig is checked before it is shown or written: a violation here is a bug in the pipeline,
  * so it fails loudly (RigError 'validate') instead of handing out a silently wrong rig.
  */
-import { RigError } from '../core/rigError';
-import type { Skeleton, SkinInfluences } from './types';
+import { RigError } from '../base/rigError';
+import type { Skeleton, SkinInfluences } from '../base/types';
 
 function fail(message: string): never {
   throw new RigError('validate', 'INVALID_RIG', `internal check failed: ${message}`);

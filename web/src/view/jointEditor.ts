@@ -21,7 +21,7 @@ import {
   type PerspectiveCamera,
 } from 'three';
 import type { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import type { TriangleMesh } from '../rig/types.ts';
+import type { TriangleMesh } from '../base/types.ts';
 import type { SkeletonOverlay } from './skeletonOverlay.ts';
 
 export type EditorMode = 'edit' | 'pose';

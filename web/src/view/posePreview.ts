@@ -12,7 +12,7 @@
  */
 import { AnimationMixer, Euler, MathUtils, Vector2, Vector3, type AnimationAction, type AnimationClip, type Bone } from 'three';
 import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
-import type { RiggedObject } from '../export/buildSkinnedObject.ts';
+import type { RiggedObject } from '../base/riggedObject.ts';
 import type { Viewer } from './viewer.ts';
 
 export type Angles = [number, number, number];

@@ -14,7 +14,7 @@ import {
   BufferGeometry, Color, Float32BufferAttribute, Group, Mesh, MeshBasicMaterial, Quaternion, SphereGeometry, Vector2, Vector3,
   type Camera,
 } from 'three';
-import type { Skeleton } from '../rig/types.ts';
+import type { Skeleton } from '../base/types.ts';
 
 export const JOINT_COLOR = 0xffb03a;
 export const ROOT_COLOR = 0xff5c8a;

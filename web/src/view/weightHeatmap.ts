@@ -11,7 +11,7 @@
 import {
   BufferAttribute, Color, MeshStandardMaterial, SRGBColorSpace, type BufferGeometry, type Material, type Mesh,
 } from 'three';
-import type { SkinInfluences } from '../rig/types.ts';
+import type { SkinInfluences } from '../base/types.ts';
 import { PROBLEM_FAR, PROBLEM_SPREAD, PROBLEM_UNWEIGHTED } from './weightProblems.ts';
 
 export type HeatmapMode = 'shaded' | 'weights' | 'problems';

@@ -1,6 +1,6 @@
 // findWeightProblems on a 2-bone chain along x with hand-placed vertices and weights.
 import { describe, expect, it } from 'vitest';
-import type { Skeleton, SkinInfluences } from '../rig/types.ts';
+import type { Skeleton, SkinInfluences } from '../base/types.ts';
 import { PROBLEM_FAR, PROBLEM_SPREAD, PROBLEM_UNWEIGHTED, boundingRadius, findWeightProblems } from './weightProblems.ts';
 
 // Joints 0 (0,0,0) -> 1 (1,0,0) -> 2 (2,0,0); extra leaves 3..5 far apart for the spread case.

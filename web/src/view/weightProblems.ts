@@ -11,7 +11,7 @@
  *   farther (3x) than the nearest bone: e.g. a hand vertex that follows the hips.
  * Positions and joints are in the same frame (world units); thresholds scale with the model.
  */
-import type { Skeleton, SkinInfluences } from '../rig/types.ts';
+import type { Skeleton, SkinInfluences } from '../base/types.ts';
 
 export const PROBLEM_UNWEIGHTED = 1;
 export const PROBLEM_SPREAD = 2;

@@ -1,15 +1,15 @@
 /**
  * The rigging worker: owns the wasm core and the onnxruntime sessions, keeps the current
- * RigSession, and answers the messages of protocol.ts. The UI thread never runs geometry or
- * networks, so it never freezes.
+ * RigSession, and answers the messages of rig/workerProtocol.ts. The UI thread never runs geometry
+ * or networks, so it never freezes.
  */
 import * as ort from 'onnxruntime-web/wasm';
+import { RigError } from '../base/rigError';
+import type { Skeleton, StageName } from '../base/types';
 import { loadCore } from '../core/loadCore';
-import { RigError } from '../core/rigError';
 import { loadNets } from '../nets/loadNets';
 import { RigSession, type RigEnvironment } from '../rig/rig';
-import type { Skeleton, StageName } from '../rig/types';
-import { resultBuffers, type RigReply, type RigRequest, type WorkerMessage } from './protocol';
+import { resultBuffers, type RigReply, type RigRequest, type WorkerMessage } from '../rig/workerProtocol';
 
 // Threads only when the page is cross-origin isolated (COOP/COEP); the ort wasm files are served
 // from the site itself (vite copies them to ort/), never from a CDN.

@@ -5,16 +5,16 @@
 // equal-cost (mirror-image) collapses and came out different, and its rig had 13 joints, not 10.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { extractMesh } from '../load/extractMesh';
-import { parseModel } from '../load/loadModel';
-import { loadCore } from './loadCore';
+import { loadCore } from '../../../web/src/core/loadCore';
+import { extractMesh } from '../../../web/src/load/extractMesh';
+import { parseModel } from '../../../web/src/load/loadModel';
 
 async function sample(name: string): Promise<{ positions: Float32Array; faces: Int32Array }> {
-  const file = readFileSync(new URL(`../../public/samples/${name}.glb`, import.meta.url));
+  const file = readFileSync(new URL(`../../../web/public/samples/${name}.glb`, import.meta.url));
   const data = file.buffer.slice(file.byteOffset, file.byteOffset + file.byteLength) as ArrayBuffer;
   const model = await parseModel([{ name: `${name}.glb`, data }]);
   const e = extractMesh(model.object, { weld: 'all' });
-  return { positions: e.positions, faces: Int32Array.from(e.indices) };
+  return e;
 }
 
 describe('rn_simplify (wasm) on the samples', () => {

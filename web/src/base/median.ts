@@ -1,7 +1,7 @@
 /**
  * Median of a list of numbers: the middle value, or the mean of the two middle values for an even
- * count. Used for the shape-diameter fallback and for a data set's seconds per model, where one slow
- * outlier (a first run compiling wasm, a huge mesh) must not move the figure.
+ * count. Used for the shape-diameter fallback, a data set's seconds per model and the benchmarks'
+ * timings, where one slow outlier (a first run compiling wasm, a huge mesh) must not move the figure.
  *
  * values: any length >= 1, all finite; returns NaN for an empty list so callers decide what that
  * means (they check for it rather than report it).

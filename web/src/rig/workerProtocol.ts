@@ -3,10 +3,10 @@
  * type and id, with either a result or an error; progress messages may come before it.
  * Large arrays travel as transferred buffers, never copied.
  */
-import type { RigStage } from '../core/rigError';
-import type { UpAxis } from '../rig/orientation';
-import type { RigOptions } from '../rig/rig';
-import type { RigResult, Skeleton, StageName, TriangleMesh } from '../rig/types';
+import type { RigStage } from '../base/rigError';
+import type { RigResult, Skeleton, StageName, TriangleMesh } from '../base/types';
+import type { UpAxis } from './orientation';
+import type { RigOptions } from './rig';
 
 export type RigRequest =
   /** Full rig of a new mesh; the worker keeps the session for the requests below. */
@@ -26,10 +26,13 @@ export interface WireError {
   message: string;
 }
 
+/** A rig from the worker: with the bandwidth the detection controls start from, after a network run. */
+export type WorkerRigResult = RigResult & { learntBandwidth?: number };
+
 export interface RigReply {
   type: RigRequest['type'];
   id: number;
-  result?: RigResult & { learntBandwidth?: number };
+  result?: WorkerRigResult;
   error?: WireError;
 }
 

@@ -1,7 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { parentsFirstOrder, poseTransforms } from './forwardKinematics';
+import { parentsFirstOrder, poseTransforms, type JointRotations } from './forwardKinematics';
 import { linearBlendSkinning } from './linearBlendSkinning';
-import type { JointRotations } from './randomPoses';
 
 const zAxis = (jointCount: number) => {
   const axes = new Float64Array(3 * jointCount);

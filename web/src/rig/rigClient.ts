@@ -1,15 +1,16 @@
 /**
- * The page's handle on the rigging worker: one promise per request, progress callbacks, a time
- * limit per request and cancel. Work inside wasm cannot be interrupted, so cancelling (or a time
- * limit running out) terminates the worker and starts a fresh one; the page stays usable.
+ * The rig stage in a Web Worker (worker/rigWorker.ts, started by the caller's makeWorker), seen
+ * from the page: a RigSession's requests over rig/workerProtocol.ts, one promise per request,
+ * progress callbacks, a time limit per request and cancel. Work inside wasm cannot be interrupted,
+ * so cancelling (or a time limit running out) terminates the worker and starts a fresh one; the
+ * page stays usable.
  */
-import { RigError } from '../core/rigError';
-import type { RigOptions } from '../rig/rig';
-import type { RigResult, Skeleton, StageName, TriangleMesh } from '../rig/types';
-import type { RigReply, RigRequest, WorkerMessage } from './protocol';
+import { RigError } from '../base/rigError';
+import type { Skeleton, StageName, TriangleMesh } from '../base/types';
+import type { RigOptions } from './rig';
+import type { RigReply, RigRequest, WorkerMessage, WorkerRigResult } from './workerProtocol';
 
-type Result = RigResult & { learntBandwidth?: number };
-type Pending = { resolve: (r: Result) => void; reject: (e: Error) => void; onProgress?: (stage: StageName, fraction: number) => void; timer?: ReturnType<typeof setTimeout> };
+type Pending = { resolve: (r: WorkerRigResult) => void; reject: (e: Error) => void; onProgress?: (stage: StageName, fraction: number) => void; timer?: ReturnType<typeof setTimeout> };
 type RequestBody = RigRequest extends infer R ? (R extends RigRequest ? Omit<R, 'id'> : never) : never;
 
 export class RigClient {
@@ -51,9 +52,9 @@ export class RigClient {
     this.start();
   }
 
-  private send(body: RequestBody, onProgress?: Pending['onProgress'], transfer: Transferable[] = []): Promise<Result> {
+  private send(body: RequestBody, onProgress?: Pending['onProgress'], transfer: Transferable[] = []): Promise<WorkerRigResult> {
     const id = this.nextId++;
-    return new Promise<Result>((resolve, reject) => {
+    return new Promise<WorkerRigResult>((resolve, reject) => {
       const timer = setTimeout(() => this.cancel(`stopped after ${Math.round(this.timeLimitMs / 1000)} s: the model is too large or too complex for this device`), this.timeLimitMs);
       this.pending.set(id, { resolve, reject, onProgress, timer });
       this.worker.postMessage({ ...body, id } as RigRequest, transfer);
@@ -61,7 +62,7 @@ export class RigClient {
   }
 
   rig(mesh: TriangleMesh, options: RigOptions = {}, onProgress?: Pending['onProgress']) {
-    return this.send({ type: 'rig', mesh, options }, onProgress);
+    return this.send({ type: 'rig', mesh: wireMesh(mesh), options }, onProgress);
   }
   recluster(options: RigOptions, onProgress?: Pending['onProgress']) {
     return this.send({ type: 'recluster', options }, onProgress);
@@ -73,11 +74,17 @@ export class RigClient {
     return this.send({ type: 'reskin', skeleton }, onProgress);
   }
   skin(mesh: TriangleMesh, skeleton: Skeleton, onProgress?: Pending['onProgress']) {
-    return this.send({ type: 'skin', mesh, skeleton }, onProgress);
+    return this.send({ type: 'skin', mesh: wireMesh(mesh), skeleton }, onProgress);
   }
 
   dispose() {
     this.worker.terminate();
     this.failAll(new RigError('core', 'CANCELLED', 'the rigging worker was closed'));
   }
+}
+
+/** The mesh alone: a caller's richer object (extractMesh's, with its three.js parts) cannot be cloned
+ * into the worker. The arrays are copied, not transferred: the page keeps using them. */
+function wireMesh(mesh: TriangleMesh): TriangleMesh {
+  return { positions: mesh.positions, faces: mesh.faces };
 }

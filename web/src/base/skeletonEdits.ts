@@ -4,7 +4,7 @@
  * are in the skeleton's own frame (the mesh's world units). An edit that would break the tree
  * (a loop, a second root, no joints left) throws a SkeletonEditError whose message is for users.
  */
-import type { Skeleton } from '../rig/types.ts';
+import type { Skeleton } from './types.ts';
 
 export class SkeletonEditError extends Error {
   override readonly name = 'SkeletonEditError';

@@ -5,7 +5,13 @@
  *
  * Transforms are #J x 12 flat, each a row-major 3 x 4 [R | t] acting as x' = R x + t.
  */
-import type { JointRotations } from './randomPoses';
+/** One pose: a local rotation per joint, about the joint's rest position. */
+export interface JointRotations {
+  /** #J x 3 unit rotation axes. */
+  axes: Float64Array;
+  /** #J angles in degrees. */
+  anglesDegrees: Float64Array;
+}
 
 /**
  * joints: #J x 3 rest positions; parents: #J, -1 for a root; rotations: one axis-angle per joint.

@@ -1,9 +1,9 @@
 // skeletonEdits: every correction on a hand-built 5-joint tree, with the exact tree expected.
 import { describe, expect, it } from 'vitest';
-import type { Skeleton } from '../rig/types.ts';
 import {
   addJoint, childrenOf, deleteJoint, freeJointName, isInSubtree, moveJoint, setParent, setRoot, SkeletonEditError, splitBone,
 } from './skeletonEdits.ts';
+import type { Skeleton } from './types.ts';
 
 /**     0 root (0,0,0)
  *      |

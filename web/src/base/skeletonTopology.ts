@@ -1,9 +1,9 @@
 /**
- * Tree queries on a Skeleton that the avatar modules share: children, the undirected tree (a
+ * Tree queries on a Skeleton: children, the undirected tree (a
  * predicted root may sit anywhere, so limbs are found between extremities, not below the root),
  * paths, the meeting point of three joints, and which joints are "ends" (bone tips).
  */
-import type { Skeleton, SkinInfluences } from '../rig/types.ts';
+import type { Skeleton, SkinInfluences } from './types.ts';
 
 export type Point3 = [number, number, number];
 

@@ -1,0 +1,154 @@
+/**
+ * The workspace's requests to the rigging worker (RigClient), one at a time: rig with the networks,
+ * find the joints again, new weights for an edited skeleton, its bones connected anew. Each shows
+ * its stages' progress in the rig panel and, when it ends, its rig (through the host) or what went
+ * wrong; one for a model that was replaced meanwhile is dropped. It keeps track of what the worker
+ * holds for the current model (nothing, a skin-only session, or the joint field too) so that each
+ * request starts the session it needs.
+ */
+import { RigError } from '../base/rigError.ts';
+import { cloneSkeleton } from '../base/skeletonEdits.ts';
+import type { Skeleton, StageName } from '../base/types.ts';
+import type { OpenedModel } from '../pipeline/openModel.ts';
+import { workerRigger, type Rigger } from '../pipeline/rigger.ts';
+import type { ClusterOptions } from '../rig/clusterJoints.ts';
+import type { RigOptions } from '../rig/rig.ts';
+import { RigClient } from '../rig/rigClient.ts';
+import type { WorkerRigResult } from '../rig/workerProtocol.ts';
+import { totalSeconds, userMessage, warningText } from './rigMessages.ts';
+import type { RigPanel } from './rigPanel.ts';
+import type { RigSource } from './shownRig.ts';
+import type { StatusLine } from './statusLine.ts';
+
+/** Longest a request may run before the worker is stopped (large meshes on slow machines). */
+const TIME_LIMIT_MS = 300_000;
+
+export interface RequestHost {
+  /** The model the requests are for. */
+  opened(): OpenedModel | null;
+  /** Whether a rig is shown: what a cancelled request leaves the page in. */
+  hasRig(): boolean;
+  /** A request starts: posing and picking stop. */
+  starting(): void;
+  /** A request's rig came back: show it (undoLabel as for SkeletonEditing.adopt). */
+  show(result: WorkerRigResult, source: RigSource, undoLabel: string | null): void;
+  refresh(): void;
+}
+
+export class RigRequests {
+  private client: RigClient | null = null;
+  private running = false;
+  /** What the worker holds for the current model: nothing, a skin-only session, or the joint field too. */
+  private session: 'none' | 'skin' | 'network' = 'none';
+
+  constructor(private readonly panel: RigPanel, private readonly status: StatusLine, private readonly host: RequestHost) {}
+
+  get busy(): boolean {
+    return this.running;
+  }
+
+  /** A new model (or none): a running request is stopped, and the worker's session is stale. */
+  reset(): void {
+    if (this.running) this.client?.cancel('a new model was opened');
+    this.running = false;
+    this.session = 'none';
+  }
+
+  cancel(): void {
+    this.client?.cancel();
+  }
+
+  rigWithNetworks(options: RigOptions): void {
+    void this.request('Rigging', ['preprocess', 'joints', 'connectivity', 'skinning'], (c) => workerRigger(c, options), (r) => {
+      this.session = 'network';
+      this.host.show(r, 'network', null);
+      this.status.show(`Rigged: ${r.skeleton.parents.length} joints in ${totalSeconds(r)}.${warningText(r.warnings)}`, r.warnings.length ? 'warning' : 'info');
+    });
+  }
+
+  /** The joint field of the last network rig clustered again; nothing without one. */
+  recluster(options: ClusterOptions): void {
+    if (this.session !== 'network') return;
+    void this.request('Finding joints', ['joints', 'connectivity', 'skinning'], (c) => (_, p) => c.recluster(options, p), (r) => {
+      this.host.show(r, 'network', 're-detect joints');
+      this.status.show(`Joints found again: ${r.skeleton.parents.length} joints.`);
+    });
+  }
+
+  /** Keeps the edited bones as they are; new weights for them. */
+  updateWeights(edited: Skeleton, source: RigSource): void {
+    const skeleton = cloneSkeleton(edited);
+    const fresh = this.session === 'none';
+    void this.request('Computing weights', fresh ? ['preprocess', 'skinning'] : ['skinning'],
+      (c) => (opened, p) => (fresh ? c.skin(opened.mesh, skeleton, p) : c.reskin(skeleton, p)), (r) => {
+        if (this.session === 'none') this.session = 'skin';
+        this.host.show(r, source, 'update weights');
+        this.status.show(`Weights updated for ${r.skeleton.parents.length} joints.`);
+      });
+  }
+
+  /** Connects the edited joints into bones anew (BoneNet, RootNet unless a root is kept), then skins. */
+  reconnect(edited: Skeleton, source: RigSource): void {
+    const skeleton = cloneSkeleton(edited);
+    const fresh = this.session === 'none';
+    const symmetry = (document.getElementById('symmetry') as HTMLInputElement | null)?.checked ?? true;
+    void this.request('Connecting bones', fresh ? ['preprocess', 'connectivity', 'skinning'] : ['connectivity', 'skinning'], (c) => async (opened, p) => {
+      // A reconnect needs a worker session on this mesh; a skin request makes one.
+      if (fresh) await c.skin(opened.mesh, skeleton, p);
+      return c.reconnect(skeleton.joints.slice(), { symmetry, root: skeleton.root }, p);
+    }, (r) => {
+      if (this.session === 'none') this.session = 'skin';
+      // The joints went in in this order: they keep their names.
+      if (r.skeleton.names.length === skeleton.names.length) r.skeleton.names = [...skeleton.names];
+      this.host.show(r, source, 're-connect');
+      this.status.show(`Bones re-connected: ${r.skeleton.parents.length} joints, root ${r.skeleton.names[r.skeleton.root]}.`);
+    });
+  }
+
+  private async request(label: string, stages: StageName[], rigger: (client: RigClient) => Rigger<WorkerRigResult>,
+    done: (r: WorkerRigResult) => void): Promise<void> {
+    const opened = this.host.opened();
+    if (this.running || !opened) return;
+    this.client ??= new RigClient(() => new Worker(new URL('../worker/rigWorker.ts', import.meta.url), { type: 'module' }), TIME_LIMIT_MS);
+    this.running = true;
+    this.host.starting();
+    this.panel.setBusy(true);
+    this.panel.startStages(stages);
+    this.panel.progress(stages[0]!);
+    this.panel.showMessage(`${label}…`);
+    this.status.show(`${label} ${opened.model.fileName}…`);
+    document.body.dataset.rig = 'running';
+    this.host.refresh();
+    try {
+      const result = await rigger(this.client)(opened, (stage) => this.panel.progress(stage));
+      if (opened !== this.host.opened()) return;
+      this.panel.finishStages(Object.fromEntries(stages.map((s) => [s, result.seconds[s]])));
+      this.panel.showMessage(null);
+      this.running = false;
+      done(result);
+      document.body.dataset.rig = 'ready';
+    } catch (error) {
+      if (opened !== this.host.opened()) return;
+      this.panel.stopStages();
+      const e = error instanceof RigError ? error : new RigError('core', 'INTERNAL', (error as Error)?.message ?? String(error));
+      if (e.code === 'CANCELLED' || e.code === 'TIMEOUT' || e.code === 'WORKER_CRASHED') this.session = 'none';
+      if (e.code === 'CANCELLED') {
+        this.panel.showMessage('Cancelled. Nothing was changed.');
+        this.status.show('Cancelled.');
+        document.body.dataset.rig = this.host.hasRig() ? 'ready' : 'none';
+      } else {
+        const message = userMessage(e);
+        this.panel.showMessage(message, 'error');
+        this.status.show(message, 'error');
+        document.body.dataset.rig = 'error';
+        console.error(error);
+      }
+    } finally {
+      if (opened === this.host.opened()) {
+        this.running = false;
+        this.panel.setBusy(false);
+        this.host.refresh();
+      }
+    }
+  }
+}
