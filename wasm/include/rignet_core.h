@@ -213,7 +213,7 @@ int rn_volumetric_geodesic(const float* V, int nV, const int* F, int nF, const f
 int rn_attention_mask(const float* V, int nV, const int* F, int nF, const float* J,
                       const int* parents, int nJ, int n_rays, float radius, uint8_t* mask_out);
 
-/* Local shape diameter (METRICS.md): diam_out: #J, the mean distance from the joint to the first
+/* Local shape diameter (the skeleton metrics' matching radius): diam_out: #J, the mean distance from the joint to the first
  * hit of each ray of its fan that hits; NaN for a joint none of whose rays hit. */
 int rn_local_shape_diameter(const float* V, int nV, const int* F, int nF, const float* J,
                             const int* parents, int nJ, int n_rays, float* diam_out);

@@ -1,4 +1,4 @@
-// Local shape diameter at each joint (rignet_core.h, rn_local_shape_diameter; METRICS.md): the
+// Local shape diameter at each joint (rignet_core.h, rn_local_shape_diameter): the
 // mean distance from the joint to the first surface hit of each ray of its fan (ray_fan.h),
 // rays that hit nothing left out. For a joint on the axis of a tube of radius r it is r; the
 // skeleton metrics count a predicted joint as matched when it is closer than this.

@@ -2,8 +2,8 @@
 // m(s) = sum_i w_i K(s, p_i) p_i / sum_i w_i K(s, p_i) with K(q, p) = max(1 - |q - p|^2 / h^2, 0),
 // over the binned data (mean_shift_bins.cpp).
 //
-// The reference's dense version costs #P^2 per iteration (19-27 s for 2,780 points,
-// TOOLCHAIN.md). Seeds are independent of each other (the data do not move), so each cell of h/2
+// The reference's dense version costs #P^2 per iteration (measured: 19-27 s for 2,780 points
+// and 40 iterations). Seeds are independent of each other (the data do not move), so each cell of h/2
 // a seed enters gets, once, a list of the bins that can lie within h of any point of the cell,
 // copied out as float32 offsets from the cell centre in bandwidths, four to a SIMD vector (lists
 // kept within kListBudget); a seed's kernel sums are one branch-free pass over its cell's list
