@@ -92,6 +92,29 @@ describe.skipIf(!haveModels)('rignet rig / skin (needs models/onnx/*.onnx)', () 
     for (let i = 0; i < a.skeleton.joints.length; i++) expect(a.skeleton.joints[i]).toBeCloseTo(b.skeleton.joints[i], 4);
   }, 180_000);
 
+  it('skin --skin heat weights the kept skeleton by bone heat; another method name is refused', async () => {
+    const sample = fileURLToPath(new URL('../../../web/public/samples/quadruped.glb', import.meta.url));
+    const heat = join(dir, 'heat.glb'), network = join(dir, 'network.glb');
+    expect(rignet('skin', sample, '-o', heat, '--skin', 'heat').code).toBe(0);
+    expect(rignet('skin', sample, '-o', network).code).toBe(0);
+    const read = async (path: string) => {
+      const b = readFileSync(path);
+      const model = await parseModel([{ name: 'x.glb', data: b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength) as ArrayBuffer }]);
+      return readSkeleton(model.object, { extracted: extractMesh(model.object) });
+    };
+    const [h, n, ref] = [await read(heat), await read(network), await read(sample)];
+    expect(h.skeleton.names).toEqual(ref.skeleton.names);
+    // Each vertex's largest influence: bone heat and the network mostly agree, and are not the same weights.
+    const top = (r: typeof h) => Array.from({ length: r.influences.joints.length / r.influences.k }, (_, v) => r.influences.joints[v * r.influences.k]);
+    const th = top(h), tn = top(n);
+    const agree = th.filter((j, v) => j === tn[v]).length / th.length;
+    expect(agree).toBeGreaterThan(0.6);
+    expect(Array.from(h.influences.weights)).not.toEqual(Array.from(n.influences.weights));
+    const bad = rignet('skin', sample, '-o', join(dir, 'x.glb'), '--skin', 'hot');
+    expect(bad.code).toBe(2);
+    expect(bad.stderr.trim()).toMatch(/^error: skin: --skin must be one of network, heat/);
+  }, 240_000);
+
   it("writes only warning lines on stderr: no GLTFExporter note for an STL's zero facet normals", () => {
     const input = join(dir, 'box.stl'), out = join(dir, 'box.glb');
     writeFileSync(input, new Uint8Array(stlBinary(box())));

@@ -2,6 +2,7 @@
  * The `rignet` subcommands: what each takes and does. Each `run` gets its parsed arguments and
  * returns the exit code (0 ok, 1 failure, 2 bad usage via UsageError).
  */
+import { SKIN_METHODS } from '../rig/boneHeatSkinning.ts';
 import { DEFAULT_BANDWIDTH, DEFAULT_THRESHOLD } from '../rig/clusteringDefaults.ts';
 import { UP_AXES } from '../rig/orientation.ts';
 import { BENCH_DETAILS, BENCH_OPTIONS, runBench } from './benchCommand.ts';
@@ -43,6 +44,8 @@ const PROFILE_DETAILS = [
   '  --clip C              bake a clip in: idle | walk | swing | a BVH/GLB/VRMA/FBX file',
 ];
 
+const SKIN_DETAIL = `  --skin METHOD         the weights: ${SKIN_METHODS.join(' | ')} (bone heat, as Blender's automatic weights; default network)`;
+
 export const COMMANDS: Command[] = [
   {
     name: 'rig',
@@ -55,11 +58,13 @@ export const COMMANDS: Command[] = [
       '  --no-symmetry         do not mirror joints and bones across x = 0',
       `  --up AXIS             which axis of the model is up: ${UP_AXES.join(' ')} (default +y)`,
       '  --json FILE           write a summary: vertex and joint counts, seconds per stage',
+      SKIN_DETAIL,
       ...PROFILE_DETAILS,
     ],
     options: {
       ...common,
       out: { type: 'string', short: 'o' },
+      skin: { type: 'string' },
       bandwidth: { type: 'string' },
       threshold: { type: 'string' },
       'no-symmetry': { type: 'boolean' },
@@ -73,8 +78,8 @@ export const COMMANDS: Command[] = [
     name: 'skin',
     summary: 'predict skinning weights for a model that already has a skeleton',
     usage: 'RIGGED_MODEL --out OUT.glb',
-    details: ['  -o, --out FILE   the skinned GLB to write', '  --json FILE      write a summary', ...PROFILE_DETAILS],
-    options: { ...common, out: { type: 'string', short: 'o' }, json: { type: 'string' }, ...PROFILE_OPTIONS },
+    details: ['  -o, --out FILE        the skinned GLB to write', '  --json FILE           write a summary', SKIN_DETAIL, ...PROFILE_DETAILS],
+    options: { ...common, out: { type: 'string', short: 'o' }, json: { type: 'string' }, skin: { type: 'string' }, ...PROFILE_OPTIONS },
     run: runSkin,
   },
   {

@@ -23,9 +23,9 @@ import { formatRunHeader, runInfo, runInfoLines } from './runHeader.ts';
 
 /** CLI spelling of each method. */
 const METHOD_FLAGS: Record<string, MethodName> = {
-  rignet: 'rignet', geometric: 'geometric', 'inverse-distance': 'inverseDistance', bbw: 'bbw',
+  rignet: 'rignet', geometric: 'geometric', 'inverse-distance': 'inverseDistance', heat: 'heat', bbw: 'bbw',
 };
-const DEFAULT_METHODS = 'rignet,geometric,inverse-distance';
+const DEFAULT_METHODS = 'rignet,geometric,inverse-distance,heat';
 const SAVE_EVERY = 10;
 
 export const EVAL_DETAILS = [
@@ -35,7 +35,7 @@ export const EVAL_DETAILS = [
   '  --out FILE            the JSON report (per-model rows, means, invalid models)',
   '  --md FILE             the markdown report (tables beside the published figures)',
   '  --name NAME           the data set\'s name in the report (default: folder and list)',
-  `  --methods LIST        comma-separated: rignet, geometric, inverse-distance, bbw (default ${DEFAULT_METHODS}, plus bbw with --bbw)`,
+  `  --methods LIST        comma-separated: rignet, geometric, inverse-distance, heat, bbw (default ${DEFAULT_METHODS}, plus bbw with --bbw)`,
   '  --joints all|deforming  reference joints: all (RigNet data) or weighted + connecting (game rigs; default all)',
   '  --dump DIR            also write each model\'s scored mesh and skeleton for scripts/baseline_bbw.py',
   '  --bbw DIR             merge the BBW weights scripts/baseline_bbw.py wrote in DIR',
@@ -140,6 +140,7 @@ function protocolNotes(joints: string, methods: MethodName[], bbwDir?: string): 
   if (methods.includes('rignet')) notes.push(`rignet-web clustering: bandwidth h ${DEFAULT_BANDWIDTH ?? 'learnt'} and density threshold ${DEFAULT_THRESHOLD} (for 1,000 clustered points: scaled by 1,000 / #points), chosen on ${CHOSEN_ON_MODELS} val models by scripts/choose-clustering.ts (web/src/rig/clusteringDefaults.ts); the joint network's learnt h is ${LEARNT_BANDWIDTH_WHEN_CHOSEN}. Skinning post-processing: ${SKIN_SMOOTHING_ITERATIONS} one-ring smoothing passes, then influences below ${SKIN_RELATIVE_THRESHOLD} x the vertex's largest dropped (the paper: 1 pass, 0.35; ours chosen on ${SKIN_CHOSEN_ON_MODELS} val models by scripts/choose-skinning.ts, web/src/rig/skinningDefaults.ts).`);
   if (methods.includes('rignet')) notes.push('rignet-web seconds: the whole rig() (preprocess, joints, connectivity, skinning) for the skeleton row; skin() on the reference skeleton for the skinning row; 2 shared CPU cores.');
   if (methods.includes('geometric')) notes.push('Geometric baseline: vertices pushed inward along -normal by half their thickness (rn_vertex_thickness), clustered by the core mean-shift (h = 0.05, density share 1e-4, symmetric; both chosen on 40 training models), root nearest the centroid, Euclidean MST (web/src/eval/geometricSkeleton.ts).');
+  if (methods.includes('heat')) notes.push('Bone-heat baseline: the pipeline\'s skinning with rn_bone_heat (Baran and Popovic 2007, the method of Blender\'s automatic weights: per bone the screened cotangent-Laplacian equilibrium from the vertices that see it as their nearest bone) in place of the skin network, on the same simplified mesh, transfer and pruning, without the one-ring smoothing (web/src/rig/boneHeatSkinning.ts).');
   if (methods.includes('inverseDistance')) notes.push('Inverse-distance baseline: w ~ 1/d² to each joint\'s bone (segments to its children; a leaf: the joint), 4 largest kept, renormalised (web/src/eval/inverseDistanceSkinning.ts).');
   if (methods.includes('bbw')) notes.push(`BBW baseline: scripts/baseline_bbw.py (libigl bbw on the surface triangle mesh, handles = surface vertices nearest each bone; see the script), weights read from ${bbwDir}; only the models it was run on have a row (its "models" count); its seconds are the Python solve alone.`);
   return notes;

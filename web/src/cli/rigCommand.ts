@@ -16,6 +16,7 @@ import { readSkeleton } from '../load/readSkeleton.ts';
 import { networkRigger, type Rigger } from '../pipeline/rigger.ts';
 import { glbWriter, rigModelFile, type RigWriter } from '../pipeline/rigModelFile.ts';
 import { UP_AXES, type UpAxis } from '../rig/orientation.ts';
+import { SKIN_METHODS, type SkinMethod } from '../rig/boneHeatSkinning.ts';
 import { skin, type RigOptions } from '../rig/rig.ts';
 import { numberOption, UsageError, type ParsedCommand } from './cliArgs.ts';
 import { parseQuietly, readModelFiles, writeOutput } from './modelFiles.ts';
@@ -79,7 +80,14 @@ function rigOptions(args: ParsedCommand): RigOptions {
     threshold: v.threshold === undefined ? undefined : numberOption('rig', 'threshold', v.threshold, 0, 0, 1),
     symmetry: !v['no-symmetry'],
     up: upOption(v.up),
+    weights: skinOption('rig', v.skin),
   };
+}
+
+function skinOption(command: string, skin: unknown): SkinMethod | undefined {
+  if (skin === undefined) return undefined;
+  if (!(SKIN_METHODS as readonly unknown[]).includes(skin)) throw new UsageError(`${command}: --skin must be one of ${SKIN_METHODS.join(', ')}, got ${String(skin)}`);
+  return skin as SkinMethod;
 }
 
 function upOption(up: unknown): UpAxis | undefined {
@@ -133,14 +141,14 @@ export async function runRig(args: ParsedCommand): Promise<number> {
 }
 
 /** skin() on the file's own skeleton; the reading's repairs lead the warnings. */
-const fileSkeletonSkinner: Rigger = async (opened, onProgress) => {
+const fileSkeletonSkinner = (method: SkinMethod | undefined): Rigger => async (opened, onProgress) => {
   let reading;
   try {
     reading = readSkeleton(opened.model.object, { extracted: opened.mesh });
   } catch (e) {
     throw new RigError('load', 'NO_SKELETON', `${opened.model.fileName}: no skeleton to keep (${(e as Error).message}); use rignet rig instead`);
   }
-  const result = await skin(await nodeEnvironment(), opened.mesh, reading.skeleton, onProgress);
+  const result = await skin(await nodeEnvironment(), opened.mesh, reading.skeleton, onProgress, '+y', method);
   result.warnings.unshift(...reading.warnings);
   return result;
 };
@@ -150,5 +158,5 @@ export async function runSkin(args: ParsedCommand): Promise<number> {
   const out = outPath('skin', args);
   const avatar = await avatarRequest('skin', args);
   if (args.positionals.length === 0) throw new UsageError('skin: give a rigged model (GLB/glTF or FBX with a skeleton)');
-  return writeRig(out, args, args.positionals, fileSkeletonSkinner, started, avatar);
+  return writeRig(out, args, args.positionals, fileSkeletonSkinner(skinOption('skin', args.values.skin)), started, avatar);
 }

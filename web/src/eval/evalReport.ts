@@ -14,6 +14,7 @@ export const METHOD_LABELS: Record<MethodName, string> = {
   rignet: 'rignet-web (ours)',
   geometric: 'Geometric baseline (medial points + mean-shift + MST)',
   inverseDistance: 'Inverse distance to bones (1/d², top 4)',
+  heat: 'Bone heat (ours: the pipeline with rn_bone_heat for the network)',
   bbw: 'BBW (libigl, surface)',
 };
 

@@ -5,7 +5,9 @@
  *
  * Methods: 'rignet' (the full pipeline: rig() for the skeleton, skin() on the reference skeleton
  * for the weights), 'geometric' (skeleton baseline, geometricSkeleton.ts), 'inverseDistance'
- * (skinning floor, inverseDistanceSkinning.ts) and 'bbw' (weights computed elsewhere, e.g.
+ * (skinning floor, inverseDistanceSkinning.ts), 'heat' (skin() with bone heat in place of the skin
+ * network: the geometric method of Blender's automatic weights, rig/boneHeatSkinning.ts) and 'bbw' (weights
+ * computed elsewhere, e.g.
  * scripts/baseline_bbw.py, handed in). A method that throws makes only its own row invalid, with
  * the error as the reason; one bad model or method never stops a data set's run.
  */
@@ -15,13 +17,14 @@ import type { RigEnvironment } from '../rig/rig';
 import { rig, skin } from '../rig/rig';
 import { denseWeights } from './denseWeights';
 import { geometricSkeleton } from './geometricSkeleton';
+import type { SkinMethod } from '../rig/boneHeatSkinning';
 import { inverseDistanceSkinning } from './inverseDistanceSkinning';
 import { scaled } from './normalisation';
 import type { ReferenceRig } from './referenceRig';
 import { skeletonMetrics, type InvalidModel, type SkeletonMetrics } from './skeletonMetrics';
 import { skinningMetrics, type SkinningMetrics } from './skinningMetrics';
 
-export const METHODS = ['rignet', 'geometric', 'inverseDistance', 'bbw'] as const;
+export const METHODS = ['rignet', 'geometric', 'inverseDistance', 'heat', 'bbw'] as const;
 export type MethodName = (typeof METHODS)[number];
 
 /** Which table each method has a row in. */
@@ -29,6 +32,7 @@ export const METHOD_TASKS: Record<MethodName, { skeleton: boolean; skinning: boo
   rignet: { skeleton: true, skinning: true },
   geometric: { skeleton: true, skinning: false },
   inverseDistance: { skeleton: false, skinning: true },
+  heat: { skeleton: false, skinning: true },
   bbw: { skeleton: false, skinning: true },
 };
 
@@ -62,12 +66,13 @@ export interface RiggingMethod {
   weights(mesh: TriangleMesh, skeleton: Skeleton): Promise<Float32Array>;
 }
 
-/** The pipeline as a RiggingMethod: rig() for the skeleton, skin() for the weights. */
-export function pipelineMethod(env: RigEnvironment): RiggingMethod {
+/** The pipeline as a RiggingMethod: rig() for the skeleton, skin() for the weights (by the skin
+ * network, or by bone heat). */
+export function pipelineMethod(env: RigEnvironment, weights: SkinMethod = 'network'): RiggingMethod {
   return {
     skeleton: async (mesh) => (await rig(env, mesh)).skeleton,
     weights: async (mesh, skeleton) => {
-      const r = await skin(env, mesh, skeleton);
+      const r = await skin(env, mesh, skeleton, undefined, '+y', weights);
       return denseWeights(r.influences, mesh.positions.length / 3, skeleton.parents.length, { vertexMap: r.vertexMap });
     },
   };
@@ -144,6 +149,12 @@ export async function evaluateModel(env: { core: RignetCore; nets?: RigEnvironme
       case 'inverseDistance':
         e.skinning = await timed(async () => inverseDistanceSkinning(vertices, referenceScaled.joints, skeleton.parents), scoreSkinning);
         break;
+      case 'heat': {
+        if (!env.nets) throw new Error('evaluateModel: the heat method runs the pipeline, which needs the networks');
+        const method = pipelineMethod({ core: env.core, nets: env.nets }, 'heat');
+        e.skinning = await timed(() => method.weights(mesh, skeleton), scoreSkinning);
+        break;
+      }
       case 'bbw': {
         const w = o.externalWeights?.[method];
         if (w === undefined) continue;

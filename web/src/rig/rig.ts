@@ -10,6 +10,7 @@ import type { RigResult, Skeleton, SkinInfluences, StageName, TriangleMesh } fro
 import type { RignetCore } from '../core/rignetCore';
 import { runJointNet, type JointField } from '../nets/jointNet';
 import type { Nets } from '../nets/netSession';
+import { heatField, type SkinMethod } from './boneHeatSkinning';
 import { DEFAULT_BANDWIDTH } from './clusteringDefaults';
 import { clusterJoints, weightBudgetExceeded, type ClusterOptions } from './clusterJoints';
 import { connectJoints } from './connectJoints';
@@ -29,6 +30,8 @@ export interface RigOptions extends ClusterOptions {
   /** Which axis of the input is up (default +y, as RigNet expects): a Z-up export, a mesh lying
    * on its back or upside down. The rig comes back in the input's frame. */
   up?: UpAxis;
+  /** How the weights are computed: the skin network (default) or bone heat. */
+  weights?: SkinMethod;
 }
 
 /** stage, and the fraction of the whole run done when it starts (0..1). */
@@ -93,11 +96,14 @@ export class RigSession {
   }
 
   /** Skinning weights for a skeleton (input units) on the repaired full-resolution mesh. */
-  async skin(skeleton: Skeleton): Promise<SkinInfluences> {
+  async skin(skeleton: Skeleton, method: SkinMethod = 'network'): Promise<SkinInfluences> {
     checkSkinnable(skeleton, this.prepared.net);
     this.onProgress('skinning', STAGE_SHARE.skinning[0]);
     const t = now();
-    const influences = skinInfluences(this.env.core, this.prepared, await skinFieldOf(this.env, this.prepared, skeleton));
+    const influences = method === 'heat'
+      ? skinInfluences(this.env.core, this.prepared, heatField(this.env.core, this.prepared,
+        toNetFrame(this.env.core, this.prepared, skeleton.joints), skeleton.parents), { smoothingIterations: 0 })
+      : skinInfluences(this.env.core, this.prepared, await skinFieldOf(this.env, this.prepared, skeleton));
     this.seconds.skinning = now() - t;
     validateInfluences(influences, this.prepared.mesh.positions.length / 3, skeleton.parents.length);
     this.onProgress('skinning', 1);
@@ -135,13 +141,13 @@ export async function rig(env: RigEnvironment, mesh: TriangleMesh, options: RigO
   const session = RigSession.create(env, mesh, onProgress, options.up);
   const joints = await session.joints(options);
   const skeleton = await session.connect(joints, { symmetry: options.symmetry, root: options.root });
-  return session.result(skeleton, await session.skin(skeleton));
+  return session.result(skeleton, await session.skin(skeleton, options.weights));
 }
 
 /** Predict weights for a given skeleton (input units), e.g. the one already in a rigged file. */
 export async function skin(env: RigEnvironment, mesh: TriangleMesh, skeleton: Skeleton,
-  onProgress?: ProgressCallback, up: UpAxis = '+y'): Promise<RigResult> {
+  onProgress?: ProgressCallback, up: UpAxis = '+y', method: SkinMethod = 'network'): Promise<RigResult> {
   if (skeleton.parents.length === 0) throw new RigError('skinning', 'NO_JOINTS', 'the skeleton has no joints');
   const session = RigSession.create(env, mesh, onProgress, up);
-  return session.result(skeleton, await session.skin(skeleton));
+  return session.result(skeleton, await session.skin(skeleton, method));
 }
