@@ -6,15 +6,16 @@
  * CD-J2J) among the candidates with at least 1.05 x the references' joints per model (see below) is
  * written to web/src/rig/clusteringDefaults.ts, which the pipeline uses by default. The candidates
  * are the thresholds at the network's learnt h, as in the paper (the mean-shift fine-tune learns
- * h); --grid-h lets a fixed h win too. Session 3 measured why that is the default: on all 270
- * val models h 0.05 beat the learnt 0.0418 by 1.1 IoU points (55.1 against 54.0) with 18.6 joints
- * per model against the references' 23.9 (the learnt h: 24.6); too few joints is what a user
- * cannot fix by hand (on the CC0 characters: 5 of 30 humanoids readable as bipeds at h 0.05, 6 at
- * the learnt h, with the same networks and detection).
- *   npx tsx scripts/choose-clustering.ts [--limit N] [--grid-h]     (needs ../shared/data)
+ * h); --grid-h lets a fixed h win too. Why that is the default, as measured with an earlier joint
+ * network: on all 270 val models h 0.05 beat the learnt 0.0418 by 1.1 IoU points (55.1 against
+ * 54.0) with 18.6 joints per model against the references' 23.9 (the learnt h: 24.6); too few
+ * joints is what a user cannot fix by hand (on the CC0 characters: 5 of 30 humanoids readable as
+ * bipeds at h 0.05, 6 at the learnt h, with the same networks and detection).
+ *   npx tsx scripts/choose-clustering.ts [--limit N] [--grid-h]     (needs the data root: $RIGNET_DATA, default ../shared/data)
  */
 import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { dataPath } from '../tests/fixtures/sharedData.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
 import { openModelFiles } from '../web/src/cli/modelFiles.ts';
 import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
@@ -32,7 +33,7 @@ const gridH = process.argv.includes('--grid-h');
 
 installNodePolyfills();
 const env = await nodeEnvironment();
-const data = fileURLToPath(new URL('../../shared/data/rignet-v1', import.meta.url));
+const data = dataPath('rignet-v1');
 const entries = datasetEntries(data, 'val.txt', limit);
 const sums = new Map<string, { iou: number; j2j: number; joints: number; n: number }>();
 let referenceJoints = 0;
@@ -68,11 +69,11 @@ for (const entry of entries) {
 process.stderr.write('\n');
 // Best mean IoU (ties: lower CD-J2J) among the candidates that predict at least as many joints per
 // model as the references have: a user deletes a joint in one click, but a missing one must be
-// placed by hand and the mesh re-skinned. Session 4 measured why, with session 3's networks: on
+// placed by hand and the mesh re-skinned. As measured with an earlier joint network: on
 // 270 val models the threshold with the best IoU (5e-5 with the point-count scaling, 55.5%) gave
 // 21.0 joints against 23.9 and CD-J2J 4.34%, and read 8 of the 30 CC0 humanoids as bipeds; 3e-5
 // gave 54.8%, 24.3 joints, 4.13% and 11 of 30. When no candidate has enough joints, the best IoU
-// of all. "Enough" carries a 5% margin (JOINT_MARGIN): session 7's coverage-trained net chose 3e-5
+// of all. "Enough" carries a 5% margin (JOINT_MARGIN): a coverage-trained net chose 3e-5
 // without it, 24.0 joints against 23.9 on val, and read 16 of the 30 CC0 humanoids (23 before);
 // with it, 2e-5 (26.1 joints) and 22 of 30.
 type Best = [string, number, number];

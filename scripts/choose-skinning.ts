@@ -5,10 +5,11 @@
  * every setting of the grid is scored with METRICS.md's skinning figures, and every row is printed.
  * The setting with the best min(precision, recall), where the two meet, is written to
  * web/src/rig/skinningDefaults.ts, which the pipeline uses by default.
- *   npx tsx scripts/choose-skinning.ts [--limit N]     (needs ../shared/data)
+ *   npx tsx scripts/choose-skinning.ts [--limit N]     (needs the data root: $RIGNET_DATA, default ../shared/data)
  */
 import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { dataPath } from '../tests/fixtures/sharedData.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
 import { openModelFiles } from '../web/src/cli/modelFiles.ts';
 import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
@@ -26,7 +27,7 @@ const limit = limitArg > 0 ? Number(process.argv[limitArg + 1]) : 80;
 
 installNodePolyfills();
 const env = await nodeEnvironment();
-const data = fileURLToPath(new URL('../../shared/data/rignet-v1', import.meta.url));
+const data = dataPath('rignet-v1');
 const entries = datasetEntries(data, 'val.txt', limit);
 const sums = GRID.map(() => ({ precision: 0, recall: 0, avgL1: 0, avgDistance: 0, maxDistance: 0 }));
 for (const entry of entries) {

@@ -4,11 +4,11 @@
  * skeleton rignet-web predicts for the bare mesh? Both go through prepareAvatar (rest-pose fixes,
  * cleanup, detection), the reference with weights predicted for its own skeleton (`skin`).
  * Each predicted skeleton that is not read as a humanoid gets the detection's reason.
- *   npx tsx scripts/humanoid-check.ts [--data DIR] [--md FILE]   (default ../shared/data/quaternius-cc0)
+ *   npx tsx scripts/humanoid-check.ts [--data DIR] [--md FILE]   (default $RIGNET_DATA/quaternius-cc0; the data root defaults to ../shared/data)
  * --md writes the report with its header (command, machine, commit): docs/AVATAR.md.
  */
 import { existsSync, writeFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
+import { dataPath } from '../tests/fixtures/sharedData.ts';
 import { prepareAvatar } from '../web/src/avatar/avatarRig.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
 import { openModelFiles } from '../web/src/cli/modelFiles.ts';
@@ -21,9 +21,9 @@ import { rig, skin } from '../web/src/rig/rig.ts';
 const mdArg = process.argv.indexOf('--md');
 const mdFile = mdArg > 0 ? process.argv[mdArg + 1]! : null;
 const dataArg = process.argv.indexOf('--data');
-const data = dataArg > 0 ? process.argv[dataArg + 1]! : fileURLToPath(new URL('../../shared/data/quaternius-cc0', import.meta.url));
+const data = dataArg > 0 ? process.argv[dataArg + 1]! : dataPath('quaternius-cc0');
 if (!existsSync(data)) {
-  console.error(`humanoid-check: ${data} not found (needs ../shared/data)`);
+  console.error(`humanoid-check: ${data} not found (set RIGNET_DATA to the data root, or --data DIR)`);
   process.exit(2);
 }
 installNodePolyfills();

@@ -4,9 +4,9 @@
  * local shape diameter), broken down by the joint's place in the tree (root / branch / chain /
  * leaf), by its local shape diameter and by a word of its name (finger, toe, head, ...). Tells where
  * the joint network loses recall, which the data set's IoU alone does not.
- *   npx tsx scripts/missed-joints.ts [--limit N]     (needs ../shared/data; default: all of val.txt)
+ *   npx tsx scripts/missed-joints.ts [--limit N]     (needs the data root: $RIGNET_DATA, default ../shared/data; default: all of val.txt)
  */
-import { fileURLToPath } from 'node:url';
+import { dataPath } from '../tests/fixtures/sharedData.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
 import { openModelFiles } from '../web/src/cli/modelFiles.ts';
 import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
@@ -23,7 +23,7 @@ const limitArg = process.argv.indexOf('--limit');
 const limit = limitArg > 0 ? Number(process.argv[limitArg + 1]) : 0;
 installNodePolyfills();
 const env = await nodeEnvironment();
-const data = fileURLToPath(new URL('../../shared/data/rignet-v1', import.meta.url));
+const data = dataPath('rignet-v1');
 const entries = datasetEntries(data, 'val.txt', limit || undefined);
 
 type Tally = Map<string, { matched: number; n: number }>;

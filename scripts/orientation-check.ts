@@ -7,12 +7,13 @@
  * network's vertex budget), then the network mesh is turned and normalised again (simplifying
  * the turned mesh instead would only change the simplifier's tie-breaks).
  *   npx tsx scripts/orientation-check.ts [--list val.txt] [--limit N]   rates per list (default: val.txt and train.txt)
- *   npx tsx scripts/orientation-check.ts --data ../shared/data/quaternius-cc0   every model of a flat folder
+ *   npx tsx scripts/orientation-check.ts --data DIR   every model of a flat folder, e.g. $RIGNET_DATA/quaternius-cc0
  *   npx tsx scripts/orientation-check.ts --fit [--limit N]              fit UPRIGHT_WEIGHTS on train.txt, margins table
- * Reads ../shared/data/rignet-v1 in place; exits with a message when it is absent.
+ * Reads rignet-v1/ of the data root ($RIGNET_DATA, default ../shared/data) in place; exits with a
+ * message when it is absent.
  */
 import { existsSync, readFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
+import { dataPath } from '../tests/fixtures/sharedData.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
 import { loadCore } from '../web/src/core/loadCore.ts';
 import type { RignetCore } from '../web/src/core/rignetCore.ts';
@@ -46,9 +47,9 @@ const args = process.argv.slice(2);
 const option = (name: string) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : undefined; };
 const limit = option('--limit') === undefined ? undefined : Number(option('--limit'));
 const fit = args.includes('--fit');
-const data = option('--data') ?? fileURLToPath(new URL('../../shared/data/rignet-v1', import.meta.url));
+const data = option('--data') ?? dataPath('rignet-v1');
 if (!existsSync(data)) {
-  console.error(`orientation-check: ${data} is absent (see ../shared/data/README.md); nothing to measure`);
+  console.error(`orientation-check: ${data} is absent (set RIGNET_DATA to the data root: see its README.md); nothing to measure`);
   process.exit(2);
 }
 installNodePolyfills();

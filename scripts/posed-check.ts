@@ -7,9 +7,9 @@
  * metrics pose meshes), and the joints predicted on the posed mesh are matched against the posed
  * reference joints (IoU and CD-J2J of METRICS.md, the shape diameters measured on the posed mesh).
  * The same models in the bind pose are scored beside them, so the difference is the pose's.
- *   npx tsx scripts/posed-check.ts [--limit N] [--degrees DEG]   (needs ../shared/data; default 100 models, 20 degrees)
+ *   npx tsx scripts/posed-check.ts [--limit N] [--degrees DEG]   (needs the data root: $RIGNET_DATA, default ../shared/data; default 100 models, 20 degrees)
  */
-import { fileURLToPath } from 'node:url';
+import { dataPath } from '../tests/fixtures/sharedData.ts';
 import { poseTransforms } from '../web/src/base/forwardKinematics.ts';
 import { linearBlendSkinning } from '../web/src/base/linearBlendSkinning.ts';
 import type { TriangleMesh } from '../web/src/base/types.ts';
@@ -31,7 +31,7 @@ const arg = (name: string, fallback: number) => {
 const limit = arg('--limit', 100), degrees = arg('--degrees', 20);
 installNodePolyfills();
 const env = await nodeEnvironment();
-const data = fileURLToPath(new URL('../../shared/data/rignet-v1', import.meta.url));
+const data = dataPath('rignet-v1');
 
 const sums = { bind: { iou: 0, j2j: 0, joints: 0 }, posed: { iou: 0, j2j: 0, joints: 0 } };
 let models = 0;

@@ -11,6 +11,7 @@ import { parseModel } from '../../../web/src/load/loadModel.ts';
 import { readSkeleton } from '../../../web/src/load/readSkeleton.ts';
 import { loadNets } from '../../../web/src/nets/loadNets.ts';
 import type { OrtModule } from '../../../web/src/nets/netSession.ts';
+import { DEFAULT_BANDWIDTH, DEFAULT_THRESHOLD } from '../../../web/src/rig/clusteringDefaults.ts';
 import { rig, skin, type RigEnvironment } from '../../../web/src/rig/rig.ts';
 
 const root = new URL('../../../', import.meta.url);
@@ -44,7 +45,6 @@ describe.skipIf(!haveModels)('TuningSession (needs models/onnx)', () => {
     const { mesh } = await humanoid();
     const session = TuningSession.create(env, mesh);
     expect(session.networkBandwidth).toBeUndefined();
-    const { DEFAULT_BANDWIDTH, DEFAULT_THRESHOLD } = await import('../../../web/src/rig/clusteringDefaults.ts');
     const [joints] = await session.jointsAtThresholds({}, [DEFAULT_THRESHOLD]);
     expect(session.networkBandwidth).toBeGreaterThan(0);
     expect(joints).toBeInstanceOf(Float32Array);

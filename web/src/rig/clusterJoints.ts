@@ -62,7 +62,7 @@ function thresholdLadder(t: number): number[] {
  * (rn_mean_shift) falls as 1 / #points when the same shape has more vertices, so a fixed share
  * kept nearly every mode of a 300-vertex low-poly animal (96 joints for 20) and few of a
  * 4,000-vertex one (8 for 29); the share asked is threshold x 1,000 / #points. Measured with
- * session 3's networks at threshold 3e-5: val IoU 54.0 -> 54.8% (270 models; the square root of
+ * an earlier joint network at threshold 3e-5: val IoU 54.0 -> 54.8% (270 models; the square root of
  * the ratio: 54.4%), CC0 35.3 -> 36.4% (64), CC0 humanoids read as bipeds 6 -> 11 of 30. */
 export const DENSITY_REFERENCE_POINTS = 1000;
 

@@ -12,7 +12,7 @@
  * One case is acted on: a mesh mirror-symmetric about z (facing +x or -x) is turned a quarter about
  * y for the networks (preprocess.ts), its symmetry plane becoming x. That turn keeps Y up, so a false
  * alarm (1.1% of val.txt) costs little: on those 3 models IoU 20.8 -> 22.6%; on the 15 sideways
- * CC0 characters IoU 28.1 -> 40.2%, CD-J2J 8.56 -> 4.48%, joints 58 -> 34 per model (session 5).
+ * CC0 characters IoU 28.1 -> 40.2%, CD-J2J 8.56 -> 4.48%, joints 58 -> 34 per model.
  * The other cues only warn: turning a mesh over on a false alarm would break a correct input.
  */
 import type { RignetCore } from '../core/rignetCore';
