@@ -292,20 +292,21 @@ export class RignetCore {
 
   /** #V x #J distances from every vertex to every joint's bone. */
   volumetricGeodesic(positions: ArrayLike<number>, faces: ArrayLike<number>, joints: ArrayLike<number>, parents: ArrayLike<number>): Float32Array {
-    const nV = positions.length / 3, nJ = parents.length;
-    return this.meshCall('rn_volumetric_geodesic', positions, faces, (h, call, mesh) => {
-      const out = h.alloc(nV * nJ * 4);
-      call('rn_volumetric_geodesic', ...mesh, h.input(f32(joints)), h.input(i32(parents)), nJ, out);
-      return h.read(Float32Array, out, nV * nJ);
-    });
+    return this.vertexByJoint('rn_volumetric_geodesic', positions, faces, joints, parents);
   }
 
   /** Bone heat weights (Baran and Popovic; Blender's automatic weights): #V x #J, rows summing to 1. */
   boneHeat(positions: ArrayLike<number>, faces: ArrayLike<number>, joints: ArrayLike<number>, parents: ArrayLike<number>): Float32Array {
+    return this.vertexByJoint('rn_bone_heat', positions, faces, joints, parents);
+  }
+
+  /** A core function of (mesh, skeleton) -> #V x #J floats. */
+  private vertexByJoint(name: 'rn_volumetric_geodesic' | 'rn_bone_heat', positions: ArrayLike<number>, faces: ArrayLike<number>,
+    joints: ArrayLike<number>, parents: ArrayLike<number>): Float32Array {
     const nV = positions.length / 3, nJ = parents.length;
-    return this.meshCall('rn_bone_heat', positions, faces, (h, call, mesh) => {
+    return this.meshCall(name, positions, faces, (h, call, mesh) => {
       const out = h.alloc(nV * nJ * 4);
-      call('rn_bone_heat', ...mesh, h.input(f32(joints)), h.input(i32(parents)), nJ, out);
+      call(name, ...mesh, h.input(f32(joints)), h.input(i32(parents)), nJ, out);
       return h.read(Float32Array, out, nV * nJ);
     });
   }
