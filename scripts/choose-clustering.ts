@@ -2,7 +2,7 @@
  * Choose the mean-shift density threshold (and, with --grid-h, the bandwidth) on val.txt, as RigNet
  * tunes its threshold on its validation set: for each model the joint network runs once
  * (TuningSession), then every (h, threshold) of a grid is clustered and scored by IoU and CD-J2J
- * against the reference joints (METRICS.md). Every row is printed; the best mean IoU (ties: lower
+ * against the reference joints (docs/EVALUATION.md). Every row is printed; the best mean IoU (ties: lower
  * CD-J2J) among the candidates with at least 1.05 x the references' joints per model (see below) is
  * written to web/src/rig/clusteringDefaults.ts, which the pipeline uses by default. The candidates
  * are the thresholds at the network's learnt h, as in the paper (the mean-shift fine-tune learns

@@ -2,7 +2,7 @@
  * Choose the skinning post-processing on val.txt, on the reference skeletons as Table 2 is scored:
  * the one-ring smoothing passes and the threshold (influences below that fraction of a vertex's
  * largest weight are dropped). Per model the skin network runs once (TuningSession.skinPostprocessed),
- * every setting of the grid is scored with METRICS.md's skinning figures, and every row is printed.
+ * every setting of the grid is scored with the skinning figures of docs/EVALUATION.md, and every row is printed.
  * The setting with the best min(precision, recall), where the two meet, is written to
  * web/src/rig/skinningDefaults.ts, which the pipeline uses by default.
  *   npx tsx scripts/choose-skinning.ts [--limit N]     (needs the data root: $RIGNET_DATA, default ../shared/data)

@@ -1,5 +1,5 @@
 /**
- * Which reference joints the pipeline misses: recall of the Hungarian matching of METRICS.md (the
+ * Which reference joints the pipeline misses: recall of the Hungarian matching of docs/EVALUATION.md (the
  * predicted joints at the default clustering against the reference joints, matched within the
  * local shape diameter), broken down by the joint's place in the tree (root / branch / chain /
  * leaf), by its local shape diameter and by a word of its name (finger, toe, head, ...). Tells where

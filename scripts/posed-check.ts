@@ -5,7 +5,7 @@
  * a random axis and an angle uniform in +-DEG, composed down the tree, seeded by the model's place
  * in the list: randomPoses.ts, forwardKinematics.ts, linearBlendSkinning.ts, as the skinning
  * metrics pose meshes), and the joints predicted on the posed mesh are matched against the posed
- * reference joints (IoU and CD-J2J of METRICS.md, the shape diameters measured on the posed mesh).
+ * reference joints (IoU and CD-J2J of docs/EVALUATION.md, the shape diameters measured on the posed mesh).
  * The same models in the bind pose are scored beside them, so the difference is the pose's.
  *   npx tsx scripts/posed-check.ts [--limit N] [--degrees DEG]   (needs the data root: $RIGNET_DATA, default ../shared/data; default 100 models, 20 degrees)
  */

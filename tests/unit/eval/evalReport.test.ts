@@ -1,5 +1,5 @@
 // The evaluation report: means over valid models, invalid models counted with their reasons, the
-// percentages of METRICS.md (distances x 100) and the published rows beside ours.
+// percentages of docs/EVALUATION.md (distances x 100) and the published rows beside ours.
 import { describe, expect, it } from 'vitest';
 import { formatEvalMarkdown, summariseEvaluations } from '../../../web/src/eval/evalReport';
 import type { ModelEvaluation } from '../../../web/src/eval/evaluateModel';

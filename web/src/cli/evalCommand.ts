@@ -1,6 +1,6 @@
 /**
  * `rignet eval --data DIR`: score the pipeline and the baselines against the reference rigs of a
- * data set (METRICS.md; the paper's Tables 1 and 2) and write the JSON and markdown reports.
+ * data set (docs/EVALUATION.md; the paper's Tables 1 and 2) and write the JSON and markdown reports.
  * Each model: read its rig (the reference), strip it, rig the bare mesh, skin the reference
  * skeleton, score. A model that cannot be read or rigged is an invalid row, never a stopped run;
  * the JSON is rewritten every few models so a long run that is cut short keeps what it measured.
@@ -133,7 +133,7 @@ function parseMethods(list: string): MethodName[] {
 function protocolNotes(joints: string, methods: MethodName[], bbwDir?: string): string[] {
   const notes = [
     joints === 'deforming'
-      ? 'Reference skeleton: the deforming joints (joints with weight plus the parents that keep them connected), as METRICS.md asks for game rigs.'
+      ? 'Reference skeleton: the deforming joints (joints with weight plus the parents that keep them connected), as docs/EVALUATION.md describes for game rigs.'
       : 'Reference skeleton: every joint of the file.',
     'Skinning rows are scored on the vertices the pipeline keeps after repair (vertices used by no face are left out, for every method alike).',
   ];

@@ -1,7 +1,8 @@
 /**
  * Instantiate the WebAssembly core once per thread. In the browser the .wasm is fetched from the
  * URL vite gives the committed artefact; in Node it is read from disk and handed over as
- * wasmBinary (the ES module is built for web/worker only: see TOOLCHAIN.md).
+ * wasmBinary: the emscripten ES module is built for web/worker only, and in Node its own fetch of
+ * the file:// URL fails and __dirname is undefined.
  */
 import createRignetCore from '../../../wasm/dist/rignet_core.mjs';
 import { RignetCore } from './rignetCore';

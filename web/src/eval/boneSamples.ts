@@ -1,6 +1,6 @@
 /**
- * Points sampled along every bone of a skeleton (METRICS.md: "every parent->child segment sampled
- * with spacing 0.005, ends included"), the point sets of CD-J2B and CD-B2B.
+ * Points sampled along every bone of a skeleton (every parent->child segment, spacing 0.005 in the
+ * metric frame, ends included: docs/EVALUATION.md), the point sets of CD-J2B and CD-B2B.
  *
  * A bone of length L is cut into n = ceil(L / spacing) equal steps (at least 1), so consecutive
  * samples are at most `spacing` apart (up to float32 rounding) and both ends land exactly on the

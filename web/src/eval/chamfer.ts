@@ -1,6 +1,6 @@
 /**
  * Nearest-neighbour distances between point sets and the Chamfer figures built on them
- * (METRICS.md, CD-J2J / CD-J2B / CD-B2B).
+ * (docs/EVALUATION.md, CD-J2J / CD-J2B / CD-B2B).
  *
  * Brute force on purpose: the sets are joints (tens) and bone samples (a few thousand at spacing
  * 0.005 in the unit box), so the O(A B) scan is milliseconds and has no tree to get wrong.

@@ -1,5 +1,5 @@
 /**
- * A data set's row of the report (METRICS.md): the mean of each figure over the valid models, how
+ * A data set's row of the report (docs/EVALUATION.md): the mean of each figure over the valid models, how
  * many models were invalid (never silently dropped), and the median seconds per model.
  */
 import { median } from '../base/median';

@@ -1,5 +1,5 @@
 /**
- * The deforming joints of a production game rig (METRICS.md, out-of-distribution characters):
+ * The deforming joints of a production game rig (docs/EVALUATION.md, game rigs):
  * the joints that carry skin weight, plus the ancestors needed to keep them one connected tree.
  * Game rigs carry IK targets, a root at the origin and end sites that no vertex follows; scoring a
  * predicted skeleton against those would measure the rigger's conventions, not the shape.

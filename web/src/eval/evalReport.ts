@@ -1,7 +1,7 @@
 /**
  * The evaluation report: per-model rows -> one row per method and task (data-set means over valid
  * models, invalid models counted with their reasons, median seconds per model), and its markdown
- * with the published rows beside ours (METRICS.md, report format). Pure: the CLI supplies the
+ * with the published rows beside ours (docs/EVALUATION.md, report). Pure: the CLI supplies the
  * header (command line, machine, date, commit) and writes the files.
  */
 import { aggregateDataset, type DatasetAggregate, type ModelOutcome } from './datasetAggregate';

@@ -1,5 +1,5 @@
 /**
- * One model's evaluation (METRICS.md): every method's skeleton against the reference skeleton
+ * One model's evaluation (docs/EVALUATION.md): every method's skeleton against the reference skeleton
  * (Table 1) and every method's weights on the reference skeleton against the reference weights
  * (Table 2), all in the metric frame (input units x reference.scale).
  *

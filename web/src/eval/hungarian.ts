@@ -8,7 +8,7 @@
  * R. Jonker, A. Volgenant, "A shortest augmenting path algorithm for dense and sparse linear
  * assignment problems", Computing 1987.
  *
- * The skeleton metrics use it to pair predicted and reference joints one to one (METRICS.md, IoU).
+ * The skeleton metrics use it to pair predicted and reference joints one to one (docs/EVALUATION.md, IoU).
  */
 
 export interface Assignment {

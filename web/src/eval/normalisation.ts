@@ -1,5 +1,5 @@
 /**
- * The metrics' common frame (METRICS.md): every distance is measured after scaling by
+ * The metrics' common frame (docs/EVALUATION.md): every distance is measured after scaling by
  * 1 / the longest bounding-box side of the reference mesh. The RigNet data are already normalised
  * (scale 1 up to rounding); meshes from elsewhere (game rigs, user uploads) are not, and without this
  * their Chamfer figures would be in arbitrary units.

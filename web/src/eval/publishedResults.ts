@@ -1,5 +1,5 @@
 /**
- * The published figures the report puts beside ours (RIGNET.md: the RigNet paper's Tables 1 and 2,
+ * The published figures the report puts beside ours (the RigNet paper, Xu et al. 2020, Tables 1 and 2:
  * ModelsResource test split of 270 models, and later systems on the same split). Percentages as
  * printed (distances x 100); avg L1, avg / max dist as printed (plain numbers).
  * Null: not published.

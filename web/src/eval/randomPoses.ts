@@ -1,5 +1,5 @@
 /**
- * The random poses of the deformation metric (METRICS.md, skinning avg / max dist): every joint
+ * The random poses of the deformation metric (docs/EVALUATION.md, avg / max dist): every joint
  * rotated about its own position by a random axis and an angle uniform in [-30, 30] degrees.
  *
  * The paper's poses are not published; ours are fixed by a seed (mulberry32, base/seededRandom.ts) so

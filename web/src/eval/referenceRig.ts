@@ -1,6 +1,6 @@
 /**
  * A rigged model as the evaluation sees it: the bare mesh to rig, the reference skeleton and its
- * dense weights on that mesh, and the metric frame's scale (METRICS.md: 1 / the longest side of the
+ * dense weights on that mesh, and the metric frame's scale (docs/EVALUATION.md: 1 / the longest side of the
  * reference mesh's bounding box).
  *
  * The mesh is the opened model's (pipeline/openModel.ts: merged, welded by position), so the

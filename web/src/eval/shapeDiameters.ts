@@ -1,6 +1,6 @@
 /**
  * The match threshold of the skeleton IoU: one local shape diameter per reference joint
- * (METRICS.md). The C++ core measures the raw diameters (rn_local_shape_diameter: mean first-hit
+ * (docs/EVALUATION.md). The C++ core measures the raw diameters (rn_local_shape_diameter: mean first-hit
  * distance of 14 rays in the plane perpendicular to the joint's bone, NaN when no ray hits, e.g. a
  * joint outside the mesh); this file applies the metric's fallback for the joints without one.
  */

@@ -1,5 +1,5 @@
 /**
- * Skeleton quality of one model against its reference (METRICS.md, the paper's Table 1):
+ * Skeleton quality of one model against its reference (docs/EVALUATION.md, the paper's Table 1):
  * IoU / precision / recall of Hungarian-matched joints, and the Chamfer distances CD-J2J, CD-J2B,
  * CD-B2B.
  *

@@ -1,6 +1,6 @@
 /**
  * Skinning quality of one model against its reference weights, both on the reference skeleton
- * (METRICS.md, the paper's Table 2): influence precision / recall, avg L1 per vertex, and the
+ * (docs/EVALUATION.md, the paper's Table 2): influence precision / recall, avg L1 per vertex, and the
  * avg / max distance between the mesh deformed with reference and with predicted weights under
  * seeded random poses.
  *
