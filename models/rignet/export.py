@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import subprocess
 import warnings
 from dataclasses import asdict
 from pathlib import Path
@@ -24,7 +23,7 @@ import torch.nn as nn
 
 from .features import FeatureConfig
 from .model import SURFACE_WIDTH, ModelConfig, build, model_config
-from .train import read_recipe
+from .train import git_commit, read_recipe
 
 ROOT = Path(__file__).resolve().parents[2]
 OUT = ROOT / "models" / "onnx"
@@ -77,14 +76,6 @@ class Exported(nn.Module):
 def feature_config() -> dict:
     """The feature settings the app reads from a net's metadata."""
     return asdict(FeatureConfig())
-
-
-def git_commit():
-    try:
-        return subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True,
-                              check=True).stdout.strip()
-    except (subprocess.CalledProcessError, FileNotFoundError):
-        return "uncommitted"
 
 
 def example_inputs(net: str, mcfg: ModelConfig, nV=64, nJ=6, fcfg=FeatureConfig()):
@@ -152,7 +143,7 @@ def export(net: str, ckpt: Path, out_dir: Path = OUT) -> Path:
     meta = {
         "config": json.dumps(state["config"]),
         "recipe": state["config"].get("recipe", ""),
-        "git_commit": git_commit(),
+        "git_commit": state.get("commit") or git_commit(),
         "steps": str(state.get("step", 0)),
         "epochs": str(state.get("epoch", 0)),
         "val_loss": str(state.get("val_loss")),

@@ -316,6 +316,20 @@ def initial_weights(init: str, ckpt: str) -> dict:
     return torch.load(p, weights_only=False, map_location="cpu")["model"]
 
 
+def git_commit() -> str:
+    """HEAD of the repository, with "+changes" when the working tree differs from it."""
+    import subprocess
+
+    try:
+        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True,
+                              check=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--", "models"], cwd=ROOT,
+                               capture_output=True, text=True, check=True).stdout.strip()
+        return head + ("+changes" if dirty else "")
+    except (subprocess.CalledProcessError, FileNotFoundError):
+        return "unknown"
+
+
 def config_dict(cfg: TrainConfig, mcfg: ModelConfig):
     d = asdict(cfg)
     d["model"] = asdict(mcfg)
@@ -359,6 +373,8 @@ class Run:
         self.model = build(mcfg).to(cfg.device)
         self.opt = self._optimiser()
         self.step, self.epoch, self.pos, self.order, self.best = 0, 0, 0, None, float("inf")
+        # The code that trains the run: the commit it started at (a resumed run keeps its own).
+        self.commit = (state or {}).get("commit") or git_commit()
         if state is not None:
             self.model.load_state_dict(state["model"])
             self.opt.load_state_dict(state["opt"])
@@ -388,7 +404,7 @@ class Run:
     def checkpoint(self, path, val=None):
         save(path, model=self.model.state_dict(), opt=self.opt.state_dict(), step=self.step,
              epoch=self.epoch, pos=self.pos, order=self.order, best=self.best,
-             config=config_dict(self.cfg, self.mcfg), val_loss=val)
+             config=config_dict(self.cfg, self.mcfg), val_loss=val, commit=self.commit)
 
     def adam_step(self, batch, samples, rng, total, acc):
         """One Adam step over the meshes `batch` (ids into samples); adds the losses to acc."""
