@@ -4,8 +4,8 @@ import { describe, expect, it } from 'vitest';
 import { formatEvalMarkdown, summariseEvaluations } from '../../../web/src/eval/evalReport';
 import type { ModelEvaluation } from '../../../web/src/eval/evaluateModel';
 
-function skeleton(iou: number, cdJ2J: number) {
-  return { valid: true as const, iou, precision: iou, recall: iou, cdJ2J, cdJ2B: cdJ2J / 2, cdB2B: cdJ2J / 4, matchedJoints: 10, predictedJoints: 20, referenceJoints: 20 };
+function skeleton(iou: number, cdJ2J: number, grossFailure = 0) {
+  return { valid: true as const, iou, precision: iou, recall: iou, cdJ2J, cdJ2B: cdJ2J / 2, cdB2B: cdJ2J / 4, matchedJoints: 10, predictedJoints: 20, referenceJoints: 20, grossFailure };
 }
 function skinning(avgL1: number) {
   return { valid: true as const, precision: 0.8, recall: 0.9, avgL1, avgDistance: 0.004, maxDistance: 0.03 };
@@ -16,7 +16,7 @@ const model = (name: string, methods: ModelEvaluation['methods']): ModelEvaluati
 
 const models: ModelEvaluation[] = [
   model('a', { rignet: { skeleton: { metrics: skeleton(0.6, 0.04), seconds: 2 }, skinning: { metrics: skinning(0.4), seconds: 1 } } }),
-  model('b', { rignet: { skeleton: { metrics: skeleton(0.4, 0.02), seconds: 4 }, skinning: { metrics: skinning(0.2), seconds: 3 } } }),
+  model('b', { rignet: { skeleton: { metrics: skeleton(0.4, 0.02, 1), seconds: 4 }, skinning: { metrics: skinning(0.2), seconds: 3 } } }),
   model('c', { rignet: { skeleton: { metrics: { valid: false, reason: 'NO_JOINTS: no joint found' }, seconds: 9 }, skinning: { metrics: skinning(0.3), seconds: 2 } } }),
 ];
 
@@ -37,7 +37,7 @@ describe('evaluation report', () => {
   it('prints percentages, the published rows, the notes and the invalid reasons', () => {
     const md = formatEvalMarkdown(report);
     expect(md.startsWith('# Quality\n')).toBe(true);
-    expect(md).toMatch(/\| rignet-web \(ours\) \| toy set \| 3 \| 1 \| 50\.0 \| 50\.0 \| 50\.0 \| 3\.00 \| 1\.50 \| 0\.75 \| 20\.0 \/ 20\.0 \| 4\.00 \|/);
+    expect(md).toMatch(/\| rignet-web \(ours\) \| toy set \| 3 \| 1 \| 50\.0 \| 50\.0 \| 50\.0 \| 3\.00 \| 1\.50 \| 0\.75 \| 20\.0 \/ 20\.0 \| 50\.0 \| 4\.00 \|/);
     expect(md).toMatch(/\| rignet-web \(ours\) \| toy set \| 3 \| 0 \| 80\.0 \| 90\.0 \| 0\.300 \| 0\.0040 \| 0\.030 \| 2\.00 \|/);
     expect(md).toContain('| RigNet (published) |');
     expect(md).toContain('61.6 | 67.6 | 58.9 | 3.90 | 2.40 | 2.20');

@@ -109,4 +109,23 @@ describe('skeletonMetrics', () => {
   it('rejects a reference whose sizes disagree', () => {
     expect(() => skeletonMetrics(chain, chain, Float32Array.of(0.05))).toThrow(/diameters/);
   });
+
+  it('calls a skeleton a gross failure when its joints are far off or their count is off by 1.5x', () => {
+    const line = (n: number, dx = 0): { joints: Float32Array; parents: Int32Array } => ({
+      joints: Float32Array.from({ length: 3 * n }, (_, i) => (i % 3 === 1 ? i / (3 * n) : i % 3 === 0 ? dx : 0)),
+      parents: Int32Array.from({ length: n }, (_, j) => j - 1),
+    });
+    const d = new Float32Array(10).fill(0.05);
+    const score = (p: ReturnType<typeof line>) => {
+      const m = skeletonMetrics(p, line(10), d);
+      if (!m.valid) throw new Error(m.reason);
+      return m.grossFailure;
+    };
+    expect(score(line(10))).toBe(0);
+    expect(score(line(15))).toBe(0);           // 1.5x: the limit itself is not a failure
+    expect(score(line(16))).toBe(1);
+    expect(score(line(6))).toBe(1);
+    expect(score(line(10, 0.07))).toBe(0);      // CD-J2J 0.07
+    expect(score(line(10, 0.09))).toBe(1);      // CD-J2J 0.09 > 0.08
+  });
 });

@@ -7,7 +7,7 @@
 import { aggregateDataset, type DatasetAggregate, type ModelOutcome } from './datasetAggregate';
 import { METHOD_TASKS, METHODS, type MethodName, type ModelEvaluation } from './evaluateModel';
 import { PUBLISHED_SKELETON, PUBLISHED_SKINNING } from './publishedResults';
-import type { SkeletonMetrics } from './skeletonMetrics';
+import { GROSS_CD_J2J, GROSS_JOINT_RATIO, type SkeletonMetrics } from './skeletonMetrics';
 import type { SkinningMetrics } from './skinningMetrics';
 
 export const METHOD_LABELS: Record<MethodName, string> = {
@@ -57,17 +57,17 @@ export function formatEvalMarkdown(r: EvalReport, level = 2): string {
   const h = '#'.repeat(level);
   const out: string[] = [...r.header, ''];
   out.push(`${h} Skeletons (Table 1): ${r.dataset}`, '');
-  out.push('IoU, precision, recall and the Chamfer distances in % (distances x 100, the reference mesh scaled to longest side 1). Means over valid models.', '');
-  out.push('| method | data | models | invalid | IoU | Prec | Rec | CD-J2J | CD-J2B | CD-B2B | joints pred / ref | s / model |');
-  out.push('|---|---|---|---|---|---|---|---|---|---|---|---|');
+  out.push(`IoU, precision, recall and the Chamfer distances in % (distances x 100, the reference mesh scaled to longest side 1). Means over valid models. Gross failures: the % of valid models with CD-J2J above ${100 * GROSS_CD_J2J}% or a joint count off the reference's by more than ${GROSS_JOINT_RATIO}x either way.`, '');
+  out.push('| method | data | models | invalid | IoU | Prec | Rec | CD-J2J | CD-J2B | CD-B2B | joints pred / ref | gross failures | s / model |');
+  out.push('|---|---|---|---|---|---|---|---|---|---|---|---|---|');
   for (const method of METHODS) {
     const a = r.skeleton[method];
     if (!a) continue;
     const m = a.means;
-    out.push(`| ${METHOD_LABELS[method]} | ${r.dataset} | ${a.models} | ${a.invalidModels} | ${pct(m?.iou)} | ${pct(m?.precision)} | ${pct(m?.recall)} | ${pct(m?.cdJ2J, 2)} | ${pct(m?.cdJ2B, 2)} | ${pct(m?.cdB2B, 2)} | ${num(m?.predictedJoints, 1)} / ${num(m?.referenceJoints, 1)} | ${seconds(a.medianSeconds)} |`);
+    out.push(`| ${METHOD_LABELS[method]} | ${r.dataset} | ${a.models} | ${a.invalidModels} | ${pct(m?.iou)} | ${pct(m?.precision)} | ${pct(m?.recall)} | ${pct(m?.cdJ2J, 2)} | ${pct(m?.cdJ2B, 2)} | ${pct(m?.cdB2B, 2)} | ${num(m?.predictedJoints, 1)} / ${num(m?.referenceJoints, 1)} | ${pct(m?.grossFailure, 1)} | ${seconds(a.medianSeconds)} |`);
   }
   for (const p of PUBLISHED_SKELETON) {
-    out.push(`| ${p.method} (published) | ${p.source} | 270 | – | ${printed(p.iou)} | ${printed(p.precision)} | ${printed(p.recall)} | ${printed(p.cdJ2J, 2)} | ${printed(p.cdJ2B, 2)} | ${printed(p.cdB2B, 2)} | – | – |`);
+    out.push(`| ${p.method} (published) | ${p.source} | 270 | – | ${printed(p.iou)} | ${printed(p.precision)} | ${printed(p.recall)} | ${printed(p.cdJ2J, 2)} | ${printed(p.cdJ2B, 2)} | ${printed(p.cdB2B, 2)} | – | – | – |`);
   }
   out.push('', `${h} Skinning on the reference skeleton (Table 2): ${r.dataset}`, '');
   out.push('Influence precision and recall in %; avg L1 per vertex; avg / max distance between the meshes deformed with reference and predicted weights under 10 seeded random poses (normalised units, not x 100).', '');

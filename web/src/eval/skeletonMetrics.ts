@@ -40,7 +40,15 @@ export interface SkeletonMetrics {
   matchedJoints: number;
   predictedJoints: number;
   referenceJoints: number;
+  /** 1 for a gross failure, else 0 (its mean is the data set's share): CD-J2J above
+   * GROSS_CD_J2J, or P / G outside [1 / GROSS_JOINT_RATIO, GROSS_JOINT_RATIO]. */
+  grossFailure: number;
 }
+
+/** A skeleton no animator would start from: joints this far off on average (metric frame) ... */
+export const GROSS_CD_J2J = 0.08;
+/** ... or a joint count off the reference's by more than this factor either way. */
+export const GROSS_JOINT_RATIO = 1.5;
 
 /** A model the method failed on; the aggregate counts these rather than averaging NaN. */
 export interface InvalidModel {
@@ -76,12 +84,14 @@ export function skeletonMetrics(
   const predictedSamples = boneSamples(predicted.joints, predicted.parents);
   const referenceSamples = boneSamples(reference.joints, reference.parents);
 
+  const cdJ2J = symmetricChamfer(predicted.joints, reference.joints);
+  const gross = cdJ2J > GROSS_CD_J2J || p > GROSS_JOINT_RATIO * g || GROSS_JOINT_RATIO * p < g;
   return {
     valid: true,
     iou: (2 * matched) / (p + g),
     precision: matched / p,
     recall: matched / g,
-    cdJ2J: symmetricChamfer(predicted.joints, reference.joints),
+    cdJ2J,
     cdJ2B:
       (meanNearestDistance(predicted.joints, referenceSamples) +
         meanNearestDistance(reference.joints, predictedSamples)) /
@@ -90,6 +100,7 @@ export function skeletonMetrics(
     matchedJoints: matched,
     predictedJoints: p,
     referenceJoints: g,
+    grossFailure: gross ? 1 : 0,
   };
 }
 
