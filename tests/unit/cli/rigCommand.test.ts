@@ -115,6 +115,26 @@ describe.skipIf(!haveModels)('rignet rig / skin (needs models/onnx/*.onnx)', () 
     expect(bad.stderr.trim()).toMatch(/^error: skin: --skin must be one of network, heat/);
   }, 240_000);
 
+  it('skin reports the load warnings too (a texture that is not there), as rig does', () => {
+    // The quadruped sample as .gltf + .bin whose material names an image that was not given.
+    const glb = readFileSync(fileURLToPath(new URL('../../../web/public/samples/quadruped.glb', import.meta.url)));
+    const jsonLength = glb.readUInt32LE(12);
+    const json = JSON.parse(glb.subarray(20, 20 + jsonLength).toString('utf8'));
+    const bin = glb.subarray(20 + jsonLength + 8);
+    json.buffers = [{ uri: 'quadruped.bin', byteLength: json.buffers[0].byteLength }];
+    json.images = [{ uri: 'missing.png' }];
+    json.textures = [{ source: 0 }];
+    json.materials = json.materials ?? [{}];
+    json.materials[0].pbrMetallicRoughness = { ...json.materials[0].pbrMetallicRoughness, baseColorTexture: { index: 0 } };
+    for (const m of json.meshes) for (const prim of m.primitives) prim.material ??= 0;
+    const gltf = join(dir, 'quadruped.gltf');
+    writeFileSync(gltf, JSON.stringify(json));
+    writeFileSync(join(dir, 'quadruped.bin'), bin);
+    const r = rignet('skin', gltf, join(dir, 'quadruped.bin'), '-o', join(dir, 'textured.glb'));
+    expect(r.code).toBe(0);
+    expect(r.stderr).toContain('texture missing.png not found');
+  }, 120_000);
+
   it("writes only warning lines on stderr: no GLTFExporter note for an STL's zero facet normals", () => {
     const input = join(dir, 'box.stl'), out = join(dir, 'box.glb');
     writeFileSync(input, new Uint8Array(stlBinary(box())));

@@ -140,7 +140,7 @@ export async function runRig(args: ParsedCommand): Promise<number> {
   return writeRig(out, args, inputs, networkRigger(nodeEnvironment, rigOptions(args)), started, avatar);
 }
 
-/** skin() on the file's own skeleton; the reading's repairs lead the warnings. */
+/** skin() on the file's own skeleton; the load warnings, then the reading's repairs, lead the warnings (as rig's). */
 const fileSkeletonSkinner = (method: SkinMethod | undefined): Rigger => async (opened, onProgress) => {
   let reading;
   try {
@@ -149,7 +149,7 @@ const fileSkeletonSkinner = (method: SkinMethod | undefined): Rigger => async (o
     throw new RigError('load', 'NO_SKELETON', `${opened.model.fileName}: no skeleton to keep (${(e as Error).message}); use rignet rig instead`);
   }
   const result = await skin(await nodeEnvironment(), opened.mesh, reading.skeleton, onProgress, '+y', method);
-  result.warnings.unshift(...reading.warnings);
+  result.warnings.unshift(...opened.model.warnings, ...reading.warnings);
   return result;
 };
 
