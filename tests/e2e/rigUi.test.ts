@@ -420,6 +420,16 @@ describe.skipIf(!existsSync(SAMPLE))('rigging requests, with stand-in workers', 
     await page.waitForFunction(() => document.body.dataset.rig === 'ready' && document.body.dataset.joints === '4');
   });
 
+  it('an up axis set for one model is cleared, saying so, when another model is loaded', async () => {
+    const page = await freshPage('chain');
+    await page.selectOption('#up-axis', '-y');
+    await openFile(page, 'again.glb', await readFile(SAMPLE));
+    expect(await page.inputValue('#up-axis')).toBe('+y');
+    expect(await page.textContent('#rig-message')).toBe('The up axis is back to +y for this model (it was -y for the last one).');
+    await openFile(page, 'third.glb', await readFile(SAMPLE)); // already +y: nothing to say
+    expect(await page.isVisible('#rig-message')).toBe(false);
+  });
+
   it('rigs, re-clusters from the level-of-detail slider, and updates the rig after an edit', async () => {
     const page = await freshPage('chain');
     await page.click('#rig-run');

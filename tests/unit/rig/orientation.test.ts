@@ -6,7 +6,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { loadCore } from '../../../web/src/core/loadCore.ts';
 import type { RignetCore } from '../../../web/src/core/rignetCore.ts';
 import { DEFAULT_FEATURES } from '../../../web/src/nets/netSession.ts';
-import { detectedUp, groundMeasures, uprightScores } from '../../../web/src/rig/orientation.ts';
+import { detectedUp, groundMeasures, inputAxis, quarterTurnAboutY, turnUpToY, UP_AXES, uprightScores, type UpAxis } from '../../../web/src/rig/orientation.ts';
 import { preprocess } from '../../../web/src/rig/preprocess.ts';
 import { mapPositions, sampleMesh } from '../../fixtures/badInputs.ts';
 
@@ -17,8 +17,8 @@ const ORIENTATION = /upside down|lying|mirror-symmetric/;
 let core: RignetCore;
 beforeAll(async () => { core = await loadCore(); });
 
-async function warnings(name: 'humanoid' | 'quadruped', turn: Turn): Promise<string[]> {
-  const p = preprocess(core, mapPositions(await sampleMesh(name), turn), DEFAULT_FEATURES);
+async function warnings(name: 'humanoid' | 'quadruped', turn: Turn, up: UpAxis = '+y'): Promise<string[]> {
+  const p = preprocess(core, mapPositions(await sampleMesh(name), turn), DEFAULT_FEATURES, up);
   return p.warnings.filter((w) => ORIENTATION.test(w));
 }
 
@@ -40,6 +40,31 @@ describe('orientation warnings on the samples', () => {
     expect(w, w.join('; ')).toHaveLength(1);
     expect(w[0]).toMatch(message);
     expect(w[0]).toMatch(EXPECTS);
+  });
+
+  it('advice names the input axis, whatever the up axis is set to: never the current setting', async () => {
+    // Turned upside down and set to -y: upright for the networks, nothing to say.
+    expect(await warnings('humanoid', (x, y, z) => [x, -y, -z], '-y')).toEqual([]);
+    // Upright but set to -y by mistake: the advice is +y, said as a change of the setting.
+    const w = await warnings('humanoid', (x, y, z) => [x, y, z], '-y');
+    expect(w).toHaveLength(1);
+    expect(w[0]).toMatch(/its up looks like \+y.*set the up axis to \+y instead of -y\)$/);
+    // Lying on its front and set to +z: right, nothing to say; set to -z: the advice is +z.
+    expect(await warnings('humanoid', (x, y, z) => [x, -z, y], '+z')).toEqual([]);
+    expect((await warnings('humanoid', (x, y, z) => [x, -z, y], '-z')).join('; ')).toMatch(/set the up axis to \+z instead of -z\)$/);
+  });
+
+  it('inputAxis inverts the turn of every setting, with and without the quarter turn', () => {
+    const vector = (a: UpAxis) => Float32Array.from({ '+x': [1, 0, 0], '-x': [-1, 0, 0], '+y': [0, 1, 0], '-y': [0, -1, 0], '+z': [0, 0, 1], '-z': [0, 0, -1] }[a]);
+    const axis = (v: Float32Array) => UP_AXES.find((a) => vector(a).every((x, i) => Math.abs(x - v[i]!) < 1e-6))!;
+    for (const current of UP_AXES) {
+      for (const truth of UP_AXES) {
+        const seen = turnUpToY(vector(truth), current);  // where the input's real up ends up for the networks
+        expect(inputAxis(current, axis(seen))).toBe(truth);
+        expect(inputAxis(current, axis(quarterTurnAboutY(seen)), true)).toBe(truth);
+        expect(axis(turnUpToY(vector(truth), truth))).toBe('+y');  // and setting it makes it up
+      }
+    }
   });
 
   it('the quadruped upside down is detected too', async () => {

@@ -75,6 +75,12 @@ export class RigPanel {
     this.resetStages();
     this.setDetail(undefined);
     this.showMessage(null);
+    // The up axis was set for the last model: a new one starts at +y again, and is told so.
+    const was = this.up.value;
+    if (loaded && was !== '+y') {
+      this.up.value = '+y';
+      this.showMessage(`The up axis is back to +y for this model (it was ${was} for the last one).`);
+    }
   }
 
   /** While a request runs: Cancel instead of Rig, controls locked. */

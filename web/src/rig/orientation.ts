@@ -128,14 +128,37 @@ export function turnedSymmetryErrors(errors: Float32Array): Float32Array {
   return Float32Array.of(errors[2]!, errors[1]!, errors[0]!);
 }
 
-/** errors: rn_mirror_symmetry_errors of the mesh, when already computed. */
+const AXIS_VECTORS: Record<UpAxis, readonly [number, number, number]> = {
+  '+x': [1, 0, 0], '-x': [-1, 0, 0], '+y': [0, 1, 0], '-y': [0, -1, 0], '+z': [0, 0, 1], '-z': [0, 0, -1],
+};
+
+function axisOf(v: ArrayLike<number>): UpAxis {
+  return UP_AXES.find((a) => AXIS_VECTORS[a].every((x, i) => Math.abs(x - v[i]!) < 1e-6))!;
+}
+
+/** The input's axis that became `turned` when the input was turned by `current` (turnUpToY) and,
+ * with `quarterTurned`, a quarter about y (a mesh facing sideways): what the up axis must be set
+ * to for `turned` to come out as up. */
+export function inputAxis(current: UpAxis, turned: UpAxis, quarterTurned = false): UpAxis {
+  const d = quarterTurned ? quarterTurnAboutY(Float32Array.from(AXIS_VECTORS[turned]), true) : AXIS_VECTORS[turned];
+  return axisOf(turnUpToY(Float32Array.from(d), current, true));
+}
+
+const OPPOSITE: Record<UpAxis, UpAxis> = { '+x': '-x', '-x': '+x', '+y': '-y', '-y': '+y', '+z': '-z', '-z': '+z' };
+
+/** positions, faces: the mesh as the networks see it, already turned by `current` (the up axis the
+ * user set) and, with `quarterTurned`, a quarter about y; any advice names the axis of the input,
+ * so it never repeats the current setting.
+ * errors: rn_mirror_symmetry_errors of the mesh, when already computed. */
 export function orientationWarnings(core: RignetCore, positions: ArrayLike<number>, faces: ArrayLike<number>,
-  errors: Float32Array = core.mirrorSymmetryErrors(positions, faces)): string[] {
+  errors: Float32Array = core.mirrorSymmetryErrors(positions, faces), current: UpAxis = '+y', quarterTurned = false): string[] {
   const plane = symmetryPlane(errors);
   if (plane) return [`the mesh looks mirror-symmetric about ${plane}, not x: it may be lying on its side or facing sideways (${EXPECTED})`];
   // x is the symmetry plane: which way along y and z is up?
   const up = detectedUp(groundMeasures(core, positions, faces));
-  if (up === '-y') return [`the mesh looks upside down (its up looks like -y: the flat, wide base it would stand on is at the top) (${EXPECTED}; if so, set the up axis to -y)`];
-  if (up) return [`the mesh looks like it is lying on its back or front (its up looks like ${up}, its base at ${up === '+z' ? '-z' : '+z'}) (${EXPECTED}; if so, set the up axis to ${up})`];
-  return [];
+  if (!up) return [];
+  const axis = inputAxis(current, up, quarterTurned);
+  const setting = current === '+y' ? '' : ` instead of ${current}`;
+  if (up === '-y') return [`the mesh looks upside down (its up looks like ${axis}: the flat, wide base it would stand on is at the top) (${EXPECTED}; if so, set the up axis to ${axis}${setting})`];
+  return [`the mesh looks like it is lying on its back or front (its up looks like ${axis}, its base at ${OPPOSITE[axis]}) (${EXPECTED}; if so, set the up axis to ${axis}${setting})`];
 }

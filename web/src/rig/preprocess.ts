@@ -86,7 +86,7 @@ export function preprocess(core: RignetCore, input: TriangleMesh, features: Feat
     errors = turnedSymmetryErrors(errors);
     warnings.push(`the mesh looks mirror-symmetric about z, not x (facing sideways): turned a quarter about y for the networks, and the rig back (${EXPECTED})`);
   }
-  warnings.push(...orientationWarnings(c, netPositions, netFaces, errors));
+  warnings.push(...orientationWarnings(c, netPositions, netFaces, errors, up, turned));
   const nNet = netPositions.length / 3;
   const net: NetMesh = {
     positions: netPositions,
