@@ -359,6 +359,7 @@ class Run:
             stored = dict(state["config"])
             mstored = stored.pop("model")
             mstored.pop("net", None)
+            stored.pop("max_minutes", None)  # a slice's length belongs to the call that asked for it
             cfg = TrainConfig(**{**stored, **t_over})
             mcfg = model_config(net, **{**mstored, **m_over})
         else:
@@ -499,9 +500,11 @@ def read_recipe(path) -> tuple[str, list[dict]]:
     scope: dict = {}
     exec(compile(Path(path).read_text(), str(path), "exec"), scope)
     net, stages = scope["net"], [dict(s) for s in scope["stages"]]
+    full = Path(path).resolve()
+    recipe = str(full.relative_to(ROOT)) if full.is_relative_to(ROOT) else str(path)
     for i, st in enumerate(stages):
         st.setdefault("run", net if i == len(stages) - 1 else f"{net}-stage{i}")
-        st["recipe"] = str(Path(path).resolve().relative_to(ROOT)) if Path(path).resolve().is_relative_to(ROOT) else str(path)
+        st["recipe"] = recipe
     return net, stages
 
 

@@ -149,6 +149,14 @@ def test_a_run_in_slices_pauses_at_a_checkpoint_and_continues(cache, tmp_path):
     assert any("already finished" in l for l in lines)
 
 
+def test_a_slice_length_is_not_kept_for_the_next_call(cache, tmp_path):
+    # Sliced once; the next call without max_minutes runs to the end instead of pausing again.
+    over = tiny(cache, tmp_path, "bone", 3)
+    assert not train.train("bone", over + ["max_minutes=1e-6"], log=lambda s: None)[3]
+    assert train.train("bone", over, log=lambda s: None)[3]
+    assert torch.load(tmp_path / "bone" / "latest.pt", weights_only=False)["step"] == 3
+
+
 def test_a_recipe_runs_its_stages_in_order(cache, tmp_path):
     # Stage 1 starts from stage 0's best.pt; the recipe is recorded in each stage's config.
     recipe = tmp_path / "tiny_joint.py"
