@@ -100,10 +100,11 @@ export class RigSession {
     checkSkinnable(skeleton, this.prepared.net);
     this.onProgress('skinning', STAGE_SHARE.skinning[0]);
     const t = now();
-    const influences = method === 'heat'
-      ? skinInfluences(this.env.core, this.prepared, heatField(this.env.core, this.prepared,
-        toNetFrame(this.env.core, this.prepared, skeleton.joints), skeleton.parents), { smoothingIterations: 0 })
-      : skinInfluences(this.env.core, this.prepared, await skinFieldOf(this.env, this.prepared, skeleton));
+    const field = method === 'heat'
+      ? heatField(this.env.core, this.prepared, toNetFrame(this.env.core, this.prepared, skeleton.joints), skeleton.parents)
+      : await skinFieldOf(this.env, this.prepared, skeleton);
+    // Heat is smooth already: none of the network's one-ring passes.
+    const influences = skinInfluences(this.env.core, this.prepared, field, method === 'heat' ? { smoothingIterations: 0 } : {});
     this.seconds.skinning = now() - t;
     validateInfluences(influences, this.prepared.mesh.positions.length / 3, skeleton.parents.length);
     this.onProgress('skinning', 1);
