@@ -6,10 +6,37 @@
  * - 'chain': answers every request with a chain of joints up the middle of the mesh, as many as
  *   0.2 / bandwidth (so the level-of-detail slider visibly changes the count), each vertex bound
  *   to its nearest joint; reskin / reconnect keep the joints they are given.
+ * - 'flagged': as 'chain', and the structural check "finds" known problems in every skeleton it
+ *   answers with (flaggedFindings below), so the page's findings list and fixes can be tested.
  * - 'hang': reports the first two stages, then never answers (for Cancel).
  * - 'fail': fails in the joints stage with a RigError-shaped error.
  */
-export type StubWorkerKind = 'chain' | 'hang' | 'fail';
+export type StubWorkerKind = 'chain' | 'flagged' | 'hang' | 'fail';
+
+/**
+ * The 'flagged' worker's findings of a skeleton of J joints named joint_0..: while the last joint
+ * hangs from the one before it, "it belongs under joint_1" (a set-parent fix); with 4 joints or
+ * more, "joint_1 and joint_2 were found twice" (a fix with fewer joints); always, "joint_0 is off
+ * centre" (no fix).
+ */
+const FLAGGED_FINDINGS = String.raw`
+function findingsOf(skeleton) {
+  const J = skeleton.parents.length, name = (j) => skeleton.names[j];
+  const out = [];
+  const last = J - 1;
+  if (J >= 3 && skeleton.parents[last] === last - 1 && last - 1 !== 1) {
+    out.push({ kind: 'limb-from-wrong-joint', joints: [last, 1], bones: [last],
+      message: 'the bone ' + name(last - 1) + ' -> ' + name(last) + ' runs past ' + name(1) + ': ' + name(last) + ' probably belongs under ' + name(1),
+      fix: { action: 'set-parent', joint: last, parent: 1 } });
+  }
+  if (J >= 4) {
+    out.push({ kind: 'parallel-chains', joints: [1, 2], bones: [2],
+      message: 'the joints ' + name(1) + ' and ' + name(2) + ' were found twice', fix: { action: 'redetect', detail: 'lower' } });
+  }
+  out.push({ kind: 'joint-off-centre', joints: [0], bones: [], message: 'the joint ' + name(0) + ' is off the centre of the body' });
+  return out;
+}
+`;
 
 const CHAIN = String.raw`
 let mesh = null;
@@ -54,6 +81,7 @@ self.onmessage = (e) => {
   const result = {
     mesh, vertexMap: Int32Array.from({ length: n }, (_, v) => v), skeleton, influences: skin(skeleton),
     seconds: { preprocess: 0.1, joints: 0.2, connectivity: 0.1, skinning: 0.3 }, warnings: [], learntBandwidth: 0.05,
+    findings: typeof findingsOf === 'function' ? findingsOf(skeleton) : [],
   };
   setTimeout(() => self.postMessage({ type: r.type, id: r.id, result }), 100);
 };
@@ -76,5 +104,5 @@ self.onmessage = (e) => {
 `;
 
 export function stubWorkerSource(kind: StubWorkerKind): string {
-  return kind === 'chain' ? CHAIN : kind === 'hang' ? HANG : FAIL;
+  return kind === 'chain' ? CHAIN : kind === 'flagged' ? FLAGGED_FINDINGS + CHAIN : kind === 'hang' ? HANG : FAIL;
 }

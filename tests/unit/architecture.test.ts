@@ -14,7 +14,7 @@ const FLOORS: readonly (readonly string[])[] = [
   ['load'],
   ['core'],
   ['nets'],
-  ['rig'],
+  ['rig', 'check'],
   ['view', 'export', 'avatar'],
   ['pipeline'],
   ['eval', 'bench'],

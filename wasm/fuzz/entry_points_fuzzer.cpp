@@ -28,6 +28,10 @@ static void exercise(const float* V, int nV, const int* F, int nF, const FuzzMes
   rn_volumetric_geodesic(V, nV, F, nF, J.data(), parents.data(), nJ, D.data());
   rn_attention_mask(V, nV, F, nF, J.data(), parents.data(), nJ, 14, 0.02f, mask.data());
   rn_local_shape_diameter(V, nV, F, nF, J.data(), parents.data(), nJ, 14, diam.data());
+  {
+    std::vector<float> offset(nJ), radius(nJ);
+    rn_medial_offset(V, nV, F, nF, J.data(), parents.data(), nJ, 2 + 2 * static_cast<int>(m.choice % 8), offset.data(), radius.data());
+  }
   rn_inside(V, nV, F, nF, J.data(), nJ, inside.data());
   std::vector<float> normals(3 * size_t(nV)), thickness(nV);
   rn_vertex_thickness(V, nV, F, nF, 1.0f, normals.data(), thickness.data());

@@ -190,7 +190,7 @@ int rn_segment_outside_fraction(const float* V, int nV, const int* F, int nF, co
                                 const float* B, int nS, int samples, float* frac_out);
 
 /* ------------------------------------------------------------------------------------------ */
-/* 6. Volumetric geodesic, attention supervision, local shape diameter                         */
+/* 6. Volumetric geodesic, attention supervision, local shape diameter, medial offset          */
 /* ------------------------------------------------------------------------------------------ */
 
 /* A joint's bone: the segments from the joint to each of its children; a leaf's bone is the point
@@ -217,6 +217,20 @@ int rn_attention_mask(const float* V, int nV, const int* F, int nF, const float*
  * hit of each ray of its fan that hits; NaN for a joint none of whose rays hit. */
 int rn_local_shape_diameter(const float* V, int nV, const int* F, int nF, const float* J,
                             const int* parents, int nJ, int n_rays, float* diam_out);
+
+/* For each joint: how far it sits from the centre of the mesh's cross-section there, relative to
+ * the cross-section's half-width. Rays are cast from the joint in n_rays/2 antipodal pairs (d, -d)
+ * of its ray fan (perpendicular to its bone, ray_fan.h); for each pair whose both rays hit, the
+ * chord's midpoint offset m = (t+ - t-)/2 along d and its half-length w = (t+ + t-)/2. The
+ * centre's offset from the joint is 2 * mean(m d) (the mean of d d^T over a half circle of evenly
+ * spaced directions is I/2); radius_out = sqrt(mean(w^2 - m^2) + |offset|^2) (each chord's
+ * half-length and its distance from the centre: exactly R for a round section); offset_out =
+ * |offset| / radius_out: 0 on the centre line, 0.5 half-way out, 1 on the surface of a round limb.
+ * A joint outside the surface (the rn_inside vote) gets offset_out = +infinity and radius_out = NaN;
+ * a joint with no pair hit on both sides NaN, NaN. n_rays even, 2..4096 (4 or more: with one pair
+ * only the offset along that pair's direction is seen). */
+int rn_medial_offset(const float* V, int nV, const int* F, int nF, const float* J,
+                     const int* parents, int nJ, int n_rays, float* offset_out, float* radius_out);
 
 /* Joint-network inputs beside the positions: normal_out #V x 3, area-weighted vertex normals,
  * flipped per connected component whose signed volume is negative (so they point outwards);

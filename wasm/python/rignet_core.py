@@ -52,6 +52,7 @@ _SIGNATURES = {
     "rn_volumetric_geodesic": [_f32p, _int, _i32p, _int, _f32p, _i32p, _int, _f32p],
     "rn_attention_mask": [_f32p, _int, _i32p, _int, _f32p, _i32p, _int, _int, _float, _u8p],
     "rn_local_shape_diameter": [_f32p, _int, _i32p, _int, _f32p, _i32p, _int, _int, _f32p],
+    "rn_medial_offset": [_f32p, _int, _i32p, _int, _f32p, _i32p, _int, _int, _f32p, _f32p],
     "rn_vertex_thickness": [_f32p, _int, _i32p, _int, _float, _f32p, _f32p],
     "rn_mean_shift": [_f32p, _f32p, _int, _float, _float, _int, _float, _int, _f32p, _f32p, _i32ref],
     "rn_minimum_spanning_tree": [_f32p, _int, _int, _f32p, _int, _i32p],
@@ -310,6 +311,16 @@ def local_shape_diameter(V, F, J, parents, n_rays: int = 14) -> np.ndarray:
     out = np.zeros(max(len(J), 1), np.float32)
     _call("rn_local_shape_diameter", V, len(V), F, len(F), J, parents, len(J), n_rays, out)
     return out[: len(J)]
+
+
+def medial_offset(V, F, J, parents, n_rays: int = 16):
+    """-> (offset #J, from the cross-section's centre over its half-width: 0 on the centre line, +inf
+    outside the surface; radius #J, the mean half-chord, NaN outside). NaN, NaN where no pair hit."""
+    V, F, J, parents = _points(V), _faces(F), _points(J), _ints(parents)
+    offset = np.zeros(max(len(J), 1), np.float32)
+    radius = np.zeros(max(len(J), 1), np.float32)
+    _call("rn_medial_offset", V, len(V), F, len(F), J, parents, len(J), n_rays, offset, radius)
+    return offset[: len(J)], radius[: len(J)]
 
 
 def vertex_thickness(V, F, max_thickness: float = 1.0):

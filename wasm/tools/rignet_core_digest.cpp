@@ -239,7 +239,7 @@ int main() {
   }
   print("rn_segment_outside_fraction");
 
-  // 6. Volumetric geodesic, attention supervision, local shape diameter.
+  // 6. Volumetric geodesic, attention supervision, local shape diameter, medial offset.
   std::vector<float> D(size_t(nV) * nJ);
   mix(rn_volumetric_geodesic(V, nV, F, nF, J.data(), parents.data(), nJ, D.data()));
   mix(D);
@@ -256,6 +256,13 @@ int main() {
     mix(diam);
   }
   print("rn_local_shape_diameter");
+  {
+    std::vector<float> offset(nJ), radius(nJ);
+    mix(rn_medial_offset(V, nV, F, nF, J.data(), parents.data(), nJ, 16, offset.data(), radius.data()));
+    mix(offset);
+    mix(radius);
+  }
+  print("rn_medial_offset");
   {
     std::vector<float> normals(3 * size_t(nV)), thickness(nV);
     mix(rn_vertex_thickness(V, nV, F, nF, 1.0f, normals.data(), thickness.data()));

@@ -47,7 +47,7 @@ export function rigOf(object: Object3D): LoadedRig {
       skeleton: reading.skeleton,
       influences: reading.influences,
       seconds: { preprocess: 0, joints: 0, connectivity: 0, skinning: 0 },
-      warnings: reading.warnings,
+      warnings: reading.warnings, findings: [],
     },
   };
 }

@@ -178,7 +178,7 @@ describe('non-humanoid characters get descriptive names', () => {
     const avatar = prepareAvatar({
       mesh: { positions: new Float32Array(s.joints), faces: new Int32Array(0) }, vertexMap: new Int32Array(0),
       skeleton: s, influences: { ...influences, joints: Uint16Array.from({ length: j.length }, (_, i) => i), weights: new Float32Array(j.length).fill(1) },
-      seconds: { preprocess: 0, joints: 0, connectivity: 0, skinning: 0 }, warnings: [],
+      seconds: { preprocess: 0, joints: 0, connectivity: 0, skinning: 0 }, warnings: [], findings: [],
     });
     expect(avatar.humanoid).toBe(false);
     const names = avatar.result.skeleton.names;

@@ -24,7 +24,7 @@ function jointRig(joints: P[], parents: number[]): RigResult {
   return {
     mesh: { positions: new Float32Array(joints.flat()), faces: new Int32Array(0) }, vertexMap: Int32Array.from({ length: n }, (_, i) => i),
     skeleton, influences: { k: 1, joints: Uint16Array.from({ length: n }, (_, i) => i), weights: new Float32Array(n).fill(1) },
-    seconds: { preprocess: 0, joints: 0, connectivity: 0, skinning: 0 }, warnings: [],
+    seconds: { preprocess: 0, joints: 0, connectivity: 0, skinning: 0 }, warnings: [], findings: [],
   };
 }
 

@@ -30,7 +30,7 @@ async function chainRiggedGlb(rings: number, segments: number, nJ: number): Prom
     skeleton: { joints, parents: Int32Array.from({ length: nJ }, (_, j) => (j === 0 ? -1 : 0)), names: Array.from({ length: nJ }, (_, j) => `j${j}`), root: 0 },
     influences: { k: 1, joints: new Uint16Array(nV), weights: new Float32Array(nV).fill(1) },
     seconds: { preprocess: 0, joints: 0, connectivity: 0, skinning: 0 },
-    warnings: [],
+    warnings: [], findings: [],
   }, { extracted: e });
   return exportGlb(built.group);
 }
@@ -51,11 +51,17 @@ describe.skipIf(!haveModels)('rignet rig / skin (needs models/onnx/*.onnx)', () 
     const out = join(dir, 'sample.glb'), summary = join(dir, 'sample.json');
     const r = rignet('rig', '-o', out, '--json', summary);
     expect(r.code, r.stderr).toBe(0);
-    expect(r.stderr).toBe(''); // the upright sample: no warning, and nothing from the libraries
+    // The upright sample: no warning and nothing from the libraries; the skeleton's structural
+    // findings, one line each, and the same in the summary.
+    const s = JSON.parse(readFileSync(summary, 'utf8'));
+    expect(r.stderr).toBe(s.problems.map((p: { message: string }) => `problem: ${p.message}\n`).join(''));
+    for (const p of s.problems) {
+      expect(p.kind).toMatch(/^[a-z-]+$/);
+      expect(p.jointNames).toEqual(p.joints.map((j: number) => `joint_${j}`));
+    }
     const bytes = readFileSync(out);
     const validation = await validateGlb(bytes);
     expect(validation.errors).toBe(0);
-    const s = JSON.parse(readFileSync(summary, 'utf8'));
     expect(s.vertices).toBeGreaterThan(3000);
     expect(s.joints).toBeGreaterThanOrEqual(2);
     for (const stage of ['preprocess', 'joints', 'connectivity', 'skinning']) expect(s.seconds[stage]).toBeGreaterThan(0);
@@ -135,13 +141,13 @@ describe.skipIf(!haveModels)('rignet rig / skin (needs models/onnx/*.onnx)', () 
     expect(r.stderr).toContain('texture missing.png not found');
   }, 120_000);
 
-  it("writes only warning lines on stderr: no GLTFExporter note for an STL's zero facet normals", () => {
+  it("writes only warning and problem lines on stderr: no GLTFExporter note for an STL's zero facet normals", () => {
     const input = join(dir, 'box.stl'), out = join(dir, 'box.glb');
     writeFileSync(input, new Uint8Array(stlBinary(box())));
     const r = rignet('rig', input, '-o', out);
     expect(r.code, r.stderr).toBe(0);
     expect(r.stderr).not.toMatch(/GLTFExporter|normalized normal/);
-    for (const line of r.stderr.split('\n').filter((l) => l !== '')) expect(line).toMatch(/^warning: /);
+    for (const line of r.stderr.split('\n').filter((l) => l !== '')) expect(line).toMatch(/^(warning|problem): /);
     expect(existsSync(out)).toBe(true);
   }, 120_000);
 

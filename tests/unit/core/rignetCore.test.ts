@@ -17,6 +17,25 @@ function splitCube(): { positions: Float32Array; faces: Int32Array } {
   return { positions: Float32Array.from(positions), faces: Int32Array.from(faces) };
 }
 
+// A closed tube of radius r around the y axis from y = 0 to 1: two rings of `segments` vertices
+// and a centre vertex on each cap, faces wound outwards (as fixtures.h's cylinder).
+function tube(r: number, segments: number): { positions: Float32Array; faces: Int32Array } {
+  const positions: number[] = [], faces: number[] = [];
+  for (let k = 0; k <= 1; k++)
+    for (let j = 0; j < segments; j++) {
+      const phi = (2 * Math.PI * j) / segments;
+      positions.push(r * Math.cos(phi), k, r * Math.sin(phi));
+    }
+  const at = (k: number, j: number) => k * segments + (j % segments);
+  const bottom = 2 * segments, top = bottom + 1;
+  positions.push(0, 0, 0, 0, 1, 0);
+  for (let j = 0; j < segments; j++) {
+    faces.push(at(0, j), at(1, j + 1), at(0, j + 1), at(0, j), at(1, j), at(1, j + 1));
+    faces.push(bottom, at(0, j), at(0, j + 1), top, at(1, j + 1), at(1, j));
+  }
+  return { positions: Float32Array.from(positions), faces: Int32Array.from(faces) };
+}
+
 describe('rignet core (wasm in Node)', () => {
   it('exports every function of the C header', async () => {
     const header = readFileSync(new URL('../../../wasm/include/rignet_core.h', import.meta.url), 'utf8');
@@ -120,5 +139,27 @@ describe('rignet core (wasm in Node)', () => {
     expect(lower.length).toBe(4);
     expect(Math.min(...lower)).toBeGreaterThan(Math.max(...upper));
     expect(() => core.boneHeat(r.positions, r.faces, joints, Int32Array.of(-1, -1))).toThrow(RigError);
+  });
+
+  it('measures a joint\'s offset from the centre of a tube\'s section: 0 on the axis, 0.5 half-way out, +inf outside', async () => {
+    const core = await loadCore();
+    const r = 0.3, { positions, faces } = tube(r, 64);
+    // 0-1: up the axis; 2-3: a bone parallel to it, r / 2 off along x; 4: outside.
+    const joints = Float32Array.of(0, 0.3, 0, 0, 0.7, 0, 0.15, 0.4, 0, 0.15, 0.6, 0, 2, 0.5, 0);
+    const parents = Int32Array.of(-1, 0, 0, 2, 0);
+    const { offset, radius } = core.medialOffset(positions, faces, joints, parents);
+    // The 64-gon's sides lie within r (1 - cos(pi / 64)) = 3.6e-4 of the circle.
+    for (const j of [0, 1]) {
+      expect(offset[j]).toBeLessThan(1e-4);
+      expect(Math.abs(radius[j]! - r)).toBeLessThan(4e-4);
+    }
+    // Half-way out: each chord's half-length and its distance from the centre give r exactly.
+    for (const j of [2, 3]) {
+      expect(Math.abs(offset[j]! - 0.5)).toBeLessThan(3e-3);
+      expect(Math.abs(radius[j]! - r)).toBeLessThan(1e-3);
+    }
+    expect(offset[4]).toBe(Number.POSITIVE_INFINITY);
+    expect(radius[4]).toBeNaN();
+    expect(() => core.medialOffset(positions, faces, joints, parents, 15)).toThrow(RigError);
   });
 });

@@ -60,7 +60,7 @@ function asRigResult(object: Object3D, read: SkeletonReading): RigResult {
     skeleton: read.skeleton,
     influences: read.influences,
     seconds: { preprocess: 0, joints: 0, connectivity: 0, skinning: 0 },
-    warnings: [],
+    warnings: [], findings: [],
   };
 }
 

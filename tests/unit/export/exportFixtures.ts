@@ -78,7 +78,7 @@ export function chainRig(source: Object3D, options: ChainOptions): RigResult {
     skeleton: { joints, parents, names: [...Array(jointCount).keys()].map((j) => `j${j}`), root },
     influences: { k, joints: jointsOut, weights },
     seconds: { preprocess: 0, joints: 0, connectivity: 0, skinning: 0 },
-    warnings: [],
+    warnings: [], findings: [],
   };
 }
 

@@ -4,13 +4,16 @@
  * the joint detection controls that re-cluster without re-running the networks: level of detail
  * (mean-shift bandwidth h, normalised units, starting at the network's learnt h), density threshold
  * (a log slider, 1e-6 .. 1e-2) and left/right symmetry; and the model's up axis, which changes what
- * the networks see, so changing it after a rig rigs again. It only shows state and reports clicks.
+ * the networks see, so changing it after a rig rigs again. A finding's re-detect fix moves the
+ * level of detail one step (and may turn symmetry on) as a user would. It only shows state and
+ * reports clicks.
  */
 import type { StageName } from '../base/types.ts';
 import { DEFAULT_THRESHOLD } from '../rig/clusteringDefaults.ts';
 import type { ClusterOptions } from '../rig/clusterJoints.ts';
 import type { UpAxis } from '../rig/orientation.ts';
 import type { RigOptions } from '../rig/rig.ts';
+import { steppedBandwidth } from './findingFix.ts';
 
 export interface RigPanelEvents {
   rig(options: RigOptions): void;
@@ -51,7 +54,7 @@ export class RigPanel {
   /** The learnt bandwidth of the current network rig, if any: the detail slider starts there. */
   private learnt: number | undefined;
 
-  constructor(events: RigPanelEvents) {
+  constructor(private readonly events: RigPanelEvents) {
     for (const stage of STAGES) this.stageRows.set(stage, document.querySelector<HTMLElement>(`#rig-stages [data-stage="${stage}"]`)!);
     this.run.addEventListener('click', () => events.rig(this.rigOptions()));
     // A network rig on show was made for the old up axis: make it again. Otherwise the next Rig uses it.
@@ -148,6 +151,21 @@ export class RigPanel {
     this.showValues();
   }
 
+  /** Whether the level of detail can go one step `detail` from where it is (a network rig, no request running). */
+  canRedetect(detail: 'lower' | 'higher'): boolean {
+    return !this.detail.disabled && this.steppedBandwidth(detail) !== Number(this.bandwidth.value);
+  }
+
+  /** A finding's re-detect fix: the level of detail one step lower or higher (symmetry on if asked),
+   * then re-clustered as if the controls were moved. */
+  redetect(detail: 'lower' | 'higher', symmetry: boolean): void {
+    if (!this.canRedetect(detail)) return;
+    this.bandwidth.value = String(this.steppedBandwidth(detail));
+    if (symmetry) this.symmetry.checked = true;
+    this.showValues();
+    this.events.recluster(this.clusterOptions(true));
+  }
+
   showMessage(text: string | null, kind: MessageKind = 'info'): void {
     this.message.hidden = !text;
     this.message.textContent = text ?? '';
@@ -168,6 +186,13 @@ export class RigPanel {
       ...(this.thresholdAtDefault() ? {} : { threshold: 10 ** Number(this.threshold.value) }),
       symmetry: this.symmetry.checked,
     };
+  }
+
+  /** The slider's value one level of detail away, on the slider's step as the slider would hold it. */
+  private steppedBandwidth(detail: 'lower' | 'higher'): number {
+    const [min, max, step] = [Number(this.bandwidth.min), Number(this.bandwidth.max), Number(this.bandwidth.step)];
+    const h = steppedBandwidth(Number(this.bandwidth.value), detail, min, max);
+    return Number((min + Math.round((h - min) / step) * step).toFixed(6));
   }
 
   /** Within half a slider step of the default. */

@@ -6,9 +6,12 @@
  *
  * A rig comes from the networks ("Rig the model"), from the file itself (a skinned model's own
  * skeleton and weights: to inspect a rig, and the path the tests take before networks exist), or
- * from an update after edits. document.body.dataset.rig is 'none' | 'running' | 'ready' | 'error'
- * for tests.
+ * from an update after edits. Each rig comes with what the structural check found wrong with its
+ * skeleton (FindingsPanel; flagged in the view in the Problems look), and each finding's fix is
+ * applied with the same edits and requests as the panels' buttons. document.body.dataset.rig is
+ * 'none' | 'running' | 'ready' | 'error', and data-findings the rig's number of findings, for tests.
  */
+import type { FindingFix } from '../base/finding.ts';
 import { sameSkeleton } from '../base/skeletonEdits.ts';
 import type { Skeleton } from '../base/types.ts';
 import { fileRig } from '../pipeline/fileRig.ts';
@@ -21,6 +24,8 @@ import type { Viewer } from '../view/viewer.ts';
 import { AvatarPanel } from './avatarPanel.ts';
 import { installEditShortcuts } from './editShortcuts.ts';
 import { ExportPanel } from './exportPanel.ts';
+import { findingsOnSkeleton, flaggedParts, type ShownFinding } from './findingsOnSkeleton.ts';
+import { FindingsPanel } from './findingsPanel.ts';
 import { PosePanel } from './posePanel.ts';
 import { warningText } from './rigMessages.ts';
 import { RigPanel } from './rigPanel.ts';
@@ -38,6 +43,7 @@ export class RigWorkspace {
   private readonly requests: RigRequests;
   private readonly rigPanel: RigPanel;
   private readonly skeletonPanel: SkeletonPanel;
+  private readonly findingsPanel: FindingsPanel;
   private readonly posePanel: PosePanel;
   private readonly exportPanel: ExportPanel;
   private readonly avatarPanel: AvatarPanel;
@@ -47,6 +53,8 @@ export class RigWorkspace {
   private opened: OpenedModel | null = null;
   private rig: ShownRig | null = null;
   private drawnSkeleton: Skeleton | null = null;
+  /** The rig's findings on the skeleton as edited, as last shown. */
+  private findings: ShownFinding[] = [];
 
   constructor(private readonly viewer: Viewer, private readonly status: StatusLine, private readonly hint: HTMLElement, private readonly legend: HTMLElement) {
     this.overlay.visible = false;
@@ -100,6 +108,14 @@ export class RigWorkspace {
       reconnect: () => {
         if (this.rig && editing.skeleton) this.requests.reconnect(editing.skeleton, this.rig.source);
       },
+    });
+    this.findingsPanel = new FindingsPanel({
+      showProblems: () => {
+        this.skeletonPanel.setLook('problems');
+        this.refresh();
+      },
+      focus: () => this.showFlagged(),
+      fix: (fix) => this.applyFix(fix),
     });
     this.posePanel = new PosePanel(this.pose, () => this.refresh(), (before, label) => editing.posed(before, label));
     this.exportPanel = new ExportPanel(() => this.exportSource(), (message) => this.status.show(message, 'error'));
@@ -160,6 +176,14 @@ export class RigWorkspace {
     return { x: rect.left + p.x, y: rect.top + p.y };
   }
 
+  /** For tests and tools: the name of the parent of joint `name` in the skeleton as edited (null: the root or no such joint). */
+  parentOf(name: string): string | null {
+    const s = this.editing.skeleton;
+    const j = s?.names.indexOf(name) ?? -1;
+    const p = j >= 0 ? s!.parents[j]! : -1;
+    return p >= 0 ? s!.names[p]! : null;
+  }
+
   /** The skeleton and weights stored in the file itself, shown as a rig (no network involved). */
   private showFileRig(): void {
     const opened = this.opened;
@@ -214,7 +238,10 @@ export class RigWorkspace {
       this.posePanel.hide();
       this.exportPanel.hide();
       this.avatarPanel.hide();
+      this.findingsPanel.hide();
+      this.findings = [];
       delete document.body.dataset.joints;
+      delete document.body.dataset.findings;
       this.viewer.requestRender();
       return;
     }
@@ -237,6 +264,17 @@ export class RigWorkspace {
       redoLabel: this.editing.redoLabel,
       pickingParent,
     });
+    this.findings = findingsOnSkeleton(rig.result.findings, rig.result.skeleton, skeleton);
+    this.findingsPanel.show({
+      findings: rig.result.findings,
+      shown: this.findings,
+      skeleton,
+      open: this.skeletonPanel.look === 'problems',
+      edited,
+      unavailable: (fix) => this.fixUnavailable(fix),
+    });
+    this.showFlagged();
+    document.body.dataset.findings = String(rig.result.findings.length);
     this.exportPanel.show(!busy, edited);
     this.avatarPanel.show(rig.result, !busy && !edited);
     this.editor.enabled = !busy;
@@ -244,6 +282,32 @@ export class RigWorkspace {
     if (pickingParent && selected !== null) this.hint.textContent = `Click the joint to hang ${skeleton.names[selected]} from · Esc cancels`;
     document.body.dataset.joints = String(skeleton.parents.length);
     this.viewer.requestRender();
+  }
+
+  /** In the Problems look, the joints and bones of the findings (or of the one hovered or picked) in their own colour. */
+  private showFlagged(): void {
+    const on = this.rig !== null && this.skeletonPanel.look === 'problems';
+    const { joints, bones } = flaggedParts(on ? this.findings : [], this.findingsPanel.focus);
+    this.overlay.setFlagged(joints, bones);
+    this.viewer.requestRender();
+  }
+
+  /** A finding's fix, in the edited skeleton's indices, done as the panels' own buttons do it. */
+  private applyFix(fix: FindingFix): void {
+    const rig = this.rig, skeleton = this.editing.skeleton;
+    if (!rig || !skeleton || this.fixUnavailable(fix) !== null) return;
+    if (fix.action === 'set-parent') this.editing.setParentOf(fix.joint, fix.parent);
+    else if (fix.action === 'set-root') this.editing.makeRoot(fix.joint);
+    else if (fix.action === 'reconnect') this.requests.reconnect(skeleton, rig.source);
+    else this.rigPanel.redetect(fix.detail, fix.symmetry ?? false);  // re-clusters through the panel's recluster event
+  }
+
+  /** Why a fix cannot run now, for its button's tooltip; null when it can. */
+  private fixUnavailable(fix: FindingFix): string | null {
+    if (this.requests.busy) return 'Wait for the running request to finish.';
+    if (fix.action !== 'redetect') return null;
+    if (this.rig?.source !== 'network') return 'Only a rig from the networks can have its joints found again: rig the model first.';
+    return this.rigPanel.canRedetect(fix.detail) ? null : `The level of detail is already at its ${fix.detail === 'lower' ? 'lowest' : 'highest'}.`;
   }
 
   private legendAndLook(rig: ShownRig, edited: boolean): void {

@@ -85,7 +85,7 @@ export class SkeletonEditing {
     if (this.pickingParent) {
       this.pickingParent = false;
       const child = this.selected;
-      if (joint !== null && child !== null) this.edit('set parent', (s) => ({ skeleton: setParent(s, child, joint), joint: child }));
+      if (joint !== null && child !== null) this.setParentOf(child, joint);
       else this.host.refresh();
       return;
     }
@@ -137,7 +137,19 @@ export class SkeletonEditing {
   }
 
   makeSelectedRoot(): void {
-    this.edit('make root', (s) => ({ skeleton: setRoot(s, this.selected!), joint: this.selected }));
+    if (this.selected !== null) this.makeRoot(this.selected);
+  }
+
+  /** `child` (and all below it) hangs from `parent`: Set parent…'s edit, also a finding's fix. */
+  setParentOf(child: number, parent: number): void {
+    this.pickingParent = false;
+    this.edit('set parent', (s) => ({ skeleton: setParent(s, child, parent), joint: child }));
+  }
+
+  /** Make root's edit, also a finding's fix. */
+  makeRoot(joint: number): void {
+    this.pickingParent = false;
+    this.edit('make root', (s) => ({ skeleton: setRoot(s, joint), joint }));
   }
 
   /** The pose was changed by the user (gizmo, slider, reset): undoable, `before` is the pose before. */

@@ -3,6 +3,7 @@
  * Positions are flat #N x 3 Float32Arrays in the input's world units unless a name says
  * "normalized" (RigNet's frame: longest side 1, feet at y = 0, centred on x and z).
  */
+import type { Finding } from './finding.ts';
 
 /** A triangle mesh: positions #V x 3, faces #F x 3 vertex indices. */
 export interface TriangleMesh {
@@ -39,4 +40,6 @@ export interface RigResult {
   seconds: Record<StageName, number>;
   /** Things the user should know (mesh repaired, orientation guessed, ...). */
   warnings: string[];
+  /** What is structurally wrong with the skeleton (web/src/check), worst first; empty when nothing is. */
+  findings: Finding[];
 }

@@ -116,6 +116,8 @@ async function writeRig(out: string, args: ParsedCommand, inputs: string[], rigg
   }
   await writeOutput(out, rigged.bytes);
   for (const w of warnings) process.stderr.write(`warning: ${w}\n`);
+  // Of the rig's own skeleton (an avatar export re-fits it; its findings are still the cause).
+  for (const f of result.findings) process.stderr.write(`problem: ${f.message}\n`);
   const profile = made ? { profile: avatar!.profile, humanoid: made.avatar.humanoid, labels: made.avatar.labels.filter(Boolean).length } : {};
   const summary = {
     input: rigged.model.fileName,
@@ -126,6 +128,7 @@ async function writeRig(out: string, args: ParsedCommand, inputs: string[], rigg
     ...profile,
     seconds: { ...result.seconds, total: (performance.now() - started) / 1000 },
     warnings,
+    problems: result.findings.map((f) => ({ ...f, jointNames: f.joints.map((j) => result.skeleton.names[j]) })),
   };
   if (typeof args.values.json === 'string') await writeOutput(args.values.json, JSON.stringify(summary, null, 2) + '\n');
   process.stdout.write(`${out}: ${summary.joints} joints, ${summary.vertices} vertices, ${summary.seconds.total.toFixed(2)} s\n`);

@@ -288,7 +288,7 @@ export class RignetCore {
     });
   }
 
-  // ---- 6. volumetric geodesic, attention, shape diameter ------------------------------------
+  // ---- 6. volumetric geodesic, attention, shape diameter, medial offset ---------------------
 
   /** #V x #J distances from every vertex to every joint's bone. */
   volumetricGeodesic(positions: ArrayLike<number>, faces: ArrayLike<number>, joints: ArrayLike<number>, parents: ArrayLike<number>): Float32Array {
@@ -327,6 +327,19 @@ export class RignetCore {
       const out = h.alloc(nJ * 4);
       call('rn_local_shape_diameter', ...mesh, h.input(f32(joints)), h.input(i32(parents)), nJ, nRays, out);
       return h.read(Float32Array, out, nJ);
+    });
+  }
+
+  /** Per joint, its distance from the centre of the mesh's cross-section over the section's
+   * half-width (0 on the centre line; +Infinity outside the surface) and that half-width (the mean
+   * half-chord of nRays / 2 antipodal pairs of its fan; NaN outside); NaN, NaN where no pair hit.
+   * nRays even. */
+  medialOffset(positions: ArrayLike<number>, faces: ArrayLike<number>, joints: ArrayLike<number>, parents: ArrayLike<number>, nRays = 16): { offset: Float32Array; radius: Float32Array } {
+    const nJ = parents.length;
+    return this.meshCall('rn_medial_offset', positions, faces, (h, call, mesh) => {
+      const offset = h.alloc(nJ * 4), radius = h.alloc(nJ * 4);
+      call('rn_medial_offset', ...mesh, h.input(f32(joints)), h.input(i32(parents)), nJ, nRays, offset, radius);
+      return { offset: h.read(Float32Array, offset, nJ), radius: h.read(Float32Array, radius, nJ) };
     });
   }
 

@@ -4,6 +4,7 @@
  * with the published rows beside ours (docs/EVALUATION.md, report). Pure: the CLI supplies the
  * header (command line, machine, date, commit) and writes the files.
  */
+import { FINDING_KINDS } from '../base/finding';
 import { aggregateDataset, type DatasetAggregate, type ModelOutcome } from './datasetAggregate';
 import { METHOD_TASKS, METHODS, type MethodName, type ModelEvaluation } from './evaluateModel';
 import { PUBLISHED_SKELETON, PUBLISHED_SKINNING } from './publishedResults';
@@ -82,6 +83,7 @@ export function formatEvalMarkdown(r: EvalReport, level = 2): string {
   for (const p of PUBLISHED_SKINNING) {
     out.push(`| ${p.method} (published) | ${p.source} | 270 | – | ${printed(p.precision)} | ${printed(p.recall)} | ${p.avgL1.toFixed(2)} | ${p.avgDistance.toFixed(4)} | ${p.maxDistance.toFixed(3)} | – |`);
   }
+  out.push(...findingsSection(r, h));
   out.push('', 'Our rows are on a different split from the published ones (the paper\'s test split is not in our data), with our own random poses for the distances: compare loosely.');
   if (r.notes.length) out.push('', ...r.notes.map((n) => `- ${n}`));
 
@@ -90,6 +92,35 @@ export function formatEvalMarkdown(r: EvalReport, level = 2): string {
   out.push(...(invalid.length ? invalid : ['None.']));
   out.push('', `${h} Per model`, '', '<details><summary>one row per model</summary>', '', ...perModelTable(r.models), '', '</details>', '');
   return out.join('\n');
+}
+
+/** The share of skeletons with any structural finding (web/src/check) and the count of each kind,
+ * for the predicted skeletons and for the references (how often the check flags an artist's rig). */
+function findingsSection(r: EvalReport, h: string): string[] {
+  const sets = [['rignet-web (ours)', 'predicted'], ['reference rigs', 'reference']] as const;
+  const rows = sets.map(([label, which]) => {
+    const checked = r.models.map((m) => m.findings?.[which]).filter((k) => k !== undefined);
+    return { label, checked, flagged: checked.filter((k) => k.length > 0).length };
+  }).filter((row) => row.checked.length > 0);
+  if (!rows.length) return [];
+  const out = ['', `${h} Structural findings: ${r.dataset}`, ''];
+  out.push('The % of skeletons with any finding of the structural check (thresholds fitted on the reference rigs of train.txt), and how many findings of each kind there are in all.', '');
+  out.push(`| skeletons | data | checked | with a finding | ${FINDING_KINDS.join(' | ')} |`);
+  out.push(`|---|---|---|---|${FINDING_KINDS.map(() => '---|').join('')}`);
+  for (const row of rows) {
+    const counts = FINDING_KINDS.map((k) => row.checked.reduce((n, kinds) => n + kinds.filter((x) => x === k).length, 0));
+    out.push(`| ${row.label} | ${r.dataset} | ${row.checked.length} | ${pct(row.flagged / row.checked.length, 1)} | ${counts.join(' | ')} |`);
+  }
+  return out;
+}
+
+/** "bone-outside x2, root-off-centre"; "–" when not checked, "none" when clean. */
+function findingList(kinds: readonly string[] | undefined): string {
+  if (!kinds) return '–';
+  if (!kinds.length) return 'none';
+  const counts = new Map<string, number>();
+  for (const k of kinds) counts.set(k, (counts.get(k) ?? 0) + 1);
+  return [...counts].map(([k, n]) => (n > 1 ? `${k} x${n}` : k)).join(', ');
 }
 
 function invalidLines(r: EvalReport): string[] {
@@ -105,8 +136,8 @@ function invalidLines(r: EvalReport): string[] {
 
 function perModelTable(models: ModelEvaluation[]): string[] {
   const lines = [
-    '| model | V | J ref | J ours | IoU | CD-J2J | CD-B2B | rig s | skin Prec | skin Rec | L1 | avg dist | geo IoU | geo CD-J2J | inv-d L1 | BBW L1 |',
-    '|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|',
+    '| model | V | J ref | J ours | IoU | CD-J2J | CD-B2B | rig s | skin Prec | skin Rec | L1 | avg dist | geo IoU | geo CD-J2J | inv-d L1 | BBW L1 | findings (ours) |',
+    '|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|',
   ];
   for (const m of models) {
     const sk = m.methods.rignet?.skeleton;
@@ -123,6 +154,7 @@ function perModelTable(models: ModelEvaluation[]): string[] {
       pct(w?.precision), pct(w?.recall), num(w?.avgL1, 3), num(w?.avgDistance, 4),
       g?.valid ? pct(g.iou) : invalidMark(g), g?.valid ? pct(g.cdJ2J, 2) : '–',
       id?.valid ? num(id.avgL1, 3) : invalidMark(id), bb?.valid ? num(bb.avgL1, 3) : invalidMark(bb),
+      findingList(m.findings?.predicted),
     ].join(' | ').replace(/^/, '| ').replace(/$/, ' |'));
   }
   return lines;

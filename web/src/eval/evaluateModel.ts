@@ -11,6 +11,7 @@
  * scripts/baseline_bbw.py, handed in). A method that throws makes only its own row invalid, with
  * the error as the reason; one bad model or method never stops a data set's run.
  */
+import type { Finding, FindingKind } from '../base/finding';
 import type { Skeleton, TriangleMesh } from '../base/types';
 import type { RignetCore } from '../core/rignetCore';
 import type { RigEnvironment } from '../rig/rig';
@@ -57,6 +58,9 @@ export interface ModelEvaluation {
   /** Vertices left out of the skinning figures: used by no face after repair (no method weights them). */
   droppedVertices: number;
   methods: Partial<Record<MethodName, MethodEvaluation>>;
+  /** The kinds of the structural findings (one entry per finding) of the predicted skeleton and of
+   * the reference's, as the pipeline checks them; absent when the method does not check. */
+  findings?: { predicted?: FindingKind[]; reference?: FindingKind[] };
 }
 
 /** The method under test as evaluateModel calls it: a skeleton for the bare mesh, and dense #V x #J
@@ -64,17 +68,27 @@ export interface ModelEvaluation {
 export interface RiggingMethod {
   skeleton(mesh: TriangleMesh): Promise<Skeleton>;
   weights(mesh: TriangleMesh, skeleton: Skeleton): Promise<Float32Array>;
+  /** The structural findings of a skeleton this method returned or weighted, when it checks them. */
+  findings?(skeleton: Skeleton): Finding[] | undefined;
 }
 
 /** The pipeline as a RiggingMethod: rig() for the skeleton, skin() for the weights (by the skin
  * network, or by bone heat). */
 export function pipelineMethod(env: RigEnvironment, weights: SkinMethod = 'network'): RiggingMethod {
+  // Every rig and skin result carries its skeleton's findings: kept, not computed again.
+  const found = new WeakMap<Skeleton, Finding[]>();
   return {
-    skeleton: async (mesh) => (await rig(env, mesh)).skeleton,
+    skeleton: async (mesh) => {
+      const r = await rig(env, mesh);
+      found.set(r.skeleton, r.findings);
+      return r.skeleton;
+    },
     weights: async (mesh, skeleton) => {
       const r = await skin(env, mesh, skeleton, undefined, '+y', weights);
+      found.set(skeleton, r.findings);
       return denseWeights(r.influences, mesh.positions.length / 3, skeleton.parents.length, { vertexMap: r.vertexMap });
     },
+    findings: (skeleton) => found.get(skeleton),
   };
 }
 
@@ -133,14 +147,20 @@ export async function evaluateModel(env: { core: RignetCore; nets?: RigEnvironme
   const { score: scoreSkinning, keptVertices } = skinningScorer(core, reference);
 
   const methods: ModelEvaluation['methods'] = {};
+  let findings: ModelEvaluation['findings'];
   for (const method of o.methods) {
     const e: MethodEvaluation = {};
     switch (method) {
       case 'rignet': {
         const method = o.rignet ?? (env.nets ? pipelineMethod({ core: env.core, nets: env.nets }) : undefined);
         if (!method) throw new Error('evaluateModel: the rignet method needs the networks');
-        e.skeleton = await timed(() => method.skeleton(mesh), scoreSkeleton);
+        let predicted: Skeleton | undefined;
+        e.skeleton = await timed(async () => (predicted = await method.skeleton(mesh)), scoreSkeleton);
         e.skinning = await timed(() => method.weights(mesh, skeleton), scoreSkinning);
+        if (method.findings) {
+          const kinds = (s: Skeleton | undefined) => (s ? method.findings!(s)?.map((f) => f.kind) : undefined);
+          findings = { predicted: kinds(predicted), reference: kinds(skeleton) };
+        }
         break;
       }
       case 'geometric':
@@ -169,7 +189,7 @@ export async function evaluateModel(env: { core: RignetCore; nets?: RigEnvironme
   }
   return {
     name, vertices: nV, faces: mesh.faces.length / 3, referenceJoints: nJ, fileJoints: reference.fileJoints,
-    droppedVertices: nV - keptVertices, methods,
+    droppedVertices: nV - keptVertices, methods, ...(findings ? { findings } : {}),
   };
 }
 

@@ -16,5 +16,6 @@ export function fileRig({ model, mesh }: OpenedModel): RigResult {
     influences: reading.influences,
     seconds: { preprocess: 0, joints: 0, connectivity: 0, skinning: 0 },
     warnings: reading.warnings,
+    findings: [],  // the artist's own rig, shown as it is: not judged
   };
 }

@@ -5,8 +5,10 @@
  * re-skin an edited skeleton, without re-running what did not change.
  * Works the same in a Web Worker, a page or Node: the caller passes the core and the networks.
  */
+import type { Finding } from '../base/finding';
 import { RigError } from '../base/rigError';
 import type { RigResult, Skeleton, SkinInfluences, StageName, TriangleMesh } from '../base/types';
+import { checkStructure } from '../check/structureCheck';
 import type { RignetCore } from '../core/rignetCore';
 import { runJointNet, type JointField } from '../nets/jointNet';
 import type { Nets } from '../nets/netSession';
@@ -111,6 +113,12 @@ export class RigSession {
     return influences;
   }
 
+  /** What is structurally wrong with a skeleton (input units) on this mesh (web/src/check). */
+  check(skeleton: Skeleton): Finding[] {
+    const core = this.env.core.forStage('connectivity');
+    return checkStructure(core, this.prepared.net, { ...skeleton, joints: toNetFrame(core, this.prepared, skeleton.joints) });
+  }
+
   result(skeleton: Skeleton, influences: SkinInfluences): RigResult {
     return {
       mesh: this.prepared.mesh,
@@ -119,6 +127,7 @@ export class RigSession {
       influences,
       seconds: { ...this.seconds },
       warnings: [...this.prepared.warnings, ...this.clusterWarnings],
+      findings: this.check(skeleton),
     };
   }
 }

@@ -2,7 +2,8 @@
  * The skeleton drawn over the model: a sphere per joint, a slim octahedral bone (as in Blender)
  * from each parent to its child, the root larger and in its own colour, the selected joint and its
  * bones highlighted. Drawn on top of the mesh (no depth test, late render order), so joints inside
- * the body stay visible and pickable.
+ * the body stay visible and pickable. Joints and bones a structural finding is about can be flagged
+ * in a colour of their own (the Problems look), which the selection still overrides.
  *
  * Picking is done in screen space, with a tolerance in pixels, rather than by ray-casting the
  * small spheres: a joint is easy to hit whatever the zoom, and a bone (parent -> child) picks its
@@ -19,6 +20,8 @@ import type { Skeleton } from '../base/types.ts';
 export const JOINT_COLOR = 0xffb03a;
 export const ROOT_COLOR = 0xff5c8a;
 export const SELECTED_COLOR = 0x6dffa8;
+/** Cyan: apart from the joints' orange, the root's pink, the selection's green and the problem heat map's reds. */
+export const FLAGGED_COLOR = 0x2ee6ff;
 const BONE_COLOR = 0xf0c27a;
 /** The darker faces of a bone, as a share of its colour. */
 const BONE_SHADE = 0.55;
@@ -55,6 +58,8 @@ export class SkeletonOverlay extends Group {
     selected: overlayMaterial(SELECTED_COLOR),
     bone: overlayMaterial(BONE_COLOR, 0.85, true),
     selectedBone: overlayMaterial(SELECTED_COLOR, 0.9, true),
+    flagged: overlayMaterial(FLAGGED_COLOR),
+    flaggedBone: overlayMaterial(FLAGGED_COLOR, 0.95, true),
   };
   private jointMeshes: Mesh[] = [];
   /** boneMeshes[j]: the bone from parents[j] to j, or null at the root. */
@@ -64,6 +69,9 @@ export class SkeletonOverlay extends Group {
   private positions = new Float32Array(0);
   private jointRadius = 0.01;
   private selected: number | null = null;
+  private flaggedJoints: ReadonlySet<number> = new Set();
+  /** By child joint, as bones are named. */
+  private flaggedBones: ReadonlySet<number> = new Set();
 
   constructor() {
     super();
@@ -132,6 +140,13 @@ export class SkeletonOverlay extends Group {
     this.restyle();
   }
 
+  /** Joints and bones (a bone by its child joint) to draw flagged; empty sets for none. */
+  setFlagged(joints: ReadonlySet<number>, bones: ReadonlySet<number>): void {
+    this.flaggedJoints = joints;
+    this.flaggedBones = bones;
+    this.restyle();
+  }
+
   /** Joint j's centre in CSS pixels from the top-left of a canvas of `width` x `height`. */
   jointOnScreen(j: number, camera: Camera, width: number, height: number, target = new Vector2()): Vector2 {
     return toScreen(this.jointPosition(j, _a), camera, width, height, target);
@@ -176,11 +191,12 @@ export class SkeletonOverlay extends Group {
 
   private restyle(): void {
     const s = this.selected;
+    const m = this.materials;
     this.jointMeshes.forEach((mesh, j) => {
-      mesh.material = j === s ? this.materials.selected : j === this.root ? this.materials.root : this.materials.joint;
+      mesh.material = j === s ? m.selected : this.flaggedJoints.has(j) ? m.flagged : j === this.root ? m.root : m.joint;
     });
     this.boneMeshes.forEach((mesh, j) => {
-      if (mesh) mesh.material = s !== null && this.parents[j] === s ? this.materials.selectedBone : this.materials.bone;
+      if (mesh) mesh.material = s !== null && this.parents[j] === s ? m.selectedBone : this.flaggedBones.has(j) ? m.flaggedBone : m.bone;
     });
   }
 
