@@ -138,14 +138,15 @@ export class RigPanel {
     }
   }
 
-  /** The detection controls work on a network rig only (they re-cluster its joint field). */
-  setDetail(learntBandwidth: number | undefined, keepSlider = false): void {
+  /** The detection controls work on a network rig only (they re-cluster its joint field). used: the
+   * bandwidth the rig's joints came from (a coarser one than learnt when the check chose it). */
+  setDetail(learntBandwidth: number | undefined, keepSlider = false, used = learntBandwidth): void {
     const first = this.learnt === undefined;
     this.learnt = learntBandwidth;
     this.detail.disabled = learntBandwidth === undefined;
     this.detail.hidden = learntBandwidth === undefined;
     if (learntBandwidth !== undefined && (first || !keepSlider)) {
-      this.bandwidth.value = String(learntBandwidth);
+      this.bandwidth.value = String(used ?? learntBandwidth);
       this.threshold.value = String(DEFAULT_THRESHOLD_LOG10);
     }
     this.showValues();

@@ -212,7 +212,7 @@ export class RigWorkspace {
     this.editing.adopt(result.skeleton, undoLabel);
     this.pose.setRig(rig.rigged);
     this.editor.setSurface(result.mesh);
-    this.rigPanel.setDetail(source === 'network' ? result.learntBandwidth : undefined, undoLabel !== null);
+    this.rigPanel.setDetail(source === 'network' ? result.learntBandwidth : undefined, undoLabel !== null, result.bandwidth);
     if (rig.rigged.warnings.length) this.status.show(rig.rigged.warnings.join('; '), 'warning');
     this.refresh();
   }

@@ -10,7 +10,7 @@ export const FINDING_THRESHOLDS: Record<FindingKind, number> = {
   'bone-outside': 4.98,
   'bones-cross': 6.55,
   'joint-off-centre': 4.01,
-  'parallel-chains': 1,
+  'parallel-chains': 1.36,
   'limb-from-wrong-joint': 22.3,
   'broken-symmetry': 14.1,
   'root-off-centre': 0.448,

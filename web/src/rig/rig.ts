@@ -14,6 +14,7 @@ import { runJointNet, type JointField } from '../nets/jointNet';
 import type { Nets } from '../nets/netSession';
 import { heatField, type SkinMethod } from './boneHeatSkinning';
 import { DEFAULT_BANDWIDTH } from './clusteringDefaults';
+import { chooseSkeleton } from './chooseSkeleton';
 import { clusterJoints, weightBudgetExceeded, type ClusterOptions } from './clusterJoints';
 import { connectJoints } from './connectJoints';
 import type { UpAxis } from './orientation';
@@ -53,6 +54,8 @@ export class RigSession {
   private field?: JointField;
   /** What the last clustering told the user (e.g. a lowered density threshold). */
   private clusterWarnings: string[] = [];
+  /** The mean-shift bandwidth of the last clustering. */
+  bandwidth?: number;
 
   private constructor(private readonly env: RigEnvironment, readonly prepared: Prepared,
     public onProgress: ProgressCallback) {}
@@ -79,7 +82,8 @@ export class RigSession {
     const net = this.prepared.net;
     this.field ??= await runJointNet(this.env.nets, net);
     this.clusterWarnings = [];
-    const normalized = clusterJoints(this.env.core, net, this.field, o, this.clusterWarnings);
+    this.bandwidth = o.bandwidth ?? this.learntBandwidth;
+    const normalized = clusterJoints(this.env.core, net, this.field, { ...o, bandwidth: this.bandwidth }, this.clusterWarnings);
     this.seconds.joints = now() - t;
     return fromNetFrame(this.env.core, this.prepared, normalized);
   }
@@ -119,7 +123,7 @@ export class RigSession {
     return checkStructure(core, this.prepared.net, { ...skeleton, joints: toNetFrame(core, this.prepared, skeleton.joints) });
   }
 
-  result(skeleton: Skeleton, influences: SkinInfluences): RigResult {
+  result(skeleton: Skeleton, influences: SkinInfluences, findings: Finding[] = this.check(skeleton)): RigResult {
     return {
       mesh: this.prepared.mesh,
       vertexMap: this.prepared.vertexMap,
@@ -127,7 +131,7 @@ export class RigSession {
       influences,
       seconds: { ...this.seconds },
       warnings: [...this.prepared.warnings, ...this.clusterWarnings],
-      findings: this.check(skeleton),
+      findings,
     };
   }
 }
@@ -149,9 +153,8 @@ export function skinFieldOf(env: RigEnvironment, prepared: Prepared, skeleton: S
 export async function rig(env: RigEnvironment, mesh: TriangleMesh, options: RigOptions = {},
   onProgress?: ProgressCallback): Promise<RigResult> {
   const session = RigSession.create(env, mesh, onProgress, options.up);
-  const joints = await session.joints(options);
-  const skeleton = await session.connect(joints, { symmetry: options.symmetry, root: options.root });
-  return session.result(skeleton, await session.skin(skeleton, options.weights));
+  const { skeleton, findings } = await chooseSkeleton(session, options);
+  return session.result(skeleton, await session.skin(skeleton, options.weights), findings);
 }
 
 /** Predict weights for a given skeleton (input units), e.g. the one already in a rigged file. */

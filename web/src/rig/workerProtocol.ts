@@ -26,8 +26,9 @@ export interface WireError {
   message: string;
 }
 
-/** A rig from the worker: with the bandwidth the detection controls start from, after a network run. */
-export type WorkerRigResult = RigResult & { learntBandwidth?: number };
+/** A rig from the worker: with the bandwidths the detection controls start from, after a network
+ * run: the network's (the slider's reference) and the one this rig's joints came from. */
+export type WorkerRigResult = RigResult & { learntBandwidth?: number; bandwidth?: number };
 
 export interface RigReply {
   type: RigRequest['type'];

@@ -5,9 +5,11 @@
  */
 import * as ort from 'onnxruntime-web/wasm';
 import { RigError } from '../base/rigError';
+import type { Finding } from '../base/finding';
 import type { Skeleton, StageName } from '../base/types';
 import { loadCore } from '../core/loadCore';
 import { loadNets } from '../nets/loadNets';
+import { chooseSkeleton } from '../rig/chooseSkeleton';
 import { RigSession, type RigEnvironment } from '../rig/rig';
 import { resultBuffers, type RigReply, type RigRequest, type WorkerMessage } from '../rig/workerProtocol';
 
@@ -45,13 +47,11 @@ async function handle(req: RigRequest): Promise<RigReply> {
   }
   const s = session!;
   s.onProgress = progress;  // a kept session reports under the current request's id
-  let skeleton: Skeleton;
+  let skeleton: Skeleton, findings: Finding[] | undefined;
   if (req.type === 'skin' || req.type === 'reskin') skeleton = req.skeleton;
-  else {
-    const joints = req.type === 'reconnect' ? req.joints : await s.joints(req.options);
-    skeleton = await s.connect(joints, { symmetry: req.options.symmetry, root: req.options.root });
-  }
-  const result = { ...s.result(skeleton, await s.skin(skeleton)), learntBandwidth: s.learntBandwidth };
+  else if (req.type === 'reconnect') skeleton = await s.connect(req.joints, { symmetry: req.options.symmetry, root: req.options.root });
+  else ({ skeleton, findings } = await chooseSkeleton(s, req.options));
+  const result = { ...s.result(skeleton, await s.skin(skeleton), findings), learntBandwidth: s.learntBandwidth, bandwidth: s.bandwidth };
   return { type: req.type, id: req.id, result };
 }
 
