@@ -132,11 +132,15 @@ describe('structural check', () => {
     expect(kinds(body, bothArms)).not.toContain('broken-symmetry');
   });
 
-  it('root-off-centre: a root at the end of the tube, with the joint nearer the centre offered', () => {
-    const s = skeleton([[0, 0.95, 0], [0, 0.7, 0], [0, 0.5, 0], [0, 0.3, 0]], [-1, 0, 1, 2]);
-    const f = findingOf(tube, s, 'root-off-centre');
+  it('root-off-centre: a root at one end of a lying body, with the joint nearer the centre offered; not one at the top or bottom', () => {
+    const bar = box([-0.5, -0.2, -0.2], [0.5, 0.2, 0.2]);
+    const s = skeleton([[0.45, 0, 0], [0.2, 0, 0], [0, 0, 0], [-0.2, 0, 0]], [-1, 0, 1, 2]);
+    const f = findingOf(bar, s, 'root-off-centre');
     expect(f?.fix).toEqual({ action: 'set-root', joint: 2 });
     expect(kinds(tube, axisChain)).not.toContain('root-off-centre');
+    // A game rig's root on the floor between the feet, or one at the top: on the centre line.
+    const floorRoot = skeleton([[0, 0, 0], [0, 0.3, 0], [0, 0.7, 0], [0, 0.9, 0]], [-1, 0, 1, 2]);
+    expect(kinds(tube, floorRoot)).not.toContain('root-off-centre');
   });
 
   it('every kind has a check, and the fitted thresholds are never below a floor', () => {

@@ -13,5 +13,5 @@ export const FINDING_THRESHOLDS: Record<FindingKind, number> = {
   'parallel-chains': 1.36,
   'limb-from-wrong-joint': 22.3,
   'broken-symmetry': 14.1,
-  'root-off-centre': 0.448,
+  'root-off-centre': 0.283,
 };
