@@ -443,17 +443,22 @@ describe.skipIf(!existsSync(SAMPLE))('rigging requests, with stand-in workers', 
     await page.dispatchEvent('#bandwidth', 'change');
     await page.waitForFunction(() => document.body.dataset.joints === '2');
     expect(await page.isVisible('#edit-pending')).toBe(false);
-    await page.click('#edit-undo'); // the re-cluster is undoable like an edit
+    await page.click('#edit-undo'); // the re-cluster is undoable: the rig before it comes back, slider and all (rigUndo.test.ts)
     expect(await dataset(page, 'joints')).toBe('4');
-    expect(await page.isVisible('#edit-pending')).toBe(true);
-    await page.click('#update-weights');
-    await page.waitForFunction(() => document.body.dataset.rig === 'ready' && document.body.dataset.joints === '4');
     expect(await page.isVisible('#edit-pending')).toBe(false);
+    await expect(page.textContent('#bandwidth-value')).resolves.toBe('h = 0.050 (learnt)');
 
     await page.selectOption('#joint-select', { label: 'joint_3' });
     await page.click('#joint-delete');
-    await page.click('#update-reconnect');
+    expect(await page.isVisible('#edit-pending')).toBe(true);
+    await page.click('#update-weights');
     await page.waitForFunction(() => document.body.dataset.rig === 'ready' && document.body.dataset.joints === '3');
+    expect(await page.isVisible('#edit-pending')).toBe(false);
+
+    await page.selectOption('#joint-select', { label: 'joint_2' });
+    await page.click('#joint-delete');
+    await page.click('#update-reconnect');
+    await page.waitForFunction(() => document.body.dataset.rig === 'ready' && document.body.dataset.joints === '2');
     expect(await page.isVisible('#edit-pending')).toBe(false);
     expect(await page.isEnabled('#pose-z')).toBe(false); // nothing selected
   });

@@ -5,8 +5,9 @@
  * (mean-shift bandwidth h, normalised units, starting at the network's learnt h), density threshold
  * (a log slider, 1e-6 .. 1e-2) and left/right symmetry; and the model's up axis, which changes what
  * the networks see, so changing it after a rig rigs again. A finding's re-detect fix moves the
- * level of detail one step (and may turn symmetry on) as a user would. It only shows state and
- * reports clicks.
+ * level of detail one step (and may turn symmetry on) as a user would. Each rig shown comes with
+ * the controls as they stood for it (controlsFor), and showing a rig again (undo / redo) sets them
+ * back (setDetail). It only shows state and reports clicks.
  */
 import type { StageName } from '../base/types.ts';
 import { DEFAULT_THRESHOLD } from '../rig/clusteringDefaults.ts';
@@ -14,6 +15,7 @@ import type { ClusterOptions } from '../rig/clusterJoints.ts';
 import type { UpAxis } from '../rig/orientation.ts';
 import type { RigOptions } from '../rig/rig.ts';
 import { steppedBandwidth } from './findingFix.ts';
+import type { RigControls } from './rigState.ts';
 
 export interface RigPanelEvents {
   rig(options: RigOptions): void;
@@ -138,16 +140,33 @@ export class RigPanel {
     }
   }
 
-  /** The detection controls work on a network rig only (they re-cluster its joint field). used: the
-   * bandwidth the rig's joints came from (a coarser one than learnt when the check chose it). */
-  setDetail(learntBandwidth: number | undefined, keepSlider = false, used = learntBandwidth): void {
-    const first = this.learnt === undefined;
+  /**
+   * The controls a new rig comes with. learntBandwidth: the network's, for a network rig (undefined
+   * otherwise); used: the bandwidth its joints came from (a coarser one than learnt when the check
+   * chose it). A fresh network rig (keepSlider false, or none before it) starts the level of detail
+   * at `used` and the threshold at the default; an update keeps the controls as they are.
+   */
+  controlsFor(learntBandwidth: number | undefined, keepSlider: boolean, used = learntBandwidth): RigControls {
+    const reset = learntBandwidth !== undefined && (this.learnt === undefined || !keepSlider);
+    return {
+      bandwidth: reset ? used ?? learntBandwidth : Number(this.bandwidth.value),
+      thresholdLog10: reset ? DEFAULT_THRESHOLD_LOG10 : Number(this.threshold.value),
+      symmetry: this.symmetry.checked,
+      up: this.up.value as UpAxis,
+    };
+  }
+
+  /** The detection controls work on a network rig only (they re-cluster its joint field):
+   * learntBandwidth undefined hides them. `controls`: the rig's, set on them. */
+  setDetail(learntBandwidth: number | undefined, controls?: RigControls): void {
     this.learnt = learntBandwidth;
     this.detail.disabled = learntBandwidth === undefined;
     this.detail.hidden = learntBandwidth === undefined;
-    if (learntBandwidth !== undefined && (first || !keepSlider)) {
-      this.bandwidth.value = String(used ?? learntBandwidth);
-      this.threshold.value = String(DEFAULT_THRESHOLD_LOG10);
+    if (controls) {
+      this.bandwidth.value = String(controls.bandwidth);
+      this.threshold.value = String(controls.thresholdLog10);
+      this.symmetry.checked = controls.symmetry;
+      this.up.value = controls.up;
     }
     this.showValues();
   }

@@ -17,7 +17,7 @@ import { RigClient } from '../rig/rigClient.ts';
 import type { WorkerRigResult } from '../rig/workerProtocol.ts';
 import { totalSeconds, userMessage, warningText } from './rigMessages.ts';
 import type { RigPanel } from './rigPanel.ts';
-import type { RigSource } from './shownRig.ts';
+import type { RigSource } from './rigState.ts';
 import type { StatusLine } from './statusLine.ts';
 
 /** Longest a request may run before the worker is stopped (large meshes on slow machines). */
@@ -30,7 +30,7 @@ export interface RequestHost {
   hasRig(): boolean;
   /** A request starts: posing and picking stop. */
   starting(): void;
-  /** A request's rig came back: show it (undoLabel as for SkeletonEditing.adopt). */
+  /** A request's rig came back: show it; undoLabel names the action to undo (null: a fresh rig, a new history; RigHistory.showNew). */
   show(result: WorkerRigResult, source: RigSource, undoLabel: string | null): void;
   refresh(): void;
 }

@@ -2,7 +2,9 @@
  * The rigging workspace: everything between an opened model and a downloaded rig. It holds the
  * model (opened as the pipeline opens it), the rig shown (ShownRig) and the skeleton as edited
  * (SkeletonEditing), sends work to the rigging worker (RigRequests), and keeps the side panel and
- * the 3D layers (skeleton overlay, heat map, pose, joint editor) in step with that state.
+ * the 3D layers (skeleton overlay, heat map, pose, joint editor) in step with that state. Undo and
+ * redo go through the rig state's history (rigState.ts): every entry is the whole state (rig,
+ * edited skeleton, pose, detection controls), put back by the path a new rig takes (showRig).
  *
  * A rig comes from the networks ("Rig the model"), from the file itself (a skinned model's own
  * skeleton and weights: to inspect a rig, and the path the tests take before networks exist), or
@@ -30,7 +32,8 @@ import { PosePanel } from './posePanel.ts';
 import { warningText } from './rigMessages.ts';
 import { RigPanel } from './rigPanel.ts';
 import { RigRequests } from './rigRequests.ts';
-import { ShownRig, type RigSource } from './shownRig.ts';
+import { RigHistory, type RigRecord, type RigSource } from './rigState.ts';
+import { ShownRig } from './shownRig.ts';
 import { SkeletonEditing } from './skeletonEditing.ts';
 import { SkeletonPanel } from './skeletonPanel.ts';
 import type { StatusLine } from './statusLine.ts';
@@ -47,6 +50,7 @@ export class RigWorkspace {
   private readonly posePanel: PosePanel;
   private readonly exportPanel: ExportPanel;
   private readonly avatarPanel: AvatarPanel;
+  private readonly history: RigHistory;
   /** The avatar panel is playing a clip on its own object: the rig and its overlay step aside. */
   private avatarPreview = false;
 
@@ -61,11 +65,19 @@ export class RigWorkspace {
     viewer.overlay.add(this.overlay);
     this.pose = new PosePreview(viewer, () => this.onPoseChange());
     const editing = new SkeletonEditing(this.pose, this.overlay, viewer, status, {
-      rigSkeleton: () => this.rig?.result.skeleton ?? null,
+      remember: (label, pose) => this.history.remember(label, pose),
       busy: () => this.requests.busy,
       refresh: () => this.refresh(),
     });
     this.editing = editing;
+    this.history = new RigHistory({
+      rig: () => this.rig?.record ?? null,
+      showRig: (record) => this.showRig(record),
+      skeleton: () => editing.skeleton,
+      setSkeleton: (skeleton) => editing.setSkeleton(skeleton),
+      pose: () => this.pose.rotations(),
+      setPose: (pose) => this.pose.setRotations(pose),
+    });
     this.editor = new JointEditor(viewer.renderer.domElement.parentElement!, viewer.camera, viewer.controls, this.overlay, {
       select: (j) => editing.pick(j),
       dragStart: () => editing.startDrag(),
@@ -100,8 +112,8 @@ export class RigWorkspace {
       remove: () => editing.removeSelected(),
       pickParent: () => editing.togglePickParent(),
       makeRoot: () => editing.makeSelectedRoot(),
-      undo: () => editing.undoOrRedo('undo'),
-      redo: () => editing.undoOrRedo('redo'),
+      undo: () => this.undoOrRedo('undo'),
+      redo: () => this.undoOrRedo('redo'),
       updateWeights: () => {
         if (this.rig && editing.skeleton) this.requests.updateWeights(editing.skeleton, this.rig.source);
       },
@@ -133,8 +145,8 @@ export class RigWorkspace {
     });
     installEditShortcuts(document, {
       active: () => this.rig !== null,
-      undo: () => editing.undoOrRedo('undo'),
-      redo: () => editing.undoOrRedo('redo'),
+      undo: () => this.undoOrRedo('undo'),
+      redo: () => this.undoOrRedo('redo'),
       remove: () => editing.selected !== null && (editing.removeSelected(), true),
       escape: () => editing.escape(),
     });
@@ -148,6 +160,7 @@ export class RigWorkspace {
     this.clearRig();
     this.opened = opened;
     this.editing.clear();
+    this.history.clear();
     this.rigPanel.setModel(opened !== null, opened?.model.stats.skinned ?? false);
     this.rigPanel.setBusy(false);
     document.body.dataset.rig = 'none';
@@ -174,6 +187,13 @@ export class RigWorkspace {
     const rect = canvas.getBoundingClientRect();
     const p = this.overlay.jointOnScreen(j, this.viewer.camera, rect.width, rect.height);
     return { x: rect.left + p.x, y: rect.top + p.y };
+  }
+
+  /** For tests and tools: the skeleton as edited (names, parents, joints) and what the shown mesh is bound to (ShownRig.binding). */
+  skeletons(): { edited: { names: string[]; parents: number[]; joints: number[] }; bound: ReturnType<ShownRig['binding']> } | null {
+    const s = this.editing.skeleton;
+    if (!s || !this.rig) return null;
+    return { edited: { names: [...s.names], parents: [...s.parents], joints: [...s.joints] }, bound: this.rig.binding() };
   }
 
   /** For tests and tools: the name of the parent of joint `name` in the skeleton as edited (null: the root or no such joint). */
@@ -204,16 +224,29 @@ export class RigWorkspace {
     }
   }
 
-  /** Shows a rig in place of the last one; editing starts again from its skeleton (SkeletonEditing.adopt). */
+  /** A new rig in place of the last one, editing starting again from its skeleton; undoable under
+   * `undoLabel` (the action that made it), or null: a fresh rig and a new history. */
   private show(result: WorkerRigResult, source: RigSource, undoLabel: string | null): void {
+    const learnt = source === 'network' ? result.learntBandwidth : undefined;
+    this.history.showNew({ result, source, controls: this.rigPanel.controlsFor(learnt, undoLabel !== null, result.bandwidth) }, undoLabel);
+    if (this.rig!.rigged.warnings.length) this.status.show(this.rig!.rigged.warnings.join('; '), 'warning');
+    this.refresh();
+  }
+
+  /** Puts `record` on screen in place of the rig shown: a new one, or one undo / redo brings back. */
+  private showRig(record: RigRecord): void {
     this.clearRig();
-    const rig = new ShownRig(this.viewer, this.opened!, result, source);
+    const rig = new ShownRig(this.viewer, this.opened!, record);
     this.rig = rig;
-    this.editing.adopt(result.skeleton, undoLabel);
     this.pose.setRig(rig.rigged);
-    this.editor.setSurface(result.mesh);
-    this.rigPanel.setDetail(source === 'network' ? result.learntBandwidth : undefined, undoLabel !== null, result.bandwidth);
-    if (rig.rigged.warnings.length) this.status.show(rig.rigged.warnings.join('; '), 'warning');
+    this.editor.setSurface(record.result.mesh);
+    this.rigPanel.setDetail(record.source === 'network' ? record.result.learntBandwidth : undefined, record.controls);
+  }
+
+  private undoOrRedo(which: 'undo' | 'redo'): void {
+    if (this.requests.busy) return;
+    const label = this.history.step(which);
+    if (label) this.status.show(`${which === 'undo' ? 'Undid' : 'Redid'} ${label}.`);
     this.refresh();
   }
 
@@ -260,8 +293,8 @@ export class RigWorkspace {
       selected,
       edited,
       busy,
-      undoLabel: this.editing.undoLabel,
-      redoLabel: this.editing.redoLabel,
+      undoLabel: this.history.undoLabel,
+      redoLabel: this.history.redoLabel,
       pickingParent,
     });
     this.findings = findingsOnSkeleton(rig.result.findings, rig.result.skeleton, skeleton);

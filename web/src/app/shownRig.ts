@@ -2,8 +2,10 @@
  * The rig on screen: its posable rigged object in the viewer in place of the plain model, the
  * weight heat map on it, its weight problems, its size (which sizes the joints), and how it is
  * drawn (shaded, the selected joint's weights, the problems). The workspace makes one for each rig
- * it shows and disposes of it when the rig is replaced or the model closed.
+ * it shows (a RigRecord: a new rig, or one undo / redo puts back) and disposes of it when the rig
+ * is replaced or the model closed.
  */
+import type { Bone } from 'three';
 import type { RiggedObject } from '../base/riggedObject.ts';
 import type { OpenedModel } from '../pipeline/openModel.ts';
 import { riggedObject } from '../pipeline/riggedObject.ts';
@@ -11,9 +13,7 @@ import type { WorkerRigResult } from '../rig/workerProtocol.ts';
 import type { Viewer } from '../view/viewer.ts';
 import { WeightHeatmap, rigVertexMaps, type HeatmapMode } from '../view/weightHeatmap.ts';
 import { boundingRadius, findWeightProblems, type WeightProblems } from '../view/weightProblems.ts';
-
-/** Where a rig came from: the networks, or the file itself (its own skeleton and weights). */
-export type RigSource = 'network' | 'file';
+import type { RigRecord, RigSource } from './rigState.ts';
 
 export class ShownRig {
   readonly rigged: RiggedObject;
@@ -22,14 +22,34 @@ export class ShownRig {
   /** Of the rig's mesh: sizes the joints. */
   readonly radius: number;
 
-  constructor(private readonly viewer: Viewer, private readonly opened: OpenedModel,
-    readonly result: WorkerRigResult, readonly source: RigSource) {
+  readonly result: WorkerRigResult;
+  readonly source: RigSource;
+
+  constructor(private readonly viewer: Viewer, private readonly opened: OpenedModel, readonly record: RigRecord) {
+    const { result } = record;
+    this.result = result;
+    this.source = record.source;
     this.rigged = riggedObject(opened, result);
     opened.model.object.visible = false;
     viewer.overlay.add(this.rigged.group);
     this.heatmap = new WeightHeatmap(this.rigged.meshes, rigVertexMaps(opened.mesh.parts, result.vertexMap));
     this.problems = findWeightProblems(result.mesh.positions, result.influences, result.skeleton);
     this.radius = boundingRadius(result.mesh.positions);
+  }
+
+  /** For tests: what the meshes are bound to, in rig joint order: each bone's name and bind
+   * position (from the skeleton's inverse bind matrices), its parent bone's name, and how many bones each mesh's skeleton has. */
+  binding(): { names: string[]; parents: (string | null)[]; joints: number[]; bones: number[] } {
+    const { bones, meshes } = this.rigged;
+    const skeleton = meshes[0]?.skeleton;
+    const joints = bones.flatMap((bone) => {
+      const i = skeleton ? skeleton.bones.indexOf(bone) : -1;
+      if (i < 0) return [NaN, NaN, NaN];
+      const e = skeleton!.boneInverses[i]!.clone().invert().elements;
+      return [e[12]!, e[13]!, e[14]!];
+    });
+    const parents = bones.map((b) => ((b.parent as Bone | null)?.isBone ? b.parent!.name : null));
+    return { names: bones.map((b) => b.name), parents, joints, bones: meshes.map((m) => m.skeleton.bones.length) };
   }
 
   /** Takes the rig out of the viewer and shows the plain model again. */

@@ -1,32 +1,24 @@
 /**
  * The skeleton as the user edits it, apart from the rig shown: the selected joint, picking a new
- * parent, dragging a joint, the corrections of base/skeletonEdits.ts, and undo / redo. Edits change
- * only this skeleton; the rig shown (its weights, the posable mesh, the exports) changes when an
- * update comes back and the workspace hands its skeleton over (adopt). Every edit and update is
- * undoable, and so is posing (a gizmo drag, a slider gesture, Reset pose): the undo stack keeps the
- * skeleton and the pose together.
+ * parent, dragging a joint, the corrections of base/skeletonEdits.ts. Edits change only this
+ * skeleton; the rig shown (its weights, the posable mesh, the exports) changes when an update
+ * comes back, and the workspace then sets the skeleton (setSkeleton), as it does on undo / redo.
+ * Every edit, and posing (a gizmo drag, a slider gesture, Reset pose), is undoable: before each
+ * the host remembers the whole rig state (rigState.ts's RigHistory).
  */
 import type { Vector3 } from 'three';
-import {
-  addJoint, cloneSkeleton, deleteJoint, nearestJoint, sameSkeleton, setParent, setRoot, SkeletonEditError, splitBone,
-} from '../base/skeletonEdits.ts';
+import { addJoint, deleteJoint, nearestJoint, setParent, setRoot, SkeletonEditError, splitBone } from '../base/skeletonEdits.ts';
 import type { Skeleton } from '../base/types.ts';
 import { samePose, type PosePreview } from '../view/posePreview.ts';
 import type { SkeletonOverlay } from '../view/skeletonOverlay.ts';
 import type { Viewer } from '../view/viewer.ts';
 import { capitalise } from './rigMessages.ts';
 import type { StatusLine } from './statusLine.ts';
-import { UndoStack } from './undoStack.ts';
-
-/** What undo brings back: the skeleton as edited and the pose of the shown rig (null: at rest). */
-interface Snapshot {
-  skeleton: Skeleton;
-  pose: Float32Array | null;
-}
 
 export interface EditingHost {
-  /** The skeleton of the rig shown (the one its weights and pose belong to), or null. */
-  rigSkeleton(): Skeleton | null;
+  /** Call before a change: undo brings back the rig state now (with `pose`, the pose before a
+   * pose edit, in place of the current one). */
+  remember(label: string, pose?: Float32Array | null): void;
   /** A request is running: no edits meanwhile. */
   busy(): boolean;
   /** Brings the page in line after a change. */
@@ -39,39 +31,23 @@ export class SkeletonEditing {
   selected: number | null = null;
   /** The next joint picked becomes the selected joint's parent. */
   pickingParent = false;
-  private readonly undo = new UndoStack<Snapshot>();
 
   constructor(private readonly pose: PosePreview, private readonly overlay: SkeletonOverlay, private readonly viewer: Viewer,
     private readonly status: StatusLine, private readonly host: EditingHost) {}
 
-  get undoLabel(): string | null {
-    return this.undo.undoLabel;
-  }
-
-  get redoLabel(): string | null {
-    return this.undo.redoLabel;
-  }
-
-  /** Another model: nothing to edit, no history. */
+  /** Another model: nothing to edit. */
   clear(): void {
     this.skeleton = null;
     this.selected = null;
     this.pickingParent = false;
-    this.undo.clear();
   }
 
-  /**
-   * A rig is shown: editing starts again from its skeleton. `undoLabel` null starts a new history
-   * (a new rig); otherwise the skeleton before is kept on the undo stack under that name, so an
-   * update can be undone like an edit.
-   */
-  adopt(skeleton: Skeleton, undoLabel: string | null): void {
-    const before = this.skeleton;
-    if (undoLabel === null) this.undo.clear();
-    // The pose belonged to the bones replaced here: undo brings the skeleton back at rest.
-    else if (before && !sameSkeleton(before, skeleton)) this.undo.push({ skeleton: before, pose: null }, undoLabel);
-    this.skeleton = cloneSkeleton(skeleton);
-    if (this.selected !== null && this.selected >= this.skeleton.parents.length) this.selected = null;
+  /** The skeleton as edited is now `skeleton` (this object, to be edited in place): a new rig's,
+   * or a state's put back by undo / redo. The selection stays where the joint still exists. */
+  setSkeleton(skeleton: Skeleton): void {
+    this.skeleton = skeleton;
+    if (this.selected !== null && this.selected >= skeleton.parents.length) this.selected = null;
+    this.pickingParent = false;
   }
 
   select(joint: number | null): void {
@@ -106,8 +82,8 @@ export class SkeletonEditing {
 
   startDrag(): void {
     if (!this.skeleton) return;
-    // The drag moves the joint in place; the stack keeps the skeleton as it was before.
-    this.undo.push({ skeleton: cloneSkeleton(this.skeleton), pose: this.pose.rotations() }, 'move joint');
+    // The drag moves the joint in place; the history keeps a copy of the state before it.
+    this.host.remember('move joint');
     this.pose.resetPose();
   }
 
@@ -155,23 +131,7 @@ export class SkeletonEditing {
   /** The pose was changed by the user (gizmo, slider, reset): undoable, `before` is the pose before. */
   posed(before: Float32Array | null, label: string): void {
     if (!this.skeleton || samePose(before, this.pose.rotations())) return;
-    this.undo.push({ skeleton: cloneSkeleton(this.skeleton), pose: before }, label);
-    this.host.refresh();
-  }
-
-  undoOrRedo(which: 'undo' | 'redo'): void {
-    if (!this.skeleton || this.host.busy()) return;
-    const current: Snapshot = { skeleton: this.skeleton, pose: this.pose.rotations() };
-    const entry = which === 'undo' ? this.undo.undo(current) : this.undo.redo(current);
-    if (!entry) return;
-    this.skeleton = entry.value.skeleton;
-    // A pose fits only the bones of the rig shown, which an edited skeleton no longer matches.
-    const shown = this.host.rigSkeleton();
-    const posable = shown !== null && sameSkeleton(this.skeleton, shown);
-    this.pose.setRotations(posable ? entry.value.pose : null);
-    if (this.selected !== null && this.selected >= this.skeleton.parents.length) this.selected = null;
-    this.pickingParent = false;
-    this.status.show(`${which === 'undo' ? 'Undid' : 'Redid'} ${entry.label}.`);
+    this.host.remember(label, before);
     this.host.refresh();
   }
 
@@ -181,7 +141,7 @@ export class SkeletonEditing {
     if (!s || this.host.busy()) return;
     try {
       const { skeleton, joint } = change(s);
-      this.undo.push({ skeleton: s, pose: this.pose.rotations() }, label);
+      this.host.remember(label);
       this.skeleton = skeleton;
       this.selected = joint;
       this.pose.resetPose();

@@ -1,6 +1,7 @@
 /**
- * Undo / redo over snapshots of a value (here: the edited skeleton). Snapshots are cheap (a
- * skeleton is a few hundred numbers) and make every edit undoable the same way, whatever it did.
+ * Undo / redo over snapshots of a value (here: the whole rig state, rigState.ts). Snapshots are
+ * cheap (a skeleton is a few hundred numbers; a rig is kept by reference) and make every action
+ * undoable the same way, whatever it did.
  * The caller owns the current value; the stack only keeps what came before and after it.
  */
 export class UndoStack<T> {
