@@ -1,7 +1,7 @@
 // The skeleton a rig returns is chosen by the structural check (web/src/rig/chooseSkeleton.ts):
 // on the humanoid sample, whose default clustering finds its legs twice, the chosen skeleton came
 // from a coarser bandwidth, without that finding and with no more findings; an explicit bandwidth
-// is kept as given; a default without a doubled limb is returned unchanged.
+// is kept as given; a default without a finding a coarser clustering mends is returned unchanged.
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import * as ort from 'onnxruntime-web';
@@ -11,7 +11,7 @@ import { extractMesh } from '../../../web/src/load/extractMesh';
 import { parseModel } from '../../../web/src/load/loadModel';
 import { loadNets } from '../../../web/src/nets/loadNets';
 import type { OrtModule } from '../../../web/src/nets/netSession';
-import { CANDIDATE_BANDWIDTH_FACTORS, chooseSkeleton } from '../../../web/src/rig/chooseSkeleton';
+import { CANDIDATE_BANDWIDTH_FACTORS, COARSER_MENDS, chooseSkeleton } from '../../../web/src/rig/chooseSkeleton';
 import { RigSession, rig, type RigEnvironment } from '../../../web/src/rig/rig';
 
 const root = new URL('../../../', import.meta.url);
@@ -37,7 +37,8 @@ describe.skipIf(!haveModels)('chooseSkeleton (needs models/onnx)', () => {
     const chosen = await chooseSkeleton(session);
     expect(chosen.findings.length).toBeLessThanOrEqual(defaultFindings.length);
     expect(CANDIDATE_BANDWIDTH_FACTORS.map((f) => learnt * f)).toContain(chosen.bandwidth);
-    if (!defaultFindings.some((f) => f.kind === 'parallel-chains')) expect(chosen.skeleton.joints).toEqual(byDefault.joints);
+    if (!defaultFindings.some((f) => COARSER_MENDS.has(f.kind))) expect(chosen.skeleton.joints).toEqual(byDefault.joints);
+    else if (chosen.bandwidth !== learnt) expect(chosen.findings.some((f) => COARSER_MENDS.has(f.kind))).toBe(false);
     // rig() returns the chosen skeleton and its findings.
     const r = await rig(env, await sampleMesh(name));
     expect(r.skeleton.joints).toEqual(chosen.skeleton.joints);

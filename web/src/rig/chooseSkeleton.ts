@@ -1,17 +1,21 @@
 /**
  * The skeleton a rig returns, chosen among candidates by the structural check. When the default
- * clustering's skeleton has a limb found twice (parallel-chains), coarser clusterings are tried
- * (a larger mean-shift bandwidth finds each limb once), finest first, and the first without that
- * finding and with no more findings in all is taken; otherwise the default stays. Other findings
- * do not trigger it: a coarser bandwidth has fewer findings mostly because it has fewer joints (a
- * wing or a leg lost), which is no fix. Only the mean-shift and the connectivity run again: the
+ * clustering's skeleton has a limb found twice (parallel-chains) or a bone that runs past another
+ * joint (limb-from-wrong-joint: a knot of joints where a limb meets the body), coarser clusterings
+ * are tried (a larger mean-shift bandwidth finds each limb once), finest first, and the first
+ * without those findings and with no more findings in all is taken; otherwise the default stays.
+ * Other findings do not trigger it: a coarser bandwidth has fewer findings mostly because it has
+ * fewer joints (a wing or a leg lost), which is no fix. Only the mean-shift and the connectivity run again: the
  * joint network's field is kept by the session. Measured against the default alone
  * (docs/EVALUATION.md, Structural check): IoU and precision up, recall down, on train, val and CC0.
  */
-import type { Finding } from '../base/finding';
+import type { Finding, FindingKind } from '../base/finding';
 import { RigError } from '../base/rigError';
 import type { Skeleton } from '../base/types';
 import type { RigOptions, RigSession } from './rig';
+
+/** The findings a coarser clustering can mend. */
+export const COARSER_MENDS: ReadonlySet<FindingKind> = new Set<FindingKind>(['parallel-chains', 'limb-from-wrong-joint']);
 
 /** Bandwidths tried, as factors of the default, finest first. */
 export const CANDIDATE_BANDWIDTH_FACTORS = [1, 1.25, 1.5625] as const;
@@ -30,7 +34,7 @@ export async function chooseSkeleton(session: RigSession, o: RigOptions = {}): P
     const skeleton = await session.connect(joints, { symmetry: o.symmetry, root: o.root });
     return { skeleton, findings: session.check(skeleton), bandwidth: session.bandwidth! };
   };
-  const doubled = (c: ChosenSkeleton) => c.findings.some((f) => f.kind === 'parallel-chains');
+  const doubled = (c: ChosenSkeleton) => c.findings.some((f) => COARSER_MENDS.has(f.kind));
   const byDefault = await connect(o.bandwidth);
   if (o.bandwidth !== undefined || !doubled(byDefault)) return byDefault;
   for (const factor of CANDIDATE_BANDWIDTH_FACTORS.slice(1)) {
