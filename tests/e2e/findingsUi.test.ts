@@ -9,9 +9,9 @@ import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import type { PNG } from 'pngjs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { ISOLATION_HEADERS, REPO_ROOT, launchBrowser, startDevServer, waitForState } from './harness.ts';
+import { REPO_ROOT, launchBrowser, startDevServer, waitForState } from './harness.ts';
 import { dataset, jointOnPage, viewOrigin, viewShot } from './rigPage.ts';
-import { stubWorkerSource } from './stubRigWorker.ts';
+import { routeStubWorker } from './stubRigWorker.ts';
 
 const SAMPLE = join(REPO_ROOT, 'web/public/samples/humanoid.glb');
 const SCREENSHOTS = join(REPO_ROOT, 'test-results');
@@ -50,13 +50,7 @@ describe.skipIf(!existsSync(SAMPLE))('the skeleton findings, with a stand-in wor
     server = await startDevServer();
     browser = await launchBrowser({ width: 1280, height: 800 });
     browser.page.on('pageerror', (e) => pageErrors.push(e.message));
-    await browser.page.route(/rigWorker\.ts/, (route) =>
-      route.fulfill({
-        body: stubWorkerSource('flagged'),
-        contentType: 'text/javascript',
-        headers: { ...ISOLATION_HEADERS, 'Cross-Origin-Resource-Policy': 'same-origin' },
-      }),
-    );
+    await routeStubWorker(browser.page, () => 'flagged');
     await browser.page.goto(server.url);
     await waitForState(browser.page, 'ready');
   });

@@ -10,11 +10,11 @@ import type { Page } from 'playwright-core';
 import type { PNG } from 'pngjs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { validateGlb } from '../../web/src/export/validateGlb.ts';
-import { ISOLATION_HEADERS, REPO_ROOT, launchBrowser, startDevServer, waitForState } from './harness.ts';
+import { REPO_ROOT, launchBrowser, startDevServer, waitForState } from './harness.ts';
 import {
   boneRotation, boxAround, changedInAndOut, dataset, gizmoRingPoint, jointOnPage, rotationDegrees, viewOrigin, viewShot,
 } from './rigPage.ts';
-import { stubWorkerSource, type StubWorkerKind } from './stubRigWorker.ts';
+import { routeStubWorker, type StubWorkerKind } from './stubRigWorker.ts';
 
 const SAMPLE = join(REPO_ROOT, 'web/public/samples/humanoid.glb');
 const SCREENSHOTS = join(REPO_ROOT, 'test-results');
@@ -349,13 +349,7 @@ describe.skipIf(!existsSync(SAMPLE))('rigging requests, with stand-in workers', 
   beforeAll(async () => {
     server = await startDevServer();
     browser = await launchBrowser({ width: 1280, height: 800 });
-    await browser.page.route(/rigWorker\.ts/, (route) =>
-      route.fulfill({
-        body: stubWorkerSource(stub),
-        contentType: 'text/javascript',
-        headers: { ...ISOLATION_HEADERS, 'Cross-Origin-Resource-Policy': 'same-origin' },
-      }),
-    );
+    await routeStubWorker(browser.page, () => stub);
   });
 
   afterAll(async () => {

@@ -10,9 +10,9 @@ import { readFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { ISOLATION_HEADERS, REPO_ROOT, launchBrowser, startDevServer, waitForState } from './harness.ts';
+import { REPO_ROOT, launchBrowser, startDevServer, waitForState } from './harness.ts';
 import { dataset, jointOnPage } from './rigPage.ts';
-import { stubWorkerSource } from './stubRigWorker.ts';
+import { routeStubWorker } from './stubRigWorker.ts';
 
 const SAMPLE = join(REPO_ROOT, 'web/public/samples/humanoid.glb');
 
@@ -102,13 +102,7 @@ describe.skipIf(!existsSync(SAMPLE))('undo and redo of every action restore the 
     server = await startDevServer();
     browser = await launchBrowser({ width: 1280, height: 800 });
     browser.page.on('pageerror', (e) => pageErrors.push(e.message));
-    await browser.page.route(/rigWorker\.ts/, (route) =>
-      route.fulfill({
-        body: stubWorkerSource('flagged'),
-        contentType: 'text/javascript',
-        headers: { ...ISOLATION_HEADERS, 'Cross-Origin-Resource-Policy': 'same-origin' },
-      }),
-    );
+    await routeStubWorker(browser.page, () => 'flagged');
   });
 
   afterAll(async () => {

@@ -11,6 +11,9 @@
  * - 'hang': reports the first two stages, then never answers (for Cancel).
  * - 'fail': fails in the joints stage with a RigError-shaped error.
  */
+import type { Page } from 'playwright-core';
+import { ISOLATION_HEADERS } from './harness.ts';
+
 export type StubWorkerKind = 'chain' | 'flagged' | 'hang' | 'fail';
 
 /**
@@ -102,6 +105,15 @@ self.onmessage = (e) => {
   self.postMessage({ type: r.type, id: r.id, error: { stage: 'joints', code: 'NO_JOINTS', message: 'no joint found: lower the density threshold' } });
 };
 `;
+
+/** Serves a stand-in in place of rigWorker.ts on this page; `kind` is asked on each load of the worker. */
+export async function routeStubWorker(page: Page, kind: () => StubWorkerKind): Promise<void> {
+  await page.route(/rigWorker\.ts/, (route) => route.fulfill({
+    body: stubWorkerSource(kind()),
+    contentType: 'text/javascript',
+    headers: { ...ISOLATION_HEADERS, 'Cross-Origin-Resource-Policy': 'same-origin' },
+  }));
+}
 
 export function stubWorkerSource(kind: StubWorkerKind): string {
   return kind === 'chain' ? CHAIN : kind === 'flagged' ? FLAGGED_FINDINGS + CHAIN : kind === 'hang' ? HANG : FAIL;

@@ -61,10 +61,11 @@ describe.skipIf(!haveModels)('after loading (needs models/onnx/*.onnx)', () => {
     if (c.mayRefuse && r.code === 2) return expectRefused(r, c.mayRefuse);
     expect(r.code, r.stderr).toBe(0);
     const lines = r.stderr.split('\n').filter((l) => l !== '');
-    // Success may come with warnings, one line each, and nothing else: no error, no trace, no
-    // library's console note (GLTFExporter's go through exportGlb's warnings).
+    // Success may come with warnings and the skeleton's structural problems, one line each, and
+    // nothing else: no error, no trace, no library's console note (GLTFExporter's go through
+    // exportGlb's warnings).
     expect(r.stderr, r.stderr).not.toMatch(/^error|\n\s+at |Error:/m);
-    for (const line of lines) expect(line, r.stderr).toMatch(/^warning: /);
+    for (const line of lines) expect(line, r.stderr).toMatch(/^(warning|problem): /);
     if (c.warns) expect(lines.some((l) => c.warns!.test(l.slice('warning: '.length))), r.stderr).toBe(true);
     const glb = readFileSync(r.out);
     expect((await validateGlb(glb)).errors).toBe(0); // the validator also rejects NaN / Inf floats
