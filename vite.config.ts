@@ -1,6 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
+import { contentSecurityPolicyMeta } from './web/contentSecurityPolicy.ts';
 
 const repoRoot = fileURLToPath(new URL('.', import.meta.url));
 
@@ -55,7 +56,7 @@ export default defineConfig({
     // onnxruntime-web locates its own .wasm next to its module; pre-bundling breaks that.
     exclude: ['onnxruntime-web'],
   },
-  plugins: [serveOrtRuntime()],
+  plugins: [serveOrtRuntime(), contentSecurityPolicyMeta()],
   worker: {
     format: 'es',
   },

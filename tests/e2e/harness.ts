@@ -3,6 +3,7 @@
  * sub-path), headless Chromium from /usr/bin/chromium (never downloaded), and pixel counts of
  * screenshots. Each test file starts its own, on a free port, and closes them in afterAll.
  */
+import { execFileSync } from 'node:child_process';
 import { createServer as createHttpServer, type Server } from 'node:http';
 import { mkdtemp, readFile, rm, stat } from 'node:fs/promises';
 import { createServer as createNetServer, type AddressInfo } from 'node:net';
@@ -47,6 +48,16 @@ export async function startDevServer(): Promise<{ url: string; close(): Promise<
   return { url: `http://127.0.0.1:${port}/`, close: () => server.close() };
 }
 
+/** The production build (vite build, as `npm run build`) in a fresh temporary folder; remove() deletes it. */
+export async function buildSite(): Promise<{ dir: string; remove(): Promise<void> }> {
+  const dir = await mkdtemp(join(tmpdir(), 'rignet-dist-'));
+  execFileSync(process.execPath, [join(REPO_ROOT, 'node_modules/vite/bin/vite.js'), 'build', '--outDir', dir, '--logLevel', 'warn'], {
+    cwd: REPO_ROOT,
+    stdio: 'pipe',
+  });
+  return { dir, remove: () => rm(dir, { recursive: true, force: true }) };
+}
+
 const MIME: Record<string, string> = {
   '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css',
   '.wasm': 'application/wasm', '.glb': 'model/gltf-binary', '.json': 'application/json', '.onnx': 'application/octet-stream',
@@ -54,9 +65,10 @@ const MIME: Record<string, string> = {
 
 /**
  * Serves a built site from `dir` under `base` (e.g. "/some/sub/path/") with the isolation
- * headers, as a plain static host would: proves the build needs no server logic and no fixed root.
+ * headers (and any `headers` more), as a plain static host would: proves the build needs no
+ * server logic and no fixed root.
  */
-export async function startStaticServer(dir: string, base: string): Promise<{ url: string; close(): Promise<void> }> {
+export async function startStaticServer(dir: string, base: string, headers: Record<string, string> = {}): Promise<{ url: string; close(): Promise<void> }> {
   const port = await freePort();
   const server: Server = createHttpServer(async (req, res) => {
     const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
@@ -72,7 +84,7 @@ export async function startStaticServer(dir: string, base: string): Promise<{ ur
     try {
       if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
       const body = await readFile(file);
-      res.writeHead(200, { 'Content-Type': MIME[extname(file)] ?? 'application/octet-stream', ...ISOLATION_HEADERS });
+      res.writeHead(200, { 'Content-Type': MIME[extname(file)] ?? 'application/octet-stream', ...ISOLATION_HEADERS, ...headers });
       res.end(body);
     } catch {
       res.writeHead(404, ISOLATION_HEADERS).end();

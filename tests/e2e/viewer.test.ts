@@ -1,16 +1,14 @@
 // The viewer page in headless Chromium: cross-origin isolation, the sample drawn on open, a model
 // opened through the file picker, a broken file dropped (error shown, previous model kept), and
 // the built site working from a sub-path of a plain static host.
-import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
-import { mkdir, mkdtemp, rm, writeFile } from 'node:fs/promises';
-import { tmpdir } from 'node:os';
+import { mkdir, writeFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { redBox, toGlb } from '../fixtures/testModels.ts';
 import {
-  REPO_ROOT, countChanged, countReddish, countUnlike, decodePng, launchBrowser, startDevServer, startStaticServer,
+  REPO_ROOT, buildSite, countChanged, countReddish, countUnlike, decodePng, launchBrowser, startDevServer, startStaticServer,
   waitForState,
 } from './harness.ts';
 
@@ -127,17 +125,13 @@ describe('viewer page (dev server)', () => {
 });
 
 describe('built site on a static host, under a sub-path', () => {
-  let outDir: string;
+  let site: Awaited<ReturnType<typeof buildSite>> | undefined;
   let server: Awaited<ReturnType<typeof startStaticServer>>;
   let browser: Awaited<ReturnType<typeof launchBrowser>>;
 
   beforeAll(async () => {
-    outDir = await mkdtemp(join(tmpdir(), 'rignet-dist-'));
-    execFileSync(process.execPath, [join(REPO_ROOT, 'node_modules/vite/bin/vite.js'), 'build', '--outDir', outDir, '--logLevel', 'warn'], {
-      cwd: REPO_ROOT,
-      stdio: 'pipe',
-    });
-    server = await startStaticServer(outDir, '/some/sub/path/');
+    site = await buildSite();
+    server = await startStaticServer(site.dir, '/some/sub/path/');
     browser = await launchBrowser();
     await serveStandInSampleIfMissing(browser.page);
   });
@@ -145,7 +139,7 @@ describe('built site on a static host, under a sub-path', () => {
   afterAll(async () => {
     await browser?.close();
     await server?.close();
-    if (outDir) await rm(outDir, { recursive: true, force: true });
+    await site?.remove();
   });
 
   it('loads and draws the sample', async () => {

@@ -8,7 +8,7 @@
 import { LoadingManager } from 'three';
 import { baseName } from './modelFormat.ts';
 
-const MISSING_URL = 'data:application/octet-stream;base64,';
+export const MISSING_URL = 'data:application/octet-stream;base64,';
 
 const MIME_BY_EXTENSION: Record<string, string> = {
   png: 'image/png', jpg: 'image/jpeg', jpeg: 'image/jpeg', webp: 'image/webp', gif: 'image/gif',

@@ -9,7 +9,7 @@
  */
 import type { Object3D } from 'three';
 import { checkGeometry } from './checkGeometry.ts';
-import { DroppedResources } from './droppedResources.ts';
+import { DroppedResources, MISSING_URL } from './droppedResources.ts';
 import { LoadError, loaderMessage } from './loadError.ts';
 import { baseName, detectFormat, pickModelFile, type ModelFormat } from './modelFormat.ts';
 import { modelStats, type ModelStats } from './modelStats.ts';
@@ -17,6 +17,7 @@ import { parseFbx } from './parseFbx.ts';
 import { parseGltf } from './parseGltf.ts';
 import { parseObj } from './parseObj.ts';
 import { parsePly, parseStl } from './parseStlPly.ts';
+import { dropUnloadedTextures } from './unloadedTextures.ts';
 
 export { LoadError } from './loadError.ts';
 export type { ModelFormat } from './modelFormat.ts';
@@ -55,6 +56,7 @@ export async function parseModel(files: ModelFile[]): Promise<LoadedModel> {
     const object = await parseFormat(format, name, file.data, resources, warnings);
     // Loaders that fetch textures asynchronously (FBX, MTL) have started them by now.
     if (!(await resources.whenIdle(RESOURCE_TIMEOUT_MS))) warnings.push(`${name}: some textures did not finish loading`);
+    else dropUnloadedTextures(object, MISSING_URL);
     for (const missing of resources.missing) {
       const note = `${name}: ${missing} not found; drop it together with the model`;
       if (!warnings.some((w) => w.includes(missing))) warnings.push(note);
