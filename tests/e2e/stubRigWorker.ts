@@ -10,11 +10,17 @@
  *   answers with (flaggedFindings below), so the page's findings list and fixes can be tested.
  * - 'hang': reports the first two stages, then never answers (for Cancel).
  * - 'fail': fails in the joints stage with a RigError-shaped error.
+ * - 'crash', 'oom', 'die': as 'chain' for a fresh rig ('Rig the model': no bandwidth given) and for
+ *   every request on a mesh prepared with a vertex budget under the networks' 3,000 (a retry with
+ *   less detail); any other request reports its first stage, then throws an error nothing catches
+ *   ('crash'), replies with an allocation failure as the real worker would relay a RangeError
+ *   ('oom'), or closes the worker without a word, as a browser stopping it for memory ('die').
+ *   A rig on a lowered budget warns "the networks saw at most N vertices", so tests see it arrived.
  */
 import type { Page } from 'playwright-core';
 import { ISOLATION_HEADERS } from './harness.ts';
 
-export type StubWorkerKind = 'chain' | 'flagged' | 'hang' | 'fail';
+export type StubWorkerKind = 'chain' | 'flagged' | 'hang' | 'fail' | 'crash' | 'oom' | 'die';
 
 /**
  * The 'flagged' worker's findings of a skeleton of J joints named joint_0..: while the last joint
@@ -42,7 +48,7 @@ function findingsOf(skeleton) {
 `;
 
 const CHAIN = String.raw`
-let mesh = null;
+let mesh = null, budget;
 function chain(count) {
   const p = mesh.positions;
   let minY = Infinity, maxY = -Infinity, sx = 0, sz = 0;
@@ -68,7 +74,7 @@ function skin(skeleton) {
 }
 self.onmessage = (e) => {
   const r = e.data;
-  if (r.mesh) mesh = r.mesh;
+  if (r.mesh) { mesh = r.mesh; budget = r.options.vertexBudget; }
   for (const stage of ['preprocess', 'joints', 'connectivity', 'skinning']) self.postMessage({ type: 'progress', id: r.id, stage, fraction: 0 });
   let skeleton;
   if (r.type === 'reskin' || r.type === 'skin') skeleton = r.skeleton;
@@ -83,7 +89,8 @@ self.onmessage = (e) => {
   const n = mesh.positions.length / 3;
   const result = {
     mesh, vertexMap: Int32Array.from({ length: n }, (_, v) => v), skeleton, influences: skin(skeleton),
-    seconds: { preprocess: 0.1, joints: 0.2, connectivity: 0.1, skinning: 0.3 }, warnings: [], learntBandwidth: 0.05,
+    seconds: { preprocess: 0.1, joints: 0.2, connectivity: 0.1, skinning: 0.3 }, learntBandwidth: 0.05,
+    warnings: budget ? ['the networks saw at most ' + budget + ' vertices'] : [],
     findings: typeof findingsOf === 'function' ? findingsOf(skeleton) : [],
   };
   setTimeout(() => self.postMessage({ type: r.type, id: r.id, result }), 100);
@@ -106,6 +113,29 @@ self.onmessage = (e) => {
 };
 `;
 
+/** Wraps CHAIN's onmessage: \`failure\` (a statement, with the request in r) ends the requests the
+ * header comment says, mid-stage. */
+function failing(failure: string): string {
+  return String.raw`
+const FIRST_STAGE = { rig: 'preprocess', skin: 'preprocess', recluster: 'joints', reconnect: 'connectivity', reskin: 'skinning' };
+const answer = self.onmessage;
+let prepared;
+self.onmessage = (e) => {
+  const r = e.data;
+  if (r.mesh) prepared = r.options.vertexBudget;
+  if ((r.type === 'rig' && r.options.bandwidth === undefined) || prepared < 3000) return answer(e);
+  self.postMessage({ type: 'progress', id: r.id, stage: FIRST_STAGE[r.type], fraction: 0.1 });
+  setTimeout(() => { ${failure} }, 50);
+};
+`;
+}
+
+const FAILING: Record<'crash' | 'oom' | 'die', string> = {
+  crash: failing(`throw new Error('the stand-in worker broke');`),
+  oom: failing(`self.postMessage({ type: r.type, id: r.id, error: { stage: FIRST_STAGE[r.type], code: 'INTERNAL', message: 'Array buffer allocation failed' } });`),
+  die: failing('self.close();'),
+};
+
 /** Serves a stand-in in place of rigWorker.ts on this page; `kind` is asked on each load of the worker. */
 export async function routeStubWorker(page: Page, kind: () => StubWorkerKind): Promise<void> {
   await page.route(/rigWorker\.ts/, (route) => route.fulfill({
@@ -116,5 +146,6 @@ export async function routeStubWorker(page: Page, kind: () => StubWorkerKind): P
 }
 
 export function stubWorkerSource(kind: StubWorkerKind): string {
+  if (kind === 'crash' || kind === 'oom' || kind === 'die') return CHAIN + FAILING[kind];
   return kind === 'chain' ? CHAIN : kind === 'flagged' ? FLAGGED_FINDINGS + CHAIN : kind === 'hang' ? HANG : FAIL;
 }

@@ -18,7 +18,7 @@ let core: RignetCore;
 beforeAll(async () => { core = await loadCore(); });
 
 async function warnings(name: 'humanoid' | 'quadruped', turn: Turn, up: UpAxis = '+y'): Promise<string[]> {
-  const p = preprocess(core, mapPositions(await sampleMesh(name), turn), DEFAULT_FEATURES, up);
+  const p = preprocess(core, mapPositions(await sampleMesh(name), turn), DEFAULT_FEATURES, { up });
   return p.warnings.filter((w) => ORIENTATION.test(w));
 }
 

@@ -1,6 +1,7 @@
 /**
  * The "Rig" section of the side panel: the Rig and Cancel buttons, a progress bar per pipeline
- * stage, the message line (errors name the stage and the problem), the "file's own rig" button, and
+ * stage, the message line (rigMessageLine.ts: errors name the stage and the problem, a failure
+ * stays with its retry until dismissed), the "file's own rig" button, and
  * the joint detection controls that re-cluster without re-running the networks: level of detail
  * (mean-shift bandwidth h, normalised units, starting at the network's learnt h), density threshold
  * (a log slider, 1e-6 .. 1e-2) and left/right symmetry; and the model's up axis, which changes what
@@ -15,6 +16,7 @@ import type { ClusterOptions } from '../rig/clusterJoints.ts';
 import type { UpAxis } from '../rig/orientation.ts';
 import type { RigOptions } from '../rig/rig.ts';
 import { steppedBandwidth } from './findingFix.ts';
+import { RigMessageLine, type MessageKind, type Retry } from './rigMessageLine.ts';
 import type { RigControls } from './rigState.ts';
 
 export interface RigPanelEvents {
@@ -24,8 +26,6 @@ export interface RigPanelEvents {
   /** A detection control was released: re-cluster with these options. */
   recluster(options: ClusterOptions): void;
 }
-
-export type MessageKind = 'info' | 'warning' | 'error';
 
 const STAGES: StageName[] = ['preprocess', 'joints', 'connectivity', 'skinning'];
 /** The slider starts at the pipeline's default threshold (chosen on val). While it is there the
@@ -43,7 +43,7 @@ export class RigPanel {
   private readonly run = byId<HTMLButtonElement>('rig-run');
   private readonly cancelButton = byId<HTMLButtonElement>('rig-cancel');
   private readonly fileRig = byId<HTMLButtonElement>('rig-file');
-  private readonly message = byId<HTMLParagraphElement>('rig-message');
+  private readonly message = new RigMessageLine(byId<HTMLParagraphElement>('rig-message'));
   private readonly detail = byId<HTMLFieldSetElement>('rig-detail');
   private readonly bandwidth = byId<HTMLInputElement>('bandwidth');
   private readonly bandwidthValue = byId<HTMLOutputElement>('bandwidth-value');
@@ -187,16 +187,22 @@ export class RigPanel {
   }
 
   showMessage(text: string | null, kind: MessageKind = 'info'): void {
-    this.message.hidden = !text;
-    this.message.textContent = text ?? '';
-    this.message.classList.toggle('is-error', kind === 'error');
-    this.message.classList.toggle('is-warning', kind === 'warning');
-    this.message.setAttribute('role', kind === 'error' ? 'alert' : 'status');
+    this.message.show(text, kind);
+  }
+
+  /** A failed request: its message stays, with Dismiss and, when given, the retry. */
+  showFailure(text: string, retry: Retry | null): void {
+    this.message.fail(text, retry);
+  }
+
+  /** The up axis chosen: how a request that prepares the mesh afresh (not a fresh rig) prepares it. */
+  get upAxis(): UpAxis {
+    return this.up.value as UpAxis;
   }
 
   /** A fresh rig: h left to the network, the chosen up axis. */
   private rigOptions(): RigOptions {
-    return { ...this.clusterOptions(false), up: this.up.value as UpAxis };
+    return { ...this.clusterOptions(false), up: this.upAxis };
   }
 
   /** The options of the controls; `withBandwidth` false leaves h to the network (a fresh rig). */

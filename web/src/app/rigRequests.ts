@@ -4,7 +4,12 @@
  * its stages' progress in the rig panel and, when it ends, its rig (through the host) or what went
  * wrong; one for a model that was replaced meanwhile is dropped. It keeps track of what the worker
  * holds for the current model (nothing, a skin-only session, or the joint field too) so that each
- * request starts the session it needs.
+ * request starts the session it needs: a worker stopped or lost holds nothing.
+ *
+ * A failure leaves the page as it was (the model, the rig shown, the edits, the undo history) and
+ * stays in the rig panel until dismissed or the next request. When the worker ran out of memory,
+ * crashed or did not finish, it offers to run the request again with less detail (lessDetail.ts);
+ * the budget lowered then holds for the model's later requests, which say so.
  */
 import { RigError } from '../base/rigError.ts';
 import { cloneSkeleton } from '../base/skeletonEdits.ts';
@@ -12,9 +17,11 @@ import type { Skeleton, StageName } from '../base/types.ts';
 import type { OpenedModel } from '../pipeline/openModel.ts';
 import { workerRigger, type Rigger } from '../pipeline/rigger.ts';
 import type { ClusterOptions } from '../rig/clusterJoints.ts';
+import type { PrepareOptions } from '../rig/preprocess.ts';
 import type { RigOptions } from '../rig/rig.ts';
 import { RigClient } from '../rig/rigClient.ts';
 import type { WorkerRigResult } from '../rig/workerProtocol.ts';
+import { lessDetailNote, lowerVertexBudget } from './lessDetail.ts';
 import { totalSeconds, userMessage, warningText } from './rigMessages.ts';
 import type { RigPanel } from './rigPanel.ts';
 import type { RigSource } from './rigState.ts';
@@ -22,6 +29,8 @@ import type { StatusLine } from './statusLine.ts';
 
 /** Longest a request may run before the worker is stopped (large meshes on slow machines). */
 const TIME_LIMIT_MS = 300_000;
+
+const ALL_STAGES: StageName[] = ['preprocess', 'joints', 'connectivity', 'skinning'];
 
 export interface RequestHost {
   /** The model the requests are for. */
@@ -40,6 +49,8 @@ export class RigRequests {
   private running = false;
   /** What the worker holds for the current model: nothing, a skin-only session, or the joint field too. */
   private session: 'none' | 'skin' | 'network' = 'none';
+  /** The most vertices the networks see of the current model: theirs (undefined) until a retry lowers it. */
+  private vertexBudget: number | undefined;
 
   constructor(private readonly panel: RigPanel, private readonly status: StatusLine, private readonly host: RequestHost) {}
 
@@ -52,6 +63,7 @@ export class RigRequests {
     if (this.running) this.client?.cancel('a new model was opened');
     this.running = false;
     this.session = 'none';
+    this.vertexBudget = undefined;
   }
 
   cancel(): void {
@@ -59,28 +71,32 @@ export class RigRequests {
   }
 
   rigWithNetworks(options: RigOptions): void {
-    void this.request('Rigging', ['preprocess', 'joints', 'connectivity', 'skinning'], (c) => workerRigger(c, options), (r) => {
-      this.session = 'network';
-      this.host.show(r, 'network', null);
-      this.status.show(`Rigged: ${r.skeleton.parents.length} joints in ${totalSeconds(r)}.${warningText(r.warnings)}`, r.warnings.length ? 'warning' : 'info');
-    });
+    void this.request('Rigging', ALL_STAGES, () => this.rigWithNetworks(options),
+      (c) => workerRigger(c, { ...options, vertexBudget: this.vertexBudget }), (r) => {
+        this.session = 'network';
+        this.host.show(r, 'network', null);
+        this.status.show(`Rigged: ${r.skeleton.parents.length} joints in ${totalSeconds(r)}.${warningText(r.warnings)}`, r.warnings.length ? 'warning' : 'info');
+      });
   }
 
-  /** The joint field of the last network rig clustered again; nothing without one. */
+  /** The joint field of the last network rig clustered again; when the worker no longer holds it
+   * (stopped or lost since), the networks run again first. */
   recluster(options: ClusterOptions): void {
-    if (this.session !== 'network') return;
-    void this.request('Finding joints', ['joints', 'connectivity', 'skinning'], (c) => (_, p) => c.recluster(options, p), (r) => {
-      this.host.show(r, 'network', 're-detect joints');
-      this.status.show(`Joints found again: ${r.skeleton.parents.length} joints.`);
-    });
+    const kept = this.session === 'network';
+    void this.request('Finding joints', kept ? ['joints', 'connectivity', 'skinning'] : ALL_STAGES, () => this.recluster(options),
+      (c) => (opened, p) => (kept ? c.recluster(options, p) : c.rig(opened.mesh, { ...options, ...this.prepare() }, p)), (r) => {
+        this.session = 'network';
+        this.host.show(r, 'network', 're-detect joints');
+        this.status.show(`Joints found again: ${r.skeleton.parents.length} joints.`);
+      });
   }
 
   /** Keeps the edited bones as they are; new weights for them. */
   updateWeights(edited: Skeleton, source: RigSource): void {
     const skeleton = cloneSkeleton(edited);
     const fresh = this.session === 'none';
-    void this.request('Computing weights', fresh ? ['preprocess', 'skinning'] : ['skinning'],
-      (c) => (opened, p) => (fresh ? c.skin(opened.mesh, skeleton, p) : c.reskin(skeleton, p)), (r) => {
+    void this.request('Computing weights', fresh ? ['preprocess', 'skinning'] : ['skinning'], () => this.updateWeights(skeleton, source),
+      (c) => (opened, p) => (fresh ? c.skin(opened.mesh, skeleton, this.prepare(), p) : c.reskin(skeleton, p)), (r) => {
         if (this.session === 'none') this.session = 'skin';
         this.host.show(r, source, 'update weights');
         this.status.show(`Weights updated for ${r.skeleton.parents.length} joints.`);
@@ -92,38 +108,47 @@ export class RigRequests {
     const skeleton = cloneSkeleton(edited);
     const fresh = this.session === 'none';
     const symmetry = (document.getElementById('symmetry') as HTMLInputElement | null)?.checked ?? true;
-    void this.request('Connecting bones', fresh ? ['preprocess', 'connectivity', 'skinning'] : ['connectivity', 'skinning'], (c) => async (opened, p) => {
-      // A reconnect needs a worker session on this mesh; a skin request makes one.
-      if (fresh) await c.skin(opened.mesh, skeleton, p);
-      return c.reconnect(skeleton.joints.slice(), { symmetry, root: skeleton.root }, p);
-    }, (r) => {
-      if (this.session === 'none') this.session = 'skin';
-      // The joints went in in this order: they keep their names.
-      if (r.skeleton.names.length === skeleton.names.length) r.skeleton.names = [...skeleton.names];
-      this.host.show(r, source, 're-connect');
-      this.status.show(`Bones re-connected: ${r.skeleton.parents.length} joints, root ${r.skeleton.names[r.skeleton.root]}.`);
-    });
+    void this.request('Connecting bones', fresh ? ['preprocess', 'connectivity', 'skinning'] : ['connectivity', 'skinning'], () => this.reconnect(skeleton, source),
+      (c) => async (opened, p) => {
+        // A reconnect needs a worker session on this mesh; a skin request makes one.
+        if (fresh) await c.skin(opened.mesh, skeleton, this.prepare(), p);
+        return c.reconnect(skeleton.joints.slice(), { symmetry, root: skeleton.root }, p);
+      }, (r) => {
+        if (this.session === 'none') this.session = 'skin';
+        // The joints went in in this order: they keep their names.
+        if (r.skeleton.names.length === skeleton.names.length) r.skeleton.names = [...skeleton.names];
+        this.host.show(r, source, 're-connect');
+        this.status.show(`Bones re-connected: ${r.skeleton.parents.length} joints, root ${r.skeleton.names[r.skeleton.root]}.`);
+      });
   }
 
-  private async request(label: string, stages: StageName[], rigger: (client: RigClient) => Rigger<WorkerRigResult>,
+  /** How a fresh session (one not started by a fresh rig) prepares the mesh: as the rig shown was. */
+  private prepare(): PrepareOptions {
+    return { up: this.panel.upAxis, vertexBudget: this.vertexBudget };
+  }
+
+  /** again: the same request made anew, for a retry with less detail. */
+  private async request(label: string, stages: StageName[], again: () => void, rigger: (client: RigClient) => Rigger<WorkerRigResult>,
     done: (r: WorkerRigResult) => void): Promise<void> {
     const opened = this.host.opened();
     if (this.running || !opened) return;
-    this.client ??= new RigClient(() => new Worker(new URL('../worker/rigWorker.ts', import.meta.url), { type: 'module' }), TIME_LIMIT_MS);
+    this.client ??= new RigClient(() => new Worker(new URL('../worker/rigWorker.ts', import.meta.url), { type: 'module' }), TIME_LIMIT_MS,
+      () => { this.session = 'none'; });
+    const note = this.vertexBudget === undefined ? null : lessDetailNote(this.vertexBudget);
     this.running = true;
     this.host.starting();
     this.panel.setBusy(true);
     this.panel.startStages(stages);
     this.panel.progress(stages[0]!);
-    this.panel.showMessage(`${label}…`);
-    this.status.show(`${label} ${opened.model.fileName}…`);
+    this.panel.showMessage(note ? `${label} ${note}…` : `${label}…`);
+    this.status.show(`${label} ${opened.model.fileName}${note ? ` ${note}` : ''}…`);
     document.body.dataset.rig = 'running';
     this.host.refresh();
     try {
       const result = await rigger(this.client)(opened, (stage) => this.panel.progress(stage));
       if (opened !== this.host.opened()) return;
       this.panel.finishStages(Object.fromEntries(stages.map((s) => [s, result.seconds[s]])));
-      this.panel.showMessage(null);
+      this.panel.showMessage(note ? `Done ${note}.` : null);
       this.running = false;
       done(result);
       document.body.dataset.rig = 'ready';
@@ -131,14 +156,20 @@ export class RigRequests {
       if (opened !== this.host.opened()) return;
       this.panel.stopStages();
       const e = error instanceof RigError ? error : new RigError('core', 'INTERNAL', (error as Error)?.message ?? String(error));
-      if (e.code === 'CANCELLED' || e.code === 'TIMEOUT' || e.code === 'WORKER_CRASHED') this.session = 'none';
       if (e.code === 'CANCELLED') {
         this.panel.showMessage('Cancelled. Nothing was changed.');
         this.status.show('Cancelled.');
         document.body.dataset.rig = this.host.hasRig() ? 'ready' : 'none';
       } else {
         const message = userMessage(e);
-        this.panel.showMessage(message, 'error');
+        const lower = lowerVertexBudget(e, this.vertexBudget, opened.mesh.positions.length / 3);
+        this.panel.showFailure(message, lower === null ? null : {
+          title: `Run it again ${lessDetailNote(lower)}`,
+          run: () => {
+            this.vertexBudget = lower;
+            again();
+          },
+        });
         this.status.show(message, 'error');
         document.body.dataset.rig = 'error';
         console.error(error);

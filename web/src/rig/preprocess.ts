@@ -48,11 +48,26 @@ export interface Prepared {
 /** Above this the input is refused before any work: simplification alone would take too long. */
 export const MAX_INPUT_VERTICES = 2_000_000;
 
-/** up: which axis of the input is up (RigNet expects +y); the rig comes back in the input's frame. */
-export function preprocess(core: RignetCore, input: TriangleMesh, features: FeatureConfig, up: UpAxis = '+y'): Prepared {
+/** The lowest vertex budget accepted: on fewer vertices the networks' neighbourhoods (ring_k, geo_k)
+ * would span whole limbs. */
+export const MIN_VERTEX_BUDGET = 500;
+
+export interface PrepareOptions {
+  /** Which axis of the input is up (RigNet expects +y); the rig comes back in the input's frame. */
+  up?: UpAxis;
+  /** The most vertices the networks see: a larger mesh is simplified to this many (default: the
+   * networks' training budget, features.vertex_budget). Lower needs less memory, at less detail. */
+  vertexBudget?: number;
+}
+
+export function preprocess(core: RignetCore, input: TriangleMesh, features: FeatureConfig, options: PrepareOptions = {}): Prepared {
   const c = core.forStage('preprocess');
+  const { up = '+y', vertexBudget = features.vertex_budget } = options;
   if (!(UP_AXES as readonly string[]).includes(up)) {
     throw new RigError('preprocess', 'BAD_UP_AXIS', `the up axis must be one of ${UP_AXES.join(', ')}, got ${String(up)}`);
+  }
+  if (!Number.isInteger(vertexBudget) || vertexBudget < MIN_VERTEX_BUDGET) {
+    throw new RigError('preprocess', 'BAD_VERTEX_BUDGET', `the vertex budget must be a whole number of at least ${MIN_VERTEX_BUDGET}, got ${String(vertexBudget)}`);
   }
   const nIn = input.positions.length / 3;
   if (nIn > MAX_INPUT_VERTICES) {
@@ -67,8 +82,8 @@ export function preprocess(core: RignetCore, input: TriangleMesh, features: Feat
 
   let netPositions = normalized, netFaces = mesh.faces, transfer: Prepared['transfer'] = null;
   const nV = normalized.length / 3;
-  if (nV > features.vertex_budget) {
-    const s = c.simplify(normalized, mesh.faces, features.vertex_budget);
+  if (nV > vertexBudget) {
+    const s = c.simplify(normalized, mesh.faces, vertexBudget);
     netPositions = s.positions;
     netFaces = s.faces;
     const cp = c.closestPoints(netPositions, netFaces, normalized);

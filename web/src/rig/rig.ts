@@ -19,7 +19,7 @@ import { clusterJoints, weightBudgetExceeded, type ClusterOptions } from './clus
 import { connectJoints } from './connectJoints';
 import type { UpAxis } from './orientation';
 import { skinField, skinInfluences, type SkinField } from './predictSkin';
-import { fromNetFrame, preprocess, toNetFrame, type NetMesh, type Prepared } from './preprocess';
+import { fromNetFrame, preprocess, toNetFrame, type NetMesh, type Prepared, type PrepareOptions } from './preprocess';
 import { validateInfluences, validateSkeleton } from './validateRig';
 
 export interface RigEnvironment {
@@ -27,12 +27,11 @@ export interface RigEnvironment {
   nets: Nets;
 }
 
-export interface RigOptions extends ClusterOptions {
+/** up (default +y, as RigNet expects: set it for a Z-up export, a mesh lying on its back or upside
+ * down) and vertexBudget (how finely the networks see the mesh) come from PrepareOptions. */
+export interface RigOptions extends ClusterOptions, PrepareOptions {
   /** Joint index to use as root instead of RootNet's choice (corrections). */
   root?: number;
-  /** Which axis of the input is up (default +y, as RigNet expects): a Z-up export, a mesh lying
-   * on its back or upside down. The rig comes back in the input's frame. */
-  up?: UpAxis;
   /** How the weights are computed: the skin network (default) or bone heat. */
   weights?: SkinMethod;
 }
@@ -60,10 +59,10 @@ export class RigSession {
   private constructor(private readonly env: RigEnvironment, readonly prepared: Prepared,
     public onProgress: ProgressCallback) {}
 
-  static create(env: RigEnvironment, mesh: TriangleMesh, onProgress: ProgressCallback = () => {}, up: UpAxis = '+y'): RigSession {
+  static create(env: RigEnvironment, mesh: TriangleMesh, onProgress: ProgressCallback = () => {}, prepare: PrepareOptions = {}): RigSession {
     onProgress('preprocess', STAGE_SHARE.preprocess[0]);
     const t = now();
-    const prepared = preprocess(env.core, mesh, env.nets.features, up);
+    const prepared = preprocess(env.core, mesh, env.nets.features, prepare);
     const s = new RigSession(env, prepared, onProgress);
     s.seconds.preprocess = now() - t;
     return s;
@@ -152,7 +151,7 @@ export function skinFieldOf(env: RigEnvironment, prepared: Prepared, skeleton: S
 /** Rig a mesh end to end: joints, hierarchy, root and weights for the full-resolution mesh. */
 export async function rig(env: RigEnvironment, mesh: TriangleMesh, options: RigOptions = {},
   onProgress?: ProgressCallback): Promise<RigResult> {
-  const session = RigSession.create(env, mesh, onProgress, options.up);
+  const session = RigSession.create(env, mesh, onProgress, options);
   const { skeleton, findings } = await chooseSkeleton(session, options);
   return session.result(skeleton, await session.skin(skeleton, options.weights), findings);
 }
@@ -161,6 +160,6 @@ export async function rig(env: RigEnvironment, mesh: TriangleMesh, options: RigO
 export async function skin(env: RigEnvironment, mesh: TriangleMesh, skeleton: Skeleton,
   onProgress?: ProgressCallback, up: UpAxis = '+y', method: SkinMethod = 'network'): Promise<RigResult> {
   if (skeleton.parents.length === 0) throw new RigError('skinning', 'NO_JOINTS', 'the skeleton has no joints');
-  const session = RigSession.create(env, mesh, onProgress, up);
+  const session = RigSession.create(env, mesh, onProgress, { up });
   return session.result(skeleton, await session.skin(skeleton, method));
 }

@@ -2,62 +2,105 @@
  * The rig stage in a Web Worker (worker/rigWorker.ts, started by the caller's makeWorker), seen
  * from the page: a RigSession's requests over rig/workerProtocol.ts, one promise per request,
  * progress callbacks, a time limit per request and cancel. Work inside wasm cannot be interrupted,
- * so cancelling (or a time limit running out) terminates the worker and starts a fresh one; the
- * page stays usable.
+ * so cancelling (or a time limit running out) terminates the worker. So does a worker that crashed
+ * or ran out of memory (workerFailure.ts): its requests fail with a RigError saying which, in the
+ * stage each had reached, and the next request starts a fresh worker (which holds no session: the
+ * caller hears of it through onLost). A worker the browser stopped without an event (for memory)
+ * shows only as silence, which the time limit ends. The page stays usable.
  */
 import { RigError } from '../base/rigError';
 import type { Skeleton, StageName, TriangleMesh } from '../base/types';
+import type { PrepareOptions } from './preprocess';
 import type { RigOptions } from './rig';
+import { WORKER_LOST, workerFailure } from './workerFailure';
 import type { RigReply, RigRequest, WorkerMessage, WorkerRigResult } from './workerProtocol';
 
-type Pending = { resolve: (r: WorkerRigResult) => void; reject: (e: Error) => void; onProgress?: (stage: StageName, fraction: number) => void; timer?: ReturnType<typeof setTimeout> };
+type Pending = {
+  resolve: (r: WorkerRigResult) => void;
+  reject: (e: Error) => void;
+  onProgress?: (stage: StageName, fraction: number) => void;
+  timer: ReturnType<typeof setTimeout>;
+  /** The last stage it reported: where a crash caught it. */
+  stage?: StageName;
+};
 type RequestBody = RigRequest extends infer R ? (R extends RigRequest ? Omit<R, 'id'> : never) : never;
 
 export class RigClient {
-  private worker!: Worker;
+  /** null until the first request, and again after a worker was lost. */
+  private worker: Worker | null = null;
   private nextId = 1;
   private readonly pending = new Map<number, Pending>();
 
-  /** timeLimitMs: a request still running after this is cancelled with a TIMEOUT error. */
-  constructor(private readonly makeWorker: () => Worker, private readonly timeLimitMs = 120_000) {
-    this.start();
+  /**
+   * timeLimitMs: a request still running after this stops the worker with a TIMEOUT error.
+   * onLost: the worker was stopped (cancel, time limit, crash, out of memory, dispose), and the
+   * session it held with it.
+   */
+  constructor(private readonly makeWorker: () => Worker, private readonly timeLimitMs = 120_000,
+    private readonly onLost: (reason: RigError) => void = () => {}) {}
+
+  /** The worker, started when first needed. Events of one already replaced are ignored. */
+  private live(): Worker {
+    if (this.worker) return this.worker;
+    const worker = this.makeWorker();
+    const crashed = (detail: string) => {
+      if (worker === this.worker) this.lose(workerFailure('core', 'WORKER_CRASHED', `the rigging worker crashed (${detail})`));
+    };
+    worker.onmessage = (e: MessageEvent<WorkerMessage>) => {
+      if (worker !== this.worker) return;
+      if (e.data.type === 'crashed') crashed(e.data.message);
+      else this.receive(e.data);
+    };
+    worker.onerror = (e) => {
+      e.preventDefault();  // handled here: not logged again as the page's own
+      crashed(e.message || 'no reason given');
+    };
+    worker.onmessageerror = () => crashed('one of its replies could not be read');
+    this.worker = worker;
+    return worker;
   }
 
-  private start() {
-    this.worker = this.makeWorker();
-    this.worker.onmessage = (e: MessageEvent<WorkerMessage>) => this.receive(e.data);
-    this.worker.onerror = (e) => this.failAll(new RigError('core', 'WORKER_CRASHED', `the rigging worker failed: ${e.message || 'unknown error'}`));
-  }
-
-  private receive(msg: WorkerMessage) {
+  private receive(msg: Exclude<WorkerMessage, { type: 'crashed' }>) {
     const p = this.pending.get(msg.id);
     if (!p) return;
-    if (msg.type === 'progress') return p.onProgress?.(msg.stage, msg.fraction);
+    if (msg.type === 'progress') {
+      p.stage = msg.stage;
+      return p.onProgress?.(msg.stage, msg.fraction);
+    }
     this.pending.delete(msg.id);
     clearTimeout(p.timer);
     const reply = msg as RigReply;
-    if (reply.error) p.reject(new RigError(reply.error.stage, reply.error.code, reply.error.message));
-    else p.resolve(reply.result!);
+    if (!reply.error) return p.resolve(reply.result!);
+    const error = workerFailure(reply.error.stage, reply.error.code, reply.error.message);
+    p.reject(error);
+    if (WORKER_LOST.has(error.code)) this.lose(error);
   }
 
-  private failAll(err: Error) {
-    for (const p of this.pending.values()) { clearTimeout(p.timer); p.reject(err); }
+  /** Stops the worker: every request in it fails with `reason` (in the stage each had reached), and
+   * the next request starts a fresh worker. */
+  private lose(reason: RigError) {
+    this.worker?.terminate();
+    this.worker = null;
+    for (const p of this.pending.values()) {
+      clearTimeout(p.timer);
+      p.reject(new RigError(p.stage ?? reason.stage, reason.code, reason.message));
+    }
     this.pending.clear();
+    this.onLost(reason);
   }
 
   /** Stop whatever is running: the worker is replaced (its session is lost). */
   cancel(reason = 'cancelled') {
-    this.worker.terminate();
-    this.failAll(new RigError('core', reason === 'cancelled' ? 'CANCELLED' : 'TIMEOUT', reason));
-    this.start();
+    this.lose(new RigError('core', 'CANCELLED', reason));
   }
 
   private send(body: RequestBody, onProgress?: Pending['onProgress'], transfer: Transferable[] = []): Promise<WorkerRigResult> {
     const id = this.nextId++;
     return new Promise<WorkerRigResult>((resolve, reject) => {
-      const timer = setTimeout(() => this.cancel(`stopped after ${Math.round(this.timeLimitMs / 1000)} s: the model is too large or too complex for this device`), this.timeLimitMs);
+      // Posted first: a request that cannot be cloned throws here, with nothing left behind.
+      this.live().postMessage({ ...body, id } as RigRequest, transfer);
+      const timer = setTimeout(() => this.lose(new RigError('core', 'TIMEOUT', silence(this.timeLimitMs))), this.timeLimitMs);
       this.pending.set(id, { resolve, reject, onProgress, timer });
-      this.worker.postMessage({ ...body, id } as RigRequest, transfer);
     });
   }
 
@@ -73,14 +116,20 @@ export class RigClient {
   reskin(skeleton: Skeleton, onProgress?: Pending['onProgress']) {
     return this.send({ type: 'reskin', skeleton }, onProgress);
   }
-  skin(mesh: TriangleMesh, skeleton: Skeleton, onProgress?: Pending['onProgress']) {
-    return this.send({ type: 'skin', mesh: wireMesh(mesh), skeleton }, onProgress);
+  /** options: how the mesh is prepared (up axis, vertex budget), as for rig. */
+  skin(mesh: TriangleMesh, skeleton: Skeleton, options: PrepareOptions = {}, onProgress?: Pending['onProgress']) {
+    return this.send({ type: 'skin', mesh: wireMesh(mesh), skeleton, options }, onProgress);
   }
 
   dispose() {
-    this.worker.terminate();
-    this.failAll(new RigError('core', 'CANCELLED', 'the rigging worker was closed'));
+    this.lose(new RigError('core', 'CANCELLED', 'the rigging worker was closed'));
   }
+}
+
+/** What a time limit running out means: most often a worker the browser stopped for its memory. */
+function silence(ms: number): string {
+  const limit = ms >= 120_000 ? `${Math.round(ms / 60_000)} minutes` : `${Math.round(ms / 1000)} s`;
+  return `the rigging worker did not finish in ${limit}; it may have run out of memory (the browser then stops it without a word), or the model is too large for this device`;
 }
 
 /** The mesh alone: a caller's richer object (extractMesh's, with its three.js parts) cannot be cloned

@@ -1,11 +1,12 @@
 /**
  * The one message union between the page and the rigging worker. Every reply echoes the request's
- * type and id, with either a result or an error; progress messages may come before it.
+ * type and id, with either a result or an error; progress messages may come before it, and a crash
+ * report instead of it.
  * Large arrays travel as transferred buffers, never copied.
  */
 import type { RigStage } from '../base/rigError';
 import type { RigResult, Skeleton, StageName, TriangleMesh } from '../base/types';
-import type { UpAxis } from './orientation';
+import type { PrepareOptions } from './preprocess';
 import type { RigOptions } from './rig';
 
 export type RigRequest =
@@ -17,8 +18,8 @@ export type RigRequest =
   | { type: 'reconnect'; id: number; joints: Float32Array; options: RigOptions }
   /** Skin an edited skeleton as it is. */
   | { type: 'reskin'; id: number; skeleton: Skeleton }
-  /** Predict weights for a given skeleton on a new mesh. */
-  | { type: 'skin'; id: number; mesh: TriangleMesh; skeleton: Skeleton; up?: UpAxis };
+  /** Predict weights for a given skeleton on a new mesh, prepared as a rig's would be. */
+  | { type: 'skin'; id: number; mesh: TriangleMesh; skeleton: Skeleton; options: PrepareOptions };
 
 export interface WireError {
   stage: RigStage;
@@ -44,7 +45,14 @@ export interface ProgressMessage {
   fraction: number;
 }
 
-export type WorkerMessage = RigReply | ProgressMessage;
+/** An error nothing in the worker caught (a callback's, an unawaited promise's): its state is
+ * unknown, so every request in it fails and the page replaces it. */
+export interface CrashMessage {
+  type: 'crashed';
+  message: string;
+}
+
+export type WorkerMessage = RigReply | ProgressMessage | CrashMessage;
 
 /** The buffers of a result to transfer instead of copying: the freshly made skeleton and weights.
  * The mesh is copied: the worker's session keeps using it for the next request. */

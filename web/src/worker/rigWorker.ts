@@ -1,7 +1,8 @@
 /**
  * The rigging worker: owns the wasm core and the onnxruntime sessions, keeps the current
  * RigSession, and answers the messages of rig/workerProtocol.ts. The UI thread never runs geometry
- * or networks, so it never freezes.
+ * or networks, so it never freezes. An error nothing here caught is reported as a crash, and a wasm
+ * trap as one too: the page then replaces this worker (rig/workerFailure.ts).
  */
 import * as ort from 'onnxruntime-web/wasm';
 import { RigError } from '../base/rigError';
@@ -11,7 +12,7 @@ import { loadCore } from '../core/loadCore';
 import { loadNets } from '../nets/loadNets';
 import { chooseSkeleton } from '../rig/chooseSkeleton';
 import { RigSession, type RigEnvironment } from '../rig/rig';
-import { resultBuffers, type RigReply, type RigRequest, type WorkerMessage } from '../rig/workerProtocol';
+import { resultBuffers, type RigReply, type RigRequest, type WireError, type WorkerMessage } from '../rig/workerProtocol';
 
 // Threads only when the page is cross-origin isolated (COOP/COEP); the ort wasm files are served
 // from the site itself (vite copies them to ort/), never from a CDN.
@@ -37,10 +38,8 @@ async function handle(req: RigRequest): Promise<RigReply> {
   const progress = (stage: StageName, fraction: number) => post({ type: 'progress', id: req.id, stage, fraction });
   switch (req.type) {
     case 'rig':
-      session = RigSession.create(e, req.mesh, progress, req.options.up);
-      break;
     case 'skin':
-      session = RigSession.create(e, req.mesh, progress, req.up);
+      session = RigSession.create(e, req.mesh, progress, req.options);
       break;
     default:
       if (!session) throw new RigError('load', 'NO_SESSION', 'no mesh has been rigged yet');
@@ -55,13 +54,33 @@ async function handle(req: RigRequest): Promise<RigReply> {
   return { type: req.type, id: req.id, result };
 }
 
+function wireError(err: unknown): WireError {
+  // A trap leaves the wasm instance (the core's, onnxruntime's) unusable: the worker with it.
+  const code = err instanceof WebAssembly.RuntimeError ? 'WORKER_CRASHED' : 'INTERNAL';
+  const e = err instanceof RigError ? err : new RigError('core', code, (err as Error)?.message ?? String(err));
+  return { stage: e.stage, code: e.code, message: e.message };
+}
+
 self.onmessage = async (event: MessageEvent<RigRequest>) => {
   const req = event.data;
   try {
     const reply = await handle(req);
     post(reply, reply.result ? resultBuffers(reply.result) : []);
   } catch (err) {
-    const e = err instanceof RigError ? err : new RigError('core', 'INTERNAL', (err as Error)?.message ?? String(err));
-    post({ type: req.type, id: req.id, error: { stage: e.stage, code: e.code, message: e.message } });
+    post({ type: req.type, id: req.id, error: wireError(err) });
   }
 };
+
+// Reported, not left to the page's error event, which an unhandled rejection never reaches.
+self.addEventListener('error', (e) => {
+  e.preventDefault();
+  post({ type: 'crashed', message: e.error instanceof Error ? described(e.error) : e.message });
+});
+self.addEventListener('unhandledrejection', (e) => {
+  e.preventDefault();
+  post({ type: 'crashed', message: e.reason instanceof Error ? described(e.reason) : String(e.reason) });
+});
+
+function described(err: Error): string {
+  return `${err.name}: ${err.message}`;
+}
