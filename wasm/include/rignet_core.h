@@ -189,6 +189,15 @@ int rn_inside(const float* V, int nV, const int* F, int nF, const float* P, int 
 int rn_segment_outside_fraction(const float* V, int nV, const int* F, int nF, const float* A,
                                 const float* B, int nS, int samples, float* frac_out);
 
+/* Which bones and joints lie inside each separate piece: component: #V piece ids 0..nC-1
+ * (rn_connected_components of this mesh); inside by the vote of rn_inside on that piece's faces
+ * alone. bone_out: #nC x #J, 1 where some of `samples` evenly spaced points (ends included,
+ * 2..4096) of the segment parents[j] -> j lies inside piece c (0 for the root); joint_out:
+ * #nC x #J, 1 where joint j itself does. */
+int rn_bones_in_pieces(const float* V, int nV, const int* F, int nF, const int* component, int nC,
+                       const float* J, const int* parents, int nJ, int samples, uint8_t* bone_out,
+                       uint8_t* joint_out);
+
 /* ------------------------------------------------------------------------------------------ */
 /* 6. Volumetric geodesic, attention supervision, local shape diameter, medial offset          */
 /* ------------------------------------------------------------------------------------------ */

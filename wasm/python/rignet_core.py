@@ -49,6 +49,7 @@ _SIGNATURES = {
     "rn_ray_cast": [_f32p, _int, _i32p, _int, _f32p, _f32p, _int, _f32p, _i32p],
     "rn_inside": [_f32p, _int, _i32p, _int, _f32p, _int, _u8p],
     "rn_segment_outside_fraction": [_f32p, _int, _i32p, _int, _f32p, _f32p, _int, _int, _f32p],
+    "rn_bones_in_pieces": [_f32p, _int, _i32p, _int, _i32p, _int, _f32p, _i32p, _int, _int, _u8p, _u8p],
     "rn_volumetric_geodesic": [_f32p, _int, _i32p, _int, _f32p, _i32p, _int, _f32p],
     "rn_attention_mask": [_f32p, _int, _i32p, _int, _f32p, _i32p, _int, _int, _float, _u8p],
     "rn_local_shape_diameter": [_f32p, _int, _i32p, _int, _f32p, _i32p, _int, _int, _f32p],
@@ -285,6 +286,16 @@ def segment_outside_fraction(V, F, A, B, samples: int = 10) -> np.ndarray:
     out = np.zeros(max(len(A), 1), np.float32)
     _call("rn_segment_outside_fraction", V, len(V), F, len(F), A, B, len(A), samples, out)
     return out[: len(A)]
+
+
+def bones_in_pieces(V, F, component, n_pieces: int, J, parents, samples: int = 16) -> np.ndarray:
+    """-> (bones, joints), #pieces x #J bool each: the segment parents[j] -> j passes inside piece c
+    (False for the root); joint j lies inside piece c."""
+    V, F, J, parents = _points(V), _faces(F), _points(J), _ints(parents)
+    component, n = _ints(component), n_pieces * len(J)
+    bones, joints = np.zeros(max(n, 1), np.uint8), np.zeros(max(n, 1), np.uint8)
+    _call("rn_bones_in_pieces", V, len(V), F, len(F), component, n_pieces, J, parents, len(J), samples, bones, joints)
+    return (bones[:n].reshape(n_pieces, len(J)).astype(bool), joints[:n].reshape(n_pieces, len(J)).astype(bool))
 
 
 # ---- 6. volumetric geodesic, attention, shape diameter ------------------------------------------

@@ -238,6 +238,15 @@ int main() {
     mix(frac);
   }
   print("rn_segment_outside_fraction");
+  {
+    std::vector<int> comp(nV), count(1);
+    rn_connected_components(F, nF, nV, comp.data(), count.data());
+    std::vector<uint8_t> bones(size_t(count[0]) * nJ), joints(bones.size());
+    mix(rn_bones_in_pieces(V, nV, F, nF, comp.data(), count[0], J.data(), parents.data(), nJ, 16, bones.data(), joints.data()));
+    mix(bones);
+    mix(joints);
+  }
+  print("rn_bones_in_pieces");
 
   // 6. Volumetric geodesic, attention supervision, local shape diameter, medial offset.
   std::vector<float> D(size_t(nV) * nJ);

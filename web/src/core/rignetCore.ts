@@ -288,6 +288,19 @@ export class RignetCore {
     });
   }
 
+  /** #pieces x #J each (component: #V piece ids from connectedComponents of this mesh; each piece
+   * tested on its own faces): bones, 1 where the segment parents[j] -> j passes inside piece c (0
+   * for the root); joints, 1 where joint j lies inside it. */
+  bonesInPieces(positions: ArrayLike<number>, faces: ArrayLike<number>, component: Int32Array, pieces: number,
+    joints: ArrayLike<number>, parents: ArrayLike<number>, samples = 16): { bones: Uint8Array; joints: Uint8Array } {
+    const n = pieces * parents.length;
+    return this.meshCall('rn_bones_in_pieces', positions, faces, (h, call, mesh) => {
+      const bones = h.alloc(n), inside = h.alloc(n);
+      call('rn_bones_in_pieces', ...mesh, h.input(component), pieces, h.input(f32(joints)), h.input(i32(parents)), parents.length, samples, bones, inside);
+      return { bones: h.read(Uint8Array, bones, n), joints: h.read(Uint8Array, inside, n) };
+    });
+  }
+
   // ---- 6. volumetric geodesic, attention, shape diameter, medial offset ---------------------
 
   /** #V x #J distances from every vertex to every joint's bone. */

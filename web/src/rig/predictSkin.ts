@@ -4,7 +4,8 @@
  * over them; the weights are averaged over the one-ring, carried to every full-resolution vertex
  * by barycentric interpolation on the simplified surface (smooth, not blocky), thresholded at a
  * fraction of the vertex's largest weight, renormalised and cut to the 8 largest influences (the
- * passes and the fraction: skinningDefaults.ts).
+ * passes and the fraction: skinningDefaults.ts). RigSession.skin then makes separate rigid pieces
+ * move with one bone (rigidPieces.ts).
  *
  * Two steps, so that post-processings can be compared on one network run
  * (scripts/choose-skinning.ts).

@@ -20,6 +20,7 @@ import { connectJoints } from './connectJoints';
 import type { UpAxis } from './orientation';
 import { skinField, skinInfluences, type SkinField } from './predictSkin';
 import { fromNetFrame, preprocess, toNetFrame, type NetMesh, type Prepared, type PrepareOptions } from './preprocess';
+import { makePiecesRigid } from './rigidPieces';
 import { validateInfluences, validateSkeleton } from './validateRig';
 
 export interface RigEnvironment {
@@ -105,11 +106,17 @@ export class RigSession {
     checkSkinnable(skeleton, this.prepared.net);
     this.onProgress('skinning', STAGE_SHARE.skinning[0]);
     const t = now();
+    const joints = toNetFrame(this.env.core, this.prepared, skeleton.joints);
     const field = method === 'heat'
-      ? heatField(this.env.core, this.prepared, toNetFrame(this.env.core, this.prepared, skeleton.joints), skeleton.parents)
-      : await skinFieldOf(this.env, this.prepared, skeleton);
-    // Heat is smooth already: none of the network's one-ring passes.
-    const influences = skinInfluences(this.env.core, this.prepared, field, method === 'heat' ? { smoothingIterations: 0 } : {});
+      ? heatField(this.env.core, this.prepared, joints, skeleton.parents)
+      : await skinField(this.env.core, this.env.nets, this.prepared, joints, skeleton.parents);
+    // Heat is smooth already: none of the network's one-ring passes; and it stays the plain
+    // baseline (Baran-Popovic), without the rigid pieces.
+    let influences = skinInfluences(this.env.core, this.prepared, field, method === 'heat' ? { smoothingIterations: 0 } : {});
+    if (method === 'network') {
+      const mesh = { positions: this.prepared.normalized, faces: this.prepared.mesh.faces };
+      influences = makePiecesRigid(this.env.core.forStage('skinning'), mesh, joints, skeleton.parents, influences);
+    }
     this.seconds.skinning = now() - t;
     validateInfluences(influences, this.prepared.mesh.positions.length / 3, skeleton.parents.length);
     this.onProgress('skinning', 1);
