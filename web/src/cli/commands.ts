@@ -5,6 +5,7 @@
 import { SKIN_METHODS } from '../rig/boneHeatSkinning.ts';
 import { DEFAULT_BANDWIDTH, DEFAULT_THRESHOLD } from '../rig/clusteringDefaults.ts';
 import { UP_AXES } from '../rig/orientation.ts';
+import { BATCH_DETAILS, BATCH_OPTIONS, isBatchRig, runBatchRig } from './batchCommand.ts';
 import { BENCH_DETAILS, BENCH_OPTIONS, runBench } from './benchCommand.ts';
 import type { OptionSpec, ParsedCommand } from './cliArgs.ts';
 import { EVAL_DETAILS, EVAL_OPTIONS, runEval } from './evalCommand.ts';
@@ -50,7 +51,8 @@ export const COMMANDS: Command[] = [
   {
     name: 'rig',
     summary: 'predict joints, bones and skinning weights for a model; write a rigged GLB',
-    usage: '[MODEL [MODEL_RESOURCES...]] --out OUT.glb   (no MODEL: the built-in sample)',
+    usage: '[MODEL [MODEL_RESOURCES...]] --out OUT.glb   (no MODEL: the built-in sample)\n'
+      + '       rignet rig DIR|MODEL... --out OUT_DIR [--jobs N] [--shard I/N] [--force]   (many files)',
     details: [
       '  -o, --out FILE        the rigged GLB to write',
       `  --bandwidth H         mean-shift bandwidth (level of detail; default ${DEFAULT_BANDWIDTH ?? 'the learnt one'}, chosen on val)`,
@@ -60,6 +62,7 @@ export const COMMANDS: Command[] = [
       '  --json FILE           write a summary: vertex and joint counts, seconds per stage',
       SKIN_DETAIL,
       ...PROFILE_DETAILS,
+      ...BATCH_DETAILS,
     ],
     options: {
       ...common,
@@ -71,8 +74,9 @@ export const COMMANDS: Command[] = [
       up: { type: 'string' },
       json: { type: 'string' },
       ...PROFILE_OPTIONS,
+      ...BATCH_OPTIONS,
     },
-    run: runRig,
+    run: (args) => (isBatchRig(args) ? runBatchRig(args) : runRig(args)),
   },
   {
     name: 'skin',

@@ -3,6 +3,7 @@
  * rig: any rig already in the input is ignored; the whole pipeline runs.
  * skin: the input's own skeleton is kept and only the weights are predicted.
  * --profile avatar | mixamo | vrm writes the avatar-tool file instead (avatar/avatarExport.ts).
+ * Many files or a directory at once: batchCommand.ts (each file through rigToFile, in workers).
  */
 import { readFile } from 'node:fs/promises';
 import { basename } from 'node:path';
@@ -11,7 +12,9 @@ import { AVATAR_PROFILES, exportAvatar, type AvatarExport, type AvatarExportRequ
 import { motionFromFile } from '../avatar/modelClip.ts';
 import { BUILT_IN_CLIPS, type BuiltInClip } from '../avatar/proceduralClips.ts';
 import { RigError } from '../base/rigError.ts';
+import type { RigResult } from '../base/types.ts';
 import { formatIssues, validateGlb } from '../export/validateGlb.ts';
+import type { ModelFile } from '../load/loadModel.ts';
 import { readSkeleton } from '../load/readSkeleton.ts';
 import { networkRigger, type Rigger } from '../pipeline/rigger.ts';
 import { glbWriter, rigModelFile, type RigWriter } from '../pipeline/rigModelFile.ts';
@@ -33,7 +36,7 @@ function outPath(command: string, args: ParsedCommand): string {
 }
 
 /** --profile and its options; null for the plain GLB. */
-async function avatarRequest(command: string, args: ParsedCommand): Promise<AvatarExportRequest | null> {
+export async function avatarRequest(command: string, args: ParsedCommand): Promise<AvatarExportRequest | null> {
   const v = args.values;
   const profile = v.profile;
   if (profile === undefined || profile === 'glb') {
@@ -72,7 +75,7 @@ async function avatarRequest(command: string, args: ParsedCommand): Promise<Avat
   return request;
 }
 
-function rigOptions(args: ParsedCommand): RigOptions {
+export function rigOptions(args: ParsedCommand): RigOptions {
   const v = args.values;
   return {
     // Unset options stay undefined, so the library's defaults (clusteringDefaults.ts) apply.
@@ -96,17 +99,36 @@ function upOption(up: unknown): UpAxis | undefined {
   return up as UpAxis;
 }
 
-/** Rigs the model (plain GLB or an avatar profile), checks the file, writes it and the summary. */
-async function writeRig(out: string, args: ParsedCommand, inputs: string[], rigger: Rigger, started: number,
-  avatar: AvatarExportRequest | null): Promise<number> {
+/** What `rignet rig --json` writes for one model (and what a batch line is made from). */
+export interface RigSummary {
+  input: string;
+  output: string;
+  vertices: number;
+  faces: number;
+  joints: number;
+  profile?: AvatarProfile;
+  humanoid?: boolean;
+  labels?: number;
+  seconds: RigResult['seconds'] & { total: number };
+  warnings: string[];
+  problems: (RigResult['findings'][number] & { jointNames: string[] })[];
+}
+
+/**
+ * Rigs the model's files (plain GLB or an avatar profile), checks the GLB, writes it to `out`
+ * with `write` and returns the summary. Prints nothing: the single-file and the batch form each
+ * report it their own way.
+ */
+export async function rigToFile(out: string, files: ModelFile[], rigger: Rigger, started: number,
+  avatar: AvatarExportRequest | null, write: (path: string, data: ArrayBuffer) => Promise<void> = writeOutput): Promise<RigSummary> {
   let made: AvatarExport | undefined;
-  const write: RigWriter = avatar
+  const writer: RigWriter = avatar
     ? async (opened, result) => {
       made = await exportAvatar(opened.model.object, result, opened.mesh, avatar);
       return { rigged: made.rigged, bytes: made.bytes, warnings: made.notes };
     }
     : glbWriter({ influences: 4 });
-  const rigged = await rigModelFile(await readModelFiles(inputs), rigger, { parse: parseQuietly, write });
+  const rigged = await rigModelFile(files, rigger, { parse: parseQuietly, write: writer });
   const { result, warnings } = rigged;
   if (!made) {
     const validation = await validateGlb(rigged.bytes);
@@ -114,12 +136,9 @@ async function writeRig(out: string, args: ParsedCommand, inputs: string[], rigg
       throw new RigError('validate', 'INVALID_GLB', `the exported GLB fails the glTF validator: ${formatIssues(validation.messages.filter((i) => i.severity === 'error')).split('\n')[0]}`);
     }
   }
-  await writeOutput(out, rigged.bytes);
-  for (const w of warnings) process.stderr.write(`warning: ${w}\n`);
-  // Of the rig's own skeleton (an avatar export re-fits it; its findings are still the cause).
-  for (const f of result.findings) process.stderr.write(`problem: ${f.message}\n`);
+  await write(out, rigged.bytes);
   const profile = made ? { profile: avatar!.profile, humanoid: made.avatar.humanoid, labels: made.avatar.labels.filter(Boolean).length } : {};
-  const summary = {
+  return {
     input: rigged.model.fileName,
     output: out,
     vertices: result.mesh.positions.length / 3,
@@ -128,8 +147,17 @@ async function writeRig(out: string, args: ParsedCommand, inputs: string[], rigg
     ...profile,
     seconds: { ...result.seconds, total: (performance.now() - started) / 1000 },
     warnings,
+    // Of the rig's own skeleton (an avatar export re-fits it; its findings are still the cause).
     problems: result.findings.map((f) => ({ ...f, jointNames: f.joints.map((j) => result.skeleton.names[j]) })),
   };
+}
+
+/** Rigs the model at `inputs` (a model and its side files), writes it and prints the summary. */
+async function writeRig(out: string, args: ParsedCommand, inputs: string[], rigger: Rigger, started: number,
+  avatar: AvatarExportRequest | null): Promise<number> {
+  const summary = await rigToFile(out, await readModelFiles(inputs), rigger, started, avatar);
+  for (const w of summary.warnings) process.stderr.write(`warning: ${w}\n`);
+  for (const p of summary.problems) process.stderr.write(`problem: ${p.message}\n`);
   if (typeof args.values.json === 'string') await writeOutput(args.values.json, JSON.stringify(summary, null, 2) + '\n');
   process.stdout.write(`${out}: ${summary.joints} joints, ${summary.vertices} vertices, ${summary.seconds.total.toFixed(2)} s\n`);
   return 0;
