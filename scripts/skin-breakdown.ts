@@ -13,7 +13,10 @@
  * given, rn_skin_features); (b) the pruning of influences below SKIN_RELATIVE_THRESHOLD x the
  * vertex's largest: the same network run post-processed at lower thresholds (skinField /
  * skinInfluences of web/src/rig/predictSkin.ts). Two experiments on the same network, measured, not
- * adopted: fewer smoothing passes, and virtual end joints after the leaf bones (withLeafTails).
+ * adopted: fewer smoothing passes, and virtual end joints after the leaf bones (withLeafTails). (A
+ * tail reaching 0.8 of the way from the leaf to the surface along its bone, by ray cast, read CC0
+ * P / R / L1 85.7 / 54.7 / 0.613 against 82.2 / 52.6 / 0.737, but val.txt 76.5 / 76.2 / 0.526 against
+ * 80.9 / 78.8 / 0.439 (`rignet eval --methods rignet`): the network was trained on leaves as points.)
  *
  *   npx tsx scripts/skin-breakdown.ts [--data DIR] [--md FILE] [--list FILE] [--limit N] [--joints deforming|all]
  *
@@ -24,6 +27,7 @@
  * model's scored vertices), so a kind's L1 contributions add up to the data set's avg L1.
  */
 import { existsSync, writeFileSync } from 'node:fs';
+import type { SkinInfluences } from '../web/src/base/types.ts';
 import { dataPath } from '../tests/fixtures/sharedData.ts';
 import { datasetEntries, type DatasetEntry } from '../web/src/cli/evalDataset.ts';
 import { openModelFiles } from '../web/src/cli/modelFiles.ts';
@@ -37,6 +41,7 @@ import { influencePrecisionRecall, INFLUENCE_THRESHOLD, type SkinningMetrics } f
 import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
 import { heatField } from '../web/src/rig/boneHeatSkinning.ts';
 import { skinInfluences } from '../web/src/rig/predictSkin.ts';
+import { makePiecesRigid } from '../web/src/rig/rigidPieces.ts';
 import { preprocess, toNetFrame } from '../web/src/rig/preprocess.ts';
 import { skinFieldOf } from '../web/src/rig/rig.ts';
 import { SKIN_RELATIVE_THRESHOLD, SKIN_SMOOTHING_ITERATIONS } from '../web/src/rig/skinningDefaults.ts';
@@ -152,7 +157,9 @@ for (const { name, path } of entries) {
     const field = await skinFieldOf(env, prepared, skeleton);
     const hField = heatField(env.core, prepared, netJoints, parents);
     const dense = (inf: Parameters<typeof denseWeights>[0]) => denseWeights(inf, nV, nJ, { vertexMap: prepared.vertexMap });
-    const oursAtT = THRESHOLDS.map((t) => dense(skinInfluences(env.core, prepared, field, { relativeThreshold: t })));
+    // The pipeline's last step too: separate rigid pieces bound to one bone (rigidPieces.ts).
+    const rigidOf = (inf: SkinInfluences) => makePiecesRigid(env.core, { positions: prepared.normalized, faces: prepared.mesh.faces }, netJoints, parents, inf);
+    const oursAtT = THRESHOLDS.map((t) => dense(rigidOf(skinInfluences(env.core, prepared, field, { relativeThreshold: t }))));
     const heatAtT = THRESHOLDS.map((t) => dense(skinInfluences(env.core, prepared, hField, { smoothingIterations: 0, relativeThreshold: t })));
     for (let i = 0; i < ours.length; i++) maxPipelineDifference = Math.max(maxPipelineDifference, Math.abs(ours[i] - oursAtT[DEFAULT_T]![i]));
 
@@ -195,14 +202,14 @@ for (const { name, path } of entries) {
     // Experiments on the same network: fewer smoothing passes; virtual tails on the leaf bones
     // (their columns added back to the leaf's before the post-processing); `weighted`: the
     // reference's knowledge of which leaves deform (an oracle variant; on a deforming subset every leaf does).
-    const experiments: Float32Array[] = SMOOTHING.map((n) => dense(skinInfluences(env.core, prepared, field, { smoothingIterations: n })));
+    const experiments: Float32Array[] = SMOOTHING.map((n) => dense(rigidOf(skinInfluences(env.core, prepared, field, { smoothingIterations: n }))));
     for (const { factor, weightedOnly } of TAILS) {
       const tailed = withLeafTails(skeleton.joints, parents, factor, weightedOnly ? weighted : undefined);
       const nT = tailed.parents.length;
       const f = await skinFieldOf(env, prepared, { joints: tailed.joints, parents: tailed.parents, root: skeleton.root, names: [] });
       const nNet = f.weights.length / nT, merged = new Float32Array(nNet * nJ);
       for (let v = 0; v < nNet; v++) for (let j = 0; j < nT; j++) merged[v * nJ + tailed.owner[j]!] += f.weights[v * nT + j]!;
-      experiments.push(dense(skinInfluences(env.core, prepared, { weights: merged, jointCount: nJ })));
+      experiments.push(dense(rigidOf(skinInfluences(env.core, prepared, { weights: merged, jointCount: nJ }))));
     }
 
     // The skin network's candidates: the k nearest bones by volumetric geodesic distance per net vertex.
