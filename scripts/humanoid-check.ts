@@ -61,5 +61,7 @@ if (mdFile) {
     'For each CC0 game character: is its own skeleton (the deforming joints, weights predicted for it by the skin network) read as a biped with arms by the avatar path (web/src/avatar: rest-pose fixes, cleanup, detectHumanoid), and is the skeleton the networks predict for the bare mesh? A humanoid gets VRM and Mixamo bone names, the Mixamo and VRM exports and the humanoid clips; the others get descriptive names (`tail_1`, `wing_L_2`). The reason given for a predicted skeleton that is not read as a humanoid is the detection\'s own (the app shows it too).', '',
     `**${summary}.**`, '',
     ...lines, '',
+    '## The humanoid body fit', '',
+    'The humanoids whose predicted skeleton is not read as one (and any character the user declares a biped) can get the humanoid body fitted to the mesh instead (web/src/avatar/fitHumanoid.ts, fittedAvatar.ts). Its joint errors against each CC0 humanoid\'s own rig, beside the predicted path\'s, are in docs/AVATAR-FIT.md: `npx tsx scripts/humanoid-fit-check.ts --md docs/AVATAR-FIT.md`.', '',
   ].join('\n'));
 }

@@ -1,0 +1,71 @@
+/**
+ * fittedAvatar: the avatar path with the humanoid body fit (fitHumanoid.ts) in place of the
+ * predicted skeleton. A character the detection does not read as a humanoid gets the fit when the
+ * caller declares it a biped (the user's "this is a biped"); one it does read gets the fit when
+ * asked (`fit: 'always'`), pulled towards the predicted joints that agree with it, and the
+ * comparison of the two per body bone either way, so the app can show how far today's rig is from
+ * the fitted one. The fitted skeleton is skinned by the skin network (or bone heat) and goes
+ * through prepareAvatar like any rig, so the exports (Mixamo, VRM) and the clips take it as is.
+ */
+import type { RigResult } from '../base/types.ts';
+import { rig as rigMesh, skin, type RigEnvironment } from '../rig/rig.ts';
+import type { SkinMethod } from '../rig/boneHeatSkinning.ts';
+import { inputFrameRig, prepareAvatar, type AvatarOptions, type AvatarRig } from './avatarRig.ts';
+import { FIT_JOINTS, fitHumanoid, type HumanoidFit } from './fitHumanoid.ts';
+import type { HumanBoneName } from './humanoidLabels.ts';
+
+export interface FittedAvatarOptions extends AvatarOptions {
+  /** 'biped' (default): fit when the detection does not read a humanoid and the caller declares
+   * the character a biped (`biped: true`); 'always': fit every character declared a biped or read
+   * as a humanoid; 'never': today's path only. */
+  fit?: 'biped' | 'always' | 'never';
+  /** The caller (the user) says the character is a biped, whatever the detection reads. */
+  biped?: boolean;
+  /** How the fitted skeleton is skinned (default: the skin network). */
+  weights?: SkinMethod;
+}
+
+export interface FittedAvatar {
+  /** The avatar to use: the fitted one when a fit was made, else today's. */
+  avatar: AvatarRig;
+  /** Today's path: the input rig through prepareAvatar. */
+  predicted: AvatarRig;
+  /** The fit, input frame; null when none was made. */
+  fit: HumanoidFit | null;
+  /** Per body bone both have: the distance between the fitted and the predicted joint, fraction of the height. */
+  comparison: Partial<Record<HumanBoneName, number>>;
+  notes: string[];
+}
+
+/** `input`: a rig of the character (the pipeline's, input frame). */
+export async function fittedAvatar(env: RigEnvironment, input: RigResult, options: FittedAvatarOptions = {}): Promise<FittedAvatar> {
+  const predicted = prepareAvatar(input, options);
+  const mode = options.fit ?? 'biped';
+  const wanted = mode === 'always' ? predicted.humanoid || options.biped === true : mode === 'biped' && !predicted.humanoid && options.biped === true;
+  if (!wanted) return { avatar: predicted, predicted, fit: null, comparison: {}, notes: [] };
+
+  const back = predicted.humanoid ? inputFrameRig(predicted, input).skeleton : null;
+  const fit = fitHumanoid(env.core, input.mesh, back ? { predicted: { skeleton: back, labels: predicted.labels } } : {});
+  const skinned = await skin(env, input.mesh, fit.skeleton, undefined, '+y', options.weights ?? 'network');
+  // skin() saw input.mesh as its input: compose its vertex map with the input's.
+  const vertexMap = input.vertexMap.map((v) => (v >= 0 ? skinned.vertexMap[v]! : -1));
+  const avatar = prepareAvatar({ ...skinned, vertexMap, warnings: [...input.warnings, ...skinned.warnings] }, options);
+  const notes = [...fit.notes, predicted.humanoid ? 'fitted the humanoid body to the mesh' : 'declared a biped: fitted the humanoid body to the mesh'];
+  return { avatar, predicted, fit, comparison: back ? compare(fit, back.joints, predicted.labels) : {}, notes };
+}
+
+/** The networks' rig of a mesh, then fittedAvatar: the whole path for a bare mesh. */
+export async function rigFittedAvatar(env: RigEnvironment, input: RigResult['mesh'], options: FittedAvatarOptions = {}): Promise<FittedAvatar> {
+  return fittedAvatar(env, await rigMesh(env, input), options);
+}
+
+function compare(fit: HumanoidFit, joints: Float32Array, labels: (HumanBoneName | null)[]): Partial<Record<HumanBoneName, number>> {
+  const out: Partial<Record<HumanBoneName, number>> = {};
+  FIT_JOINTS.forEach(({ bone }, i) => {
+    const j = bone ? labels.indexOf(bone) : -1;
+    if (!bone || j < 0) return;
+    const d = Math.hypot(...[0, 1, 2].map((k) => fit.skeleton.joints[3 * i + k]! - joints[3 * j + k]!));
+    out[bone] = d / fit.height;
+  });
+  return out;
+}
