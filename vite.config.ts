@@ -1,6 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { defineConfig, type Plugin } from 'vite';
+import { defaultClientConditions, defineConfig, type Plugin } from 'vite';
 import { contentSecurityPolicyMeta } from './web/contentSecurityPolicy.ts';
 
 const repoRoot = fileURLToPath(new URL('.', import.meta.url));
@@ -42,6 +42,13 @@ export default defineConfig({
   base: './',
   publicDir: 'public',
   assetsInclude: ['**/*.wasm', '**/*.onnx', '**/*.glb'],
+  resolve: {
+    // onnxruntime-web/wasm's default build embeds its runtime's loader, whose
+    // new URL('ort-wasm-simd-threaded.wasm', import.meta.url) makes vite emit a second, hashed copy
+    // of the 14 MB binary that is never requested (wasmPaths points at ort/). This build loads both
+    // files from wasmPaths instead.
+    conditions: ['onnxruntime-web-use-extern-wasm', ...defaultClientConditions],
+  },
   server: {
     port: 5173,
     headers: isolationHeaders,

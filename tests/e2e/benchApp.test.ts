@@ -1,6 +1,7 @@
 // The app path of `rignet bench --browser` (browserBenchRunner.ts runApp): a bench input written as
 // a .glb is given to the app's file picker from disk, rigged with the real networks in the app's
-// worker and drawn, and the renderer's sampled peak memory is reported for each step. Small input
+// worker (its networks loaded as the page opened) and drawn, and the renderer's sampled peak memory
+// is reported for each step. Small input
 // (1K vertices): this checks the measurement works with the app as it is, not the figures.
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
@@ -32,11 +33,10 @@ describe('bench: the app on a dropped file', () => {
     expect(app.joints).toBeGreaterThan(1);
     expect(app.openMs).toBeGreaterThan(0);
     expect(app.rigMs).toBeGreaterThan(0);
-    // Peaks so far: they only grow, and the page with its worker takes tens of MiB at least.
-    expect(app.startedMiB).toBeGreaterThan(50);
+    // Peaks so far: they only grow. The first is the page with its worker, which loaded the core and
+    // the networks as the page opened (runApp waits for that): a hundred MiB at least.
+    expect(app.startedMiB).toBeGreaterThan(100);
     expect(app.openedMiB).toBeGreaterThanOrEqual(app.startedMiB);
     expect(app.peakMiB).toBeGreaterThanOrEqual(app.openedMiB);
-    // Rigging starts the worker (core and networks): the peak rises past the opened page's.
-    expect(app.peakMiB).toBeGreaterThan(app.openedMiB + 20);
   }, 200_000);
 });

@@ -136,6 +136,13 @@ const FAILING: Record<'crash' | 'oom' | 'die', string> = {
   die: failing('self.close();'),
 };
 
+/** Every stand-in has its "networks" at once: a warm-up (the page sends one when it opens) is answered
+ * straight away, as the real worker does once it has loaded them. */
+const WARM = String.raw`
+const answerRequest = self.onmessage;
+self.onmessage = (e) => (e.data.type === 'warm' ? self.postMessage({ type: 'warm', id: e.data.id }) : answerRequest(e));
+`;
+
 /** Serves a stand-in in place of rigWorker.ts on this page; `kind` is asked on each load of the worker. */
 export async function routeStubWorker(page: Page, kind: () => StubWorkerKind): Promise<void> {
   await page.route(/rigWorker\.ts/, (route) => route.fulfill({
@@ -146,6 +153,6 @@ export async function routeStubWorker(page: Page, kind: () => StubWorkerKind): P
 }
 
 export function stubWorkerSource(kind: StubWorkerKind): string {
-  if (kind === 'crash' || kind === 'oom' || kind === 'die') return CHAIN + FAILING[kind];
-  return kind === 'chain' ? CHAIN : kind === 'flagged' ? FLAGGED_FINDINGS + CHAIN : kind === 'hang' ? HANG : FAIL;
+  if (kind === 'crash' || kind === 'oom' || kind === 'die') return CHAIN + FAILING[kind] + WARM;
+  return (kind === 'chain' ? CHAIN : kind === 'flagged' ? FLAGGED_FINDINGS + CHAIN : kind === 'hang' ? HANG : FAIL) + WARM;
 }

@@ -1,7 +1,8 @@
 // The benchmark report: one row per size with the stage medians, core calls grouped by stage with
-// the rest of each stage ("not core"), and wasm beside native for the core steps.
+// the rest of each stage ("not core"), wasm beside native for the core steps, and the first rig
+// after navigation.
 import { describe, expect, it } from 'vitest';
-import { formatBenchMarkdown } from '../../../web/src/bench/benchReport';
+import { formatBenchMarkdown, formatFirstRigSection } from '../../../web/src/bench/benchReport';
 
 const size = (target: number, vertices: number) => ({
   target, vertices, faces: 2 * vertices, runs: 3, joints: 21,
@@ -51,7 +52,7 @@ describe('bench report', () => {
 
   it("states the app path's peak: the app opened, the file shown, the rig drawn", () => {
     const browser = {
-      userAgent: 'HeadlessChrome', crossOriginIsolated: true, ortThreads: 2, environmentReadyMs: 3900, firstRigMs: 6400, firstRigVertices: 4968,
+      userAgent: 'HeadlessChrome', crossOriginIsolated: true, ortThreads: 2,
       sizes: [{ ...size(100000, 100000), memoryMiB: 370.2 }], notes: ['served by vite'],
       app: {
         fileName: 'bench-100000.glb', fileBytes: 4800956, viewport: '1280 x 800', vertices: 100000, triangles: 199996, joints: 39,
@@ -60,13 +61,28 @@ describe('bench report', () => {
     };
     const out = formatBenchMarkdown({ header: ['# Benchmarks'], artefacts: [], browser, notes: [] });
     expect(out).toContain('### The app on a dropped 100,000-vertex file');
-    expect(out).toContain('opens the app (index.html, viewport 1280 x 800: it shows the built-in sample)');
+    expect(out).toContain('opens the app (index.html, viewport 1280 x 800: it shows the built-in sample while its worker loads the networks, which is waited for)');
     expect(out).toContain('bench-100000.glb (100,000 vertices, 199,996 triangles, 4.58 MiB;');
-    expect(out).toContain('| app opened, sample shown | – | 197 |');
+    expect(out).toContain('| app opened, sample shown, networks loaded | – | 197 |');
     expect(out).toContain('| file read, parsed, shown | 742 | 220 |');
     expect(out).toContain('| rigged, rig built and drawn | 8953 | **451** |');
     expect(out).toContain("Besides the page: Chromium's GPU process (WebGL drawn in software, SwiftShader, as --disable-gpu makes it) peaked at 186 MiB.");
     // The stage rows stay, the app section after them.
     expect(out.indexOf('| 100,000 | 100,000 |')).toBeLessThan(out.indexOf('### The app on'));
+  });
+
+  it('gives the first rig after navigation as the median visit, each visit with its milestones, before the browser pipeline', () => {
+    const visit = (rigShownMs: number) => ({
+      modelShownMs: 640, networksReadyMs: 1850, clickMs: 660, rigShownMs, joints: 22, status: 'Rigged: 22 joints in 1.9 s (1.1 s of it loading the networks).',
+    });
+    const firstRig = { visits: [visit(2600), visit(2410), visit(2480)], rigShownMs: 2480, viewport: '1280 x 800', loadAverage: [0.52, 1.4, 2] };
+    const browser = { userAgent: 'HeadlessChrome', crossOriginIsolated: true, ortThreads: 2, sizes: [], notes: [] };
+    const out = formatBenchMarkdown({ header: ['# Benchmarks'], artefacts: [], firstRig, browser, notes: [] });
+    expect(out).toContain('## First rig after navigation\n\n**2.48 s** (the median of 3 visits) from navigation start to the rig of the built-in sample drawn');
+    expect(out).toContain('load average 0.52 / 1.40 / 2.00 (1 / 5 / 15 min)');
+    expect(out).toContain('| 2 | 0.64 | 1.85 | 0.66 | **2.41** | 22 | Rigged: 22 joints in 1.9 s (1.1 s of it loading the networks). |');
+    expect(out.indexOf('## First rig after navigation')).toBeLessThan(out.indexOf('## Pipeline in headless Chromium'));
+    // On its own (`rignet bench first-rig`), with the run's facts under the heading.
+    expect(formatFirstRigSection(firstRig, ['- command: `rignet bench first-rig`']).slice(0, 3)).toEqual(['## First rig after navigation', '', '- command: `rignet bench first-rig`']);
   });
 });

@@ -153,9 +153,10 @@ describe.skipIf(!haveModels)('rignet rig / skin (needs models/onnx/*.onnx)', () 
 
   it('skin refuses a skeleton whose weights would pass the memory budget, with one error line saying why', async () => {
     const input = join(dir, 'many-joints.glb'), out = join(dir, 'many-joints-out.glb');
-    writeFileSync(input, new Uint8Array(await chainRiggedGlb(200, 200, 4000))); // 40,002 vertices x 4,000 joints
+    // 160,002 vertices x 4,000 joints: 8 bytes of core heap per weight entry pass the core's 4 GiB.
+    writeFileSync(input, new Uint8Array(await chainRiggedGlb(400, 400, 4000)));
     const r = rignet('skin', input, '-o', out);
-    expect(r.stderr).toBe('error: 4000 joints for 40,002 vertices: the skinning weights would need 611 MiB per copy (at most 512 MiB); decimate the mesh, or use a skeleton with fewer joints\n');
+    expect(r.stderr).toMatch(/^error: not enough memory for this mesh \(160,002 vertices, 320,000 triangles\): the skinning stage \(the weights of 160,002 vertices x 4000 joints\) would need about [\d,]+ MiB of the geometry core's wasm memory, more than the 4,096 MiB allowed; decimate the mesh to at most [\d,]+ vertices first, or use fewer joints\n$/);
     expect(r.code).toBe(2);
     expect(existsSync(out)).toBe(false);
   }, 120_000);

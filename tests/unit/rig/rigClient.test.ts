@@ -123,6 +123,39 @@ describe('RigClient: a lost worker is replaced', () => {
   });
 });
 
+describe('RigClient: the warm-up', () => {
+  it('starts the worker loading, resolves once it answers, and a request sent meanwhile goes to the same worker', async () => {
+    const { c, workers } = client();
+    expect(c.ready).toBe(false);
+    const warm = c.warm();
+    expect(workers.length).toBe(1);
+    const w = workers[0]!;
+    expect(w.last()).toEqual({ type: 'warm', id: 1 });
+    const rig = c.rig(MESH);  // before the networks are ready: it waits for the same load, in the same worker
+    expect(workers.length).toBe(1);
+    expect(c.ready).toBe(false);
+    w.send({ type: 'warm', id: 1 });
+    await expect(warm).resolves.toBeUndefined();
+    expect(c.ready).toBe(true);
+    w.send({ type: 'rig', id: 2, result: RESULT });
+    await expect(rig).resolves.toBe(RESULT);
+  });
+
+  it('a request answered counts as ready too; a lost worker is not, and a failed warm-up is not', async () => {
+    const { c, workers } = client();
+    await nextSucceeds(c, workers, 1);
+    expect(c.ready).toBe(true);
+    const warm = c.warm();
+    c.cancel();
+    expect((await failure(warm)).code).toBe('CANCELLED');
+    expect(c.ready).toBe(false);
+    const again = c.warm();
+    workers[1]!.send({ type: 'warm', id: workers[1]!.last().id, error: { stage: 'load', code: 'MODEL_MISSING', message: 'joint.onnx: HTTP 404' } });
+    expect((await failure(again)).code).toBe('MODEL_MISSING');
+    expect(c.ready).toBe(false);
+  });
+});
+
 describe('RigClient: allocation failures are OUT_OF_MEMORY, however they read', () => {
   const replies: [string, string][] = [
     ['RN_ERR_OUT_OF_MEMORY', 'rn_closest_points: out of memory'],

@@ -1,7 +1,8 @@
 // Big inputs must work or be refused within bounded time and memory, with a message that says why.
 // Measured here and recorded in docs/ROBUSTNESS.md: a 1M-vertex closed sphere through preprocess
 // (library, no networks) and through `rignet rig` (needs the networks), the cost growth from 250K
-// to 1M vertices (an O(V^2) step would show as 16x), and the refusal above MAX_INPUT_VERTICES.
+// to 1M vertices (an O(V^2) step would show as 16x), and the refusals of the memory estimate
+// (web/src/rig/memoryEstimate.ts): above MAX_INPUT_VERTICES, a 5M-triangle input, too many weights.
 import { execFile } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -13,7 +14,8 @@ import { loadCore } from '../../../web/src/core/loadCore.ts';
 import type { RignetCore } from '../../../web/src/core/rignetCore.ts';
 import { DEFAULT_FEATURES } from '../../../web/src/nets/netSession.ts';
 import type { Nets } from '../../../web/src/nets/netSession.ts';
-import { clusterJoints, MAX_WEIGHT_ENTRIES } from '../../../web/src/rig/clusterJoints.ts';
+import { clusterJoints, jointCountProblem } from '../../../web/src/rig/clusterJoints.ts';
+import { DEFAULT_MEMORY_BUDGET } from '../../../web/src/rig/memoryEstimate.ts';
 import { MAX_INPUT_VERTICES, preprocess } from '../../../web/src/rig/preprocess.ts';
 import { skin } from '../../../web/src/rig/rig.ts';
 import { box, glbOf, sampleMesh, subdivide, uvSphere } from '../../fixtures/badInputs.ts';
@@ -40,20 +42,44 @@ function timed<T>(run: () => T): { value: T; ms: number } {
 }
 
 describe('large meshes through the library (no networks)', () => {
-  it(`refuses more than ${MAX_INPUT_VERTICES.toLocaleString('en')} vertices at once, saying how many`, () => {
-    const positions = new Float32Array((MAX_INPUT_VERTICES + 1) * 3);
-    const { value: error, ms } = timed(() => {
-      try {
-        preprocess(core, { positions, faces: Int32Array.of(0, 1, 2) }, DEFAULT_FEATURES);
-      } catch (e) {
-        return e as RigError;
-      }
-      return undefined;
-    });
+  /** A mesh of nV vertices and 2 nV triangles, never looked at: the refusal comes first. */
+  const counted = (nV: number) => ({ positions: new Float32Array(nV * 3), faces: new Int32Array(nV * 6) });
+  const refusal = (mesh: { positions: Float32Array; faces: Int32Array }) => timed(() => {
+    try {
+      preprocess(core, mesh, DEFAULT_FEATURES);
+    } catch (e) {
+      return e as RigError;
+    }
+    return undefined;
+  });
+
+  it(`refuses more than ${MAX_INPUT_VERTICES.toLocaleString('en')} vertices (the default budget's most) before any work, saying why and how far to decimate`, () => {
+    const { value: error, ms } = refusal(counted(MAX_INPUT_VERTICES + 1000));
+    expect(error).toBeInstanceOf(RigError);
+    expect(error!.stage).toBe('preprocess');
+    expect(error!.code).toBe('TOO_LARGE');
+    const n = (MAX_INPUT_VERTICES + 1000).toLocaleString('en');
+    expect(error!.message).toMatch(new RegExp(`^not enough memory for this mesh \\(${n} vertices, [\\d,]+ triangles\\): the \\w+ stage \\(.+\\) would need about [\\d,]+ MiB .+, more than the 3,072 MiB allowed; decimate the mesh to at most ${MAX_INPUT_VERTICES.toLocaleString('en')} vertices first`));
+    expect(ms).toBeLessThan(100);
+    expect(MAX_INPUT_VERTICES).toBeGreaterThan(1_000_000); // the 1M-vertex inputs below pass
+  });
+
+  it('refuses a 5M-triangle input under the default budget before any work, and not under a larger one', () => {
+    const mesh = counted(2_500_000);
+    const { value: error, ms } = refusal(mesh);
     expect(error).toBeInstanceOf(RigError);
     expect(error!.code).toBe('TOO_LARGE');
-    expect(error!.message).toBe('the mesh has 2,000,001 vertices; at most 2,000,000 are accepted (decimate it first)');
-    expect(ms).toBeLessThan(100);
+    expect(error!.message).toMatch(/^not enough memory for this mesh \(2,500,000 vertices, 5,000,000 triangles\): the preprocess stage \(repair and simplification of the full mesh\) would need about [\d,]+ MiB in all .*decimate the mesh to at most [\d,]+ vertices first/);
+    expect(ms).toBeLessThan(500);
+    // With 16 GiB for the run the estimate fits (the core's heap, 4 GiB at most, is the limit
+    // then); the work then starts: the all-zero mesh is degenerate.
+    let error16: unknown;
+    try {
+      preprocess(core, mesh, DEFAULT_FEATURES, { memoryBudget: { ...DEFAULT_MEMORY_BUDGET, totalBytes: 16 * 2 ** 30 } });
+    } catch (e) {
+      error16 = e;
+    }
+    expect((error16 as RigError).code).not.toBe('TOO_LARGE');
   });
 
   it('preprocesses 1M vertices within the worker limit and 1.5 GB of wasm memory, and grows linearly', () => {
@@ -72,35 +98,47 @@ describe('large meshes through the library (no networks)', () => {
 });
 
 describe('the skinning memory budget (no networks)', () => {
-  it(`refuses joints whose dense #V x #J weights would pass ${MAX_WEIGHT_ENTRIES / 2 ** 20}M entries, naming the sizes`, () => {
+  it('refuses joints whose weights would not fit the budget, at the joints stage, naming the skinning stage', () => {
     const b = box([-0.5, 0, -0.5], [0.5, 1, 0.5]);
-    // A joint field of 70 tight, well separated clusters inside the box (what the network gives
-    // a busy mesh), and a full-resolution mesh of 2M vertices behind the network mesh.
+    // A network mesh behind a 300K-vertex input whose preprocessing (the simplification's ~480 MiB
+    // of core heap) fitted a 512 MiB core budget; 190 joints' weights (8 bytes a vertex and joint:
+    // ~560 MiB of heap with the rest) do not.
+    const net = { positions: b.positions, faces: b.faces, oneRing: new Int32Array(0), geoNeighbors: new Int32Array(0), surface: new Float32Array(0),
+      fullVertices: 300_000, fullFaces: 600_000, memoryBudget: { coreHeapBytes: 512 * 2 ** 20, totalBytes: 8 * 2 ** 30 } };
+    expect(jointCountProblem(64, net)).toBeNull();
+    const error = jointCountProblem(190, net)!;
+    expect(error).toBeInstanceOf(RigError);
+    expect(error.stage).toBe('joints');
+    expect(error.code).toBe('TOO_LARGE');
+    expect(error.message).toMatch(/^not enough memory for this mesh \(300,000 vertices, 600,000 triangles\): the skinning stage \(the weights of 300,000 vertices x 190 joints\) would need about [\d,]+ MiB of the geometry core's wasm memory, more than the 512 MiB allowed; decimate the mesh to at most [\d,]+ vertices first, or raise the bandwidth or the density threshold for fewer joints$/);
+    // The default budget takes them (the core may grow to 4 GiB).
+    expect(jointCountProblem(190, { ...net, memoryBudget: undefined })).toBeNull();
+    // clusterJoints makes the same check on the joints it finds.
     const side = 5, displaced: number[] = [];
     for (let k = 0; k < 70; k++) for (let r = 0; r < 4; r++) {
       displaced.push(-0.4 + 0.2 * (k % side), 0.1 + 0.2 * (Math.floor(k / side) % side) - 0.001 * r, -0.4 + 0.2 * Math.floor(k / 25));
     }
-    const n = displaced.length / 3;
-    const net = { positions: b.positions, faces: b.faces, oneRing: new Int32Array(0), geoNeighbors: new Int32Array(0), surface: new Float32Array(0), fullVertices: 2_000_000 };
-    const field = { displaced: Float32Array.from(displaced), attention: new Float32Array(n).fill(1), bandwidth: 0.02 };
-    expect(clusterJoints(core, { ...net, fullVertices: 1000 }, field, { symmetry: false })).toHaveLength(70 * 3);
-    expect(() => clusterJoints(core, net, field, { symmetry: false })).toThrow(
-      '70 joints for 2,000,000 vertices: the skinning weights would need 535 MiB per copy (at most 512 MiB); raise the bandwidth for fewer joints, or decimate the mesh');
+    const field = { displaced: Float32Array.from(displaced), attention: new Float32Array(displaced.length / 3).fill(1), bandwidth: 0.02 };
+    expect(clusterJoints(core, net, field, { symmetry: false })).toHaveLength(70 * 3);
+    const tight = { ...net, memoryBudget: { coreHeapBytes: 4 * 2 ** 30, totalBytes: 40 * 2 ** 20 } };
+    expect(() => clusterJoints(core, tight, field, { symmetry: false })).toThrow(/^not enough memory for this mesh \(300,000 vertices, 600,000 triangles\): the networks stage/);
   });
 
-  it('skin refuses a given skeleton past the same budget, before any network runs', async () => {
+  it('skin refuses a given skeleton past the budget, before any network runs', async () => {
     const mesh = uvSphere(200, 200); // 40,002 vertices
-    const nJ = 4000; // x 40,002 = 160M entries: 611 MiB a copy
+    const nJ = 4000; // x 40,002 x 8 bytes: 1.2 GiB of core heap
     const joints = new Float32Array(3 * nJ).map((_, i) => (i % 3 === 1 ? -0.9 + (1.8 * Math.floor(i / 3)) / nJ : 0));
     const skeleton = { joints, parents: Int32Array.from({ length: nJ }, (_, j) => j - 1), names: Array.from({ length: nJ }, (_, j) => `j${j}`), root: 0 };
     // No networks: the refusal must come before any is needed (a network call would throw a TypeError).
-    const env = { core, nets: { features: DEFAULT_FEATURES } as unknown as Nets };
+    const env = { core, nets: { features: DEFAULT_FEATURES } as unknown as Nets, memory: { coreHeapBytes: 2 ** 30, totalBytes: 4 * 2 ** 30 } };
+    const started = performance.now();
     const error = await skin(env, mesh, skeleton).catch((e: unknown) => e);
+    expect(performance.now() - started).toBeLessThan(1000); // before preprocessing, too
     expect(error).toBeInstanceOf(RigError);
-    expect((error as RigError).stage).toBe('skinning');
+    expect((error as RigError).stage).toBe('preprocess');
     expect((error as RigError).code).toBe('TOO_LARGE');
-    expect((error as RigError).message).toBe(
-      '4000 joints for 40,002 vertices: the skinning weights would need 611 MiB per copy (at most 512 MiB); decimate the mesh, or use a skeleton with fewer joints');
+    expect((error as RigError).message).toMatch(
+      /^not enough memory for this mesh \(40,002 vertices, 80,000 triangles\): the skinning stage \(the weights of 40,002 vertices x 4000 joints\) would need about [\d,]+ MiB of the geometry core's wasm memory, more than the 1,024 MiB allowed; decimate the mesh to at most [\d,]+ vertices first, or use fewer joints$/);
     // Within the budget the same skeleton passes the check (and needs the networks next).
     const small = { ...skeleton, joints: joints.slice(0, 300), parents: skeleton.parents.slice(0, 100), names: skeleton.names.slice(0, 100) };
     const next = await skin(env, mesh, small).catch((e: unknown) => e);
@@ -129,7 +167,7 @@ describe.skipIf(!haveModels || !process.env.RIGNET_LARGE)('a 1.27M-vertex charac
     console.log(`rignet rig, ${mesh.positions.length / 3} vertices: exit ${r.code} in ${seconds.toFixed(1)} s, peak RSS ${peakMiB.toFixed(0)} MiB; ${r.stdout.trim()}${r.stderr.trim()}`);
     expect(r.stderr).not.toMatch(/\n\s+at |Error:/);
     if (r.code === 2) {
-      expect(r.stderr.trim()).toMatch(/^error: (\d+ joints for 1,271,298 vertices: the skinning weights would need \d+ MiB per copy|\d+ joints found \(at most 200\))/);
+      expect(r.stderr.trim()).toMatch(/^error: (not enough memory for this mesh \(1,271,298 vertices|\d+ joints found \(at most 200\))/);
     } else {
       expect(r.code, r.stderr).toBe(0);
       expect(existsSync(out)).toBe(true);

@@ -3,6 +3,8 @@
  * A load either completes and replaces the model, or fails and leaves the previous one in place
  * with the error in the status line; nothing is shown half-loaded.
  *
+ * Meanwhile the rigging worker loads the core and the networks (data-networks, rigRequests.ts).
+ *
  * document.body.dataset.state is 'loading', 'ready' or 'error' (after the frame is drawn), and
  * data-model names what is shown: the end-to-end tests wait on these.
  */
@@ -95,3 +97,6 @@ element('about-link').addEventListener('click', (e) => {
 
 const startUrl = new URLSearchParams(location.search).get('model') ?? SAMPLE_URL;
 void open(async () => [await fetchModelFile(startUrl)], startUrl.split('/').pop() ?? startUrl);
+// The worker loads the core and the networks (seconds) while the model opens and the user looks at
+// it, not after the click on Rig; from the first frame on, so the page is drawn first.
+requestAnimationFrame(() => setTimeout(() => workspace.warmUp(), 0));

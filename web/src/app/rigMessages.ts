@@ -1,9 +1,8 @@
 /**
  * The words the rigging workspace shows users: a RigError as one line naming where it happened and
- * what went wrong, run times, warnings as a sentence.
+ * what went wrong, warnings as a sentence.
  */
 import type { RigError } from '../base/rigError.ts';
-import type { RigResult } from '../base/types.ts';
 
 const STAGE_LABEL: Record<string, string> = {
   load: 'Loading', preprocess: 'Preparing the mesh', joints: 'Finding joints', connectivity: 'Connecting bones',
@@ -19,11 +18,6 @@ export function userMessage(e: RigError): string {
   if (e.code === 'WORKER_CRASHED' || e.code === 'TIMEOUT') return `${where} stopped: ${e.message}. ${kept}`;
   if (e.code === 'INTERNAL' && /\.onnx|HTTP 404/.test(e.message)) return `The rigging networks could not be loaded (${e.message}).`;
   return `${where} failed: ${e.message}`;
-}
-
-export function totalSeconds(r: RigResult): string {
-  const s = Object.values(r.seconds).reduce((a, b) => a + b, 0);
-  return s < 10 ? `${s.toFixed(1)} s` : `${Math.round(s)} s`;
 }
 
 export function warningText(warnings: string[]): string {

@@ -1,7 +1,8 @@
 /**
  * The "Rig" section of the side panel: the Rig and Cancel buttons, a progress bar per pipeline
- * stage, the message line (rigMessageLine.ts: errors name the stage and the problem, a failure
- * stays with its retry until dismissed), the "file's own rig" button, and
+ * stage (after one for loading the networks, when a request waits for them), the message line
+ * (rigMessageLine.ts: errors name the stage and the problem, a failure stays with its retry until
+ * dismissed), the "file's own rig" button, and
  * the joint detection controls that re-cluster without re-running the networks: level of detail
  * (mean-shift bandwidth h, normalised units, starting at the network's learnt h), density threshold
  * (a log slider, 1e-6 .. 1e-2) and left/right symmetry; and the model's up axis, which changes what
@@ -17,6 +18,7 @@ import type { UpAxis } from '../rig/orientation.ts';
 import type { RigOptions } from '../rig/rig.ts';
 import { steppedBandwidth } from './findingFix.ts';
 import { RigMessageLine, type MessageKind, type Retry } from './rigMessageLine.ts';
+import { formatSeconds, type StageTimes } from './rigTimes.ts';
 import type { RigControls } from './rigState.ts';
 
 export interface RigPanelEvents {
@@ -53,6 +55,8 @@ export class RigPanel {
   private readonly up = byId<HTMLSelectElement>('up-axis');
   private readonly stageList = byId<HTMLOListElement>('rig-stages');
   private readonly stageRows = new Map<StageName, HTMLElement>();
+  /** "Loading networks": shown only for a request that waits for the worker to load them. */
+  private readonly loadRow = document.querySelector<HTMLElement>('#rig-stages [data-stage="load"]')!;
   /** The learnt bandwidth of the current network rig, if any: the detail slider starts there. */
   private learnt: number | undefined;
 
@@ -96,15 +100,21 @@ export class RigPanel {
     this.detail.disabled = busy || this.learnt === undefined;
   }
 
-  /** Starts showing a request's progress; `stages`: those it will run (the others stay blank). */
-  startStages(stages: StageName[]): void {
+  /** Starts showing a request's progress; `stages`: those it will run (the others stay blank).
+   * loading: the worker may still be loading the networks: "Loading networks" is busy first. */
+  startStages(stages: StageName[], loading: boolean): void {
     this.resetStages();
     this.stageList.hidden = false;
     for (const stage of STAGES) this.stageRows.get(stage)!.classList.toggle('is-skipped', !stages.includes(stage));
+    this.loadRow.hidden = !loading;
+    if (loading) this.loadRow.classList.add('is-active');
+    else this.progress(stages[0]!);
   }
 
-  /** A progress message: `stage` has started; the stages before it are done. */
+  /** A progress message: `stage` has started; the stages before it are done (and so is the load:
+   * the worker reports a stage once it has its networks). */
   progress(stage: StageName): void {
+    this.loadRow.classList.replace('is-active', 'is-done');
     const at = STAGES.indexOf(stage);
     STAGES.forEach((s, i) => {
       const row = this.stageRows.get(s)!;
@@ -114,8 +124,13 @@ export class RigPanel {
     });
   }
 
-  /** The request finished: every stage it ran is done, with its time. */
-  finishStages(seconds: Partial<Record<StageName, number>>): void {
+  /** The request finished: every stage it ran is done, with its time, after the wait for the
+   * networks when it waited (stageTimes). */
+  finishStages(seconds: StageTimes): void {
+    this.loadRow.hidden = seconds.load === undefined;
+    this.loadRow.classList.remove('is-active');
+    this.loadRow.classList.toggle('is-done', seconds.load !== undefined);
+    this.loadRow.querySelector('.stage-time')!.textContent = seconds.load === undefined ? '' : formatSeconds(seconds.load);
     for (const stage of STAGES) {
       const row = this.stageRows.get(stage)!;
       row.classList.remove('is-active');
@@ -128,13 +143,14 @@ export class RigPanel {
 
   /** A failed or cancelled request: the active stage stops where it was. */
   stopStages(): void {
-    for (const row of this.stageRows.values()) row.classList.remove('is-active');
+    for (const row of [this.loadRow, ...this.stageRows.values()]) row.classList.remove('is-active');
   }
 
   /** Blank bars, hidden until the next request. */
   resetStages(): void {
     this.stageList.hidden = true;
-    for (const row of this.stageRows.values()) {
+    this.loadRow.hidden = true;
+    for (const row of [this.loadRow, ...this.stageRows.values()]) {
       row.classList.remove('is-active', 'is-done', 'is-skipped');
       row.querySelector('.stage-time')!.textContent = '';
     }
@@ -240,8 +256,4 @@ const SUPERSCRIPT: Record<string, string> = { '-': '⁻', '0': '⁰', '1': '¹',
 function scientific(x: number): string {
   const [mantissa, exponent] = x.toExponential(1).split('e') as [string, string];
   return `${mantissa} × 10${[...exponent.replace('+', '')].map((c) => SUPERSCRIPT[c] ?? c).join('')}`;
-}
-
-function formatSeconds(s: number): string {
-  return s < 10 ? `${s.toFixed(1)} s` : `${Math.round(s)} s`;
 }

@@ -10,6 +10,12 @@
  * stays in the rig panel until dismissed or the next request. When the worker ran out of memory,
  * crashed or did not finish, it offers to run the request again with less detail (lessDetail.ts);
  * the budget lowered then holds for the model's later requests, which say so.
+ *
+ * warm() starts the worker loading the core and the networks when the page opens, so the first rig
+ * does not pay for it after the click; document.body.dataset.networks is 'loading', then 'ready'
+ * (removed when the worker is lost, with its networks). A request that still waits for them shows
+ * "Loading networks" first. A fresh rig's status gives its time as the page's clock saw it, from
+ * the click to the rig shown (rigTimes.ts).
  */
 import { RigError } from '../base/rigError.ts';
 import { cloneSkeleton } from '../base/skeletonEdits.ts';
@@ -22,9 +28,10 @@ import type { RigOptions } from '../rig/rig.ts';
 import { RigClient } from '../rig/rigClient.ts';
 import type { WorkerRigResult } from '../rig/workerProtocol.ts';
 import { lessDetailNote, lowerVertexBudget } from './lessDetail.ts';
-import { totalSeconds, userMessage, warningText } from './rigMessages.ts';
+import { userMessage, warningText } from './rigMessages.ts';
 import type { RigPanel } from './rigPanel.ts';
 import type { RigSource } from './rigState.ts';
+import { formatSeconds, secondsBetween, stageTimes } from './rigTimes.ts';
 import type { StatusLine } from './statusLine.ts';
 
 /** Longest a request may run before the worker is stopped (large meshes on slow machines). */
@@ -58,6 +65,14 @@ export class RigRequests {
     return this.running;
   }
 
+  /** Loads the core and the networks in the worker now, before any request. */
+  warm(): void {
+    document.body.dataset.networks = 'loading';
+    this.rigClient().warm().then(() => { document.body.dataset.networks = 'ready'; },
+      // A failed load is tried again, and reported, by the next request; a lost worker took them along.
+      () => { delete document.body.dataset.networks; });
+  }
+
   /** A new model (or none): a running request is stopped, and the worker's session is stale. */
   reset(): void {
     if (this.running) this.client?.cancel('a new model was opened');
@@ -72,10 +87,12 @@ export class RigRequests {
 
   rigWithNetworks(options: RigOptions): void {
     void this.request('Rigging', ALL_STAGES, () => this.rigWithNetworks(options),
-      (c) => workerRigger(c, { ...options, vertexBudget: this.vertexBudget }), (r) => {
+      (c) => workerRigger(c, { ...options, vertexBudget: this.vertexBudget }), (r, startedMs) => {
         this.session = 'network';
         this.host.show(r, 'network', null);
-        this.status.show(`Rigged: ${r.skeleton.parents.length} joints in ${totalSeconds(r)}.${warningText(r.warnings)}`, r.warnings.length ? 'warning' : 'info');
+        const total = formatSeconds(secondsBetween(startedMs, performance.now()));
+        const load = r.seconds.load === undefined ? '' : ` (${formatSeconds(r.seconds.load)} of it loading the networks)`;
+        this.status.show(`Rigged: ${r.skeleton.parents.length} joints in ${total}${load}.${warningText(r.warnings)}`, r.warnings.length ? 'warning' : 'info');
       });
   }
 
@@ -110,9 +127,12 @@ export class RigRequests {
     const symmetry = (document.getElementById('symmetry') as HTMLInputElement | null)?.checked ?? true;
     void this.request('Connecting bones', fresh ? ['preprocess', 'connectivity', 'skinning'] : ['connectivity', 'skinning'], () => this.reconnect(skeleton, source),
       (c) => async (opened, p) => {
-        // A reconnect needs a worker session on this mesh; a skin request makes one.
-        if (fresh) await c.skin(opened.mesh, skeleton, this.prepare(), p);
-        return c.reconnect(skeleton.joints.slice(), { symmetry, root: skeleton.root }, p);
+        // A reconnect needs a worker session on this mesh; a skin request makes one (and waits for
+        // the networks, when the worker has yet to load them).
+        const load = fresh ? (await c.skin(opened.mesh, skeleton, this.prepare(), p)).seconds.load : undefined;
+        const reconnected = await c.reconnect(skeleton.joints.slice(), { symmetry, root: skeleton.root }, p);
+        if (load !== undefined) reconnected.seconds.load = load;
+        return reconnected;
       }, (r) => {
         if (this.session === 'none') this.session = 'skin';
         // The joints went in in this order: they keep their names.
@@ -127,30 +147,41 @@ export class RigRequests {
     return { up: this.panel.upAxis, vertexBudget: this.vertexBudget };
   }
 
-  /** again: the same request made anew, for a retry with less detail. */
+  /** The client, made when first needed (the warm-up, or the first request). */
+  private rigClient(): RigClient {
+    this.client ??= new RigClient(() => new Worker(new URL('../worker/rigWorker.ts', import.meta.url), { type: 'module' }), TIME_LIMIT_MS,
+      () => {
+        this.session = 'none';
+        delete document.body.dataset.networks;
+      });
+    return this.client;
+  }
+
+  /** again: the same request made anew, for a retry with less detail. done: its rig came back;
+   * startedMs: when the request started (performance.now()), to time it to the rig shown. */
   private async request(label: string, stages: StageName[], again: () => void, rigger: (client: RigClient) => Rigger<WorkerRigResult>,
-    done: (r: WorkerRigResult) => void): Promise<void> {
+    done: (r: WorkerRigResult, startedMs: number) => void): Promise<void> {
+    const startedMs = performance.now();
     const opened = this.host.opened();
     if (this.running || !opened) return;
-    this.client ??= new RigClient(() => new Worker(new URL('../worker/rigWorker.ts', import.meta.url), { type: 'module' }), TIME_LIMIT_MS,
-      () => { this.session = 'none'; });
+    const client = this.rigClient();
     const note = this.vertexBudget === undefined ? null : lessDetailNote(this.vertexBudget);
     this.running = true;
     this.host.starting();
     this.panel.setBusy(true);
-    this.panel.startStages(stages);
-    this.panel.progress(stages[0]!);
+    this.panel.startStages(stages, !client.ready);
     this.panel.showMessage(note ? `${label} ${note}…` : `${label}…`);
     this.status.show(`${label} ${opened.model.fileName}${note ? ` ${note}` : ''}…`);
     document.body.dataset.rig = 'running';
     this.host.refresh();
     try {
-      const result = await rigger(this.client)(opened, (stage) => this.panel.progress(stage));
+      const result = await rigger(client)(opened, (stage) => this.panel.progress(stage));
       if (opened !== this.host.opened()) return;
-      this.panel.finishStages(Object.fromEntries(stages.map((s) => [s, result.seconds[s]])));
+      this.panel.finishStages(stageTimes(result.seconds, stages));
       this.panel.showMessage(note ? `Done ${note}.` : null);
       this.running = false;
-      done(result);
+      document.body.dataset.networks = 'ready';
+      done(result, startedMs);
       document.body.dataset.rig = 'ready';
     } catch (error) {
       if (opened !== this.host.opened()) return;

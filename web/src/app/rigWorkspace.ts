@@ -154,6 +154,11 @@ export class RigWorkspace {
     this.refresh();
   }
 
+  /** Has the rigging worker load the core and the networks now, before the first rig asks for them. */
+  warmUp(): void {
+    this.requests.warm();
+  }
+
   /** A new model is shown (or none): the previous rig, edits and worker session are dropped. */
   setModel(opened: OpenedModel | null): void {
     this.requests.reset();

@@ -1,9 +1,11 @@
 /**
  * The benchmark report: pipeline stage timings per input size (Node and browser), the core steps
- * inside each stage, artefact sizes, and the core steps one by one (wasm beside native). Pure; the
- * CLI supplies the header and the measurements and writes the files.
+ * inside each stage, the first rig after navigation in the built app, artefact sizes, and the core
+ * steps one by one (wasm beside native). Pure; the CLI supplies the header and the measurements
+ * and writes the files.
  */
 import type { CoreStepTiming } from './coreStepsBench';
+import type { MemoryRun } from './memoryBench';
 import { STAGES, type PipelineTimings } from './pipelineBench';
 
 export interface SizedTimings extends PipelineTimings {
@@ -20,11 +22,6 @@ export interface BrowserBench {
   userAgent: string;
   crossOriginIsolated: boolean;
   ortThreads: number;
-  /** Since navigation start: page and modules loaded, core + networks downloaded and compiled. */
-  environmentReadyMs: number;
-  /** Since navigation start: the end of the first rig of the built-in sample. */
-  firstRigMs: number;
-  firstRigVertices: number;
   sizes: SizedTimings[];
   notes: string[];
   /** The app itself on the largest input, given as a file (browserBenchRunner.ts runApp). */
@@ -45,7 +42,8 @@ export interface AppBench {
   openMs: number;
   rigMs: number;
   /** Peak resident memory (VmHWM) of the page's renderer process (page + worker), MiB: after the
-   * app opened its sample, after the file was shown, and after the rig was drawn (the peak of it all). */
+   * app opened its sample and its worker loaded the networks, after the file was shown, and after
+   * the rig was drawn (the peak of it all). */
   startedMiB: number;
   openedMiB: number;
   peakMiB: number;
@@ -53,10 +51,35 @@ export interface AppBench {
   gpuPeakMiB?: number;
 }
 
+/** A visit of the built site (cli/firstRigBench.ts): page-clock times since its navigation start. */
+export interface FirstRigVisit {
+  /** The built-in sample drawn (data-state ready). */
+  modelShownMs: number;
+  /** The worker has the core and the networks (data-networks ready; NaN if never seen). */
+  networksReadyMs: number;
+  /** "Rig the model" clicked: as soon as the sample was shown. */
+  clickMs: number;
+  /** The frame with the rig drawn: the first rig after navigation. */
+  rigShownMs: number;
+  joints: number;
+  /** The status line then ("Rigged: N joints in T s."). */
+  status: string;
+}
+
+export interface FirstRigBench {
+  visits: FirstRigVisit[];
+  /** The median visit's rigShownMs: the figure. */
+  rigShownMs: number;
+  viewport: string;
+  /** The machine's 1, 5 and 15-minute load averages as the visits began (os.loadavg()). */
+  loadAverage: number[];
+}
+
 export interface BenchReport {
   header: string[];
   artefacts: { name: string; bytes: number }[];
   node?: { environmentMs: number; baselineRssMiB: number; sizes: SizedTimings[] };
+  firstRig?: FirstRigBench;
   browser?: BrowserBench;
   core?: {
     wasm: CoreStepTiming[]; native: CoreStepTiming[]; nativeNote: string;
@@ -82,11 +105,11 @@ export function formatBenchMarkdown(r: BenchReport): string {
     out.push(...stageTable(r.node.sizes, 'peak RSS MiB', (s) => s.peakRssMiB?.toFixed(0) ?? '–'), '');
     out.push('### Core calls inside each stage (ms, median)', '', ...coreCallTable(r.node.sizes), '');
   }
+  if (r.firstRig) out.push(...formatFirstRigSection(r.firstRig), '');
   if (r.browser) {
     const b = r.browser;
     out.push('## Pipeline in headless Chromium', '');
     out.push(`${b.userAgent}; cross-origin isolated: ${b.crossOriginIsolated}; onnxruntime threads: ${b.ortThreads}.`, '');
-    out.push(`- **first rig after page load: ${(b.firstRigMs / 1000).toFixed(2)} s** from navigation start to the end of the first rig of the built-in sample (${b.firstRigVertices} vertices), fresh browser profile: page, modules, wasm core and the four networks downloaded and compiled (${(b.environmentReadyMs / 1000).toFixed(2)} s of it), then preprocess, joints, connectivity and skinning.`);
     for (const n of b.notes) out.push(`- ${n}`);
     out.push('', ...stageTable(b.sizes, 'memory MiB', (s) => (s.memoryMiB === undefined ? '–' : `${s.memoryMiB.toFixed(0)}${s.memoryNote ? ` (${s.memoryNote})` : ''}`)), '');
     if (b.app) out.push(...appSection(b.app), '');
@@ -111,14 +134,31 @@ export function formatBenchMarkdown(r: BenchReport): string {
   return out.join('\n');
 }
 
+/** The heading of the first-rig section, which `rignet bench first-rig --md` replaces on its own. */
+export const FIRST_RIG_HEADING = '## First rig after navigation';
+
+/** The first rig after navigation (cli/firstRigBench.ts); `info`: the run's facts, when the section
+ * stands in a report made by another run. */
+export function formatFirstRigSection(f: FirstRigBench, info: string[] = []): string[] {
+  const s = (x: number) => (Number.isFinite(x) ? (x / 1000).toFixed(2) : '–');
+  const lines = [
+    FIRST_RIG_HEADING, '', ...(info.length ? [...info, ''] : []),
+    `**${s(f.rigShownMs)} s** (the median of ${f.visits.length} visit${f.visits.length === 1 ? '' : 's'}) from navigation start to the rig of the built-in sample drawn, in the app as a visitor gets it: the production build (vite build) served statically (vite preview), a fresh headless Chromium profile per visit (nothing cached: page, modules, wasm core, onnxruntime and the four networks downloaded and compiled), viewport ${f.viewport}, load average ${f.loadAverage.map((l) => l.toFixed(2)).join(' / ')} (1 / 5 / 15 min) as the visits began. The app's worker starts loading the core and the networks from the page's first frame; "Rig the model" is clicked as soon as the sample is shown. Seconds since navigation start, on the page's clock:`, '',
+    '| visit | sample shown | networks ready | Rig clicked | **rig drawn** | joints | status line |',
+    '|---|---|---|---|---|---|---|',
+  ];
+  f.visits.forEach((v, i) => lines.push(`| ${i + 1} | ${s(v.modelShownMs)} | ${s(v.networksReadyMs)} | ${s(v.clickMs)} | **${s(v.rigShownMs)}** | ${v.joints} | ${v.status} |`));
+  return lines;
+}
+
 function appSection(a: AppBench): string[] {
   const n = (x: number) => (Number.isFinite(x) ? x.toLocaleString('en') : '–');
   return [
     `### The app on a dropped ${n(a.vertices)}-vertex file`, '',
-    `A fresh profile opens the app (index.html, viewport ${a.viewport}: it shows the built-in sample), ${a.fileName} (${n(a.vertices)} vertices, ${n(a.triangles)} triangles, ${mib(a.fileBytes)} MiB; the largest input above with vertex normals) goes to its file picker from disk, as a drop gives it (the same open()), "Rig the model" runs the networks in the app's worker (${n(a.joints)} joints), and the rigged model is built and drawn. Memory: peak resident memory of the page's renderer process (the page and its worker; its VmHWM sampled every 100 ms), MiB, the peak up to the end of each step.`, '',
+    `A fresh profile opens the app (index.html, viewport ${a.viewport}: it shows the built-in sample while its worker loads the networks, which is waited for), ${a.fileName} (${n(a.vertices)} vertices, ${n(a.triangles)} triangles, ${mib(a.fileBytes)} MiB; the largest input above with vertex normals) goes to its file picker from disk, as a drop gives it (the same open()), "Rig the model" runs the networks in the app's worker (${n(a.joints)} joints), and the rigged model is built and drawn. Memory: peak resident memory of the page's renderer process (the page and its worker; its VmHWM sampled every 100 ms), MiB, the peak up to the end of each step.`, '',
     '| step | wall ms | renderer peak MiB |',
     '|---|---|---|',
-    `| app opened, sample shown | – | ${a.startedMiB.toFixed(0)} |`,
+    `| app opened, sample shown, networks loaded | – | ${a.startedMiB.toFixed(0)} |`,
     `| file read, parsed, shown | ${ms(a.openMs)} | ${a.openedMiB.toFixed(0)} |`,
     `| rigged, rig built and drawn | ${ms(a.rigMs)} | **${a.peakMiB.toFixed(0)}** |`,
     ...(a.gpuPeakMiB === undefined ? [] : ['', `Besides the page: Chromium's GPU process (WebGL drawn in software, SwiftShader, as --disable-gpu makes it) peaked at ${a.gpuPeakMiB.toFixed(0)} MiB.`]),
@@ -174,4 +214,75 @@ function coreStepTable(wasm: CoreStepTiming[], native: CoreStepTiming[]): string
     }).join(' | ')} |`);
   }
   return lines;
+}
+
+/** The heading of the memory section (`rignet bench memory`), which the other bench runs keep. */
+export const MEMORY_HEADING = '## Memory: the estimate against the real peak';
+
+export interface MemoryReport {
+  /** The run's facts as markdown bullets (runHeader.ts runInfoLines). */
+  info: string[];
+  runs: MemoryRun[];
+}
+
+const mibOf = (bytes: number) => { const m = bytes / 2 ** 20; return m < 10 ? m.toFixed(1) : m.toFixed(0); };
+const ratio = (estimate: number, measured: number) => (measured > 0 ? (estimate / measured).toFixed(2) : '–');
+
+/** The memory section: per mesh and stage, each wasm memory, the arrays and the resident peak,
+ * measured beside the estimate (rig/memoryEstimate.ts). */
+export function formatMemorySection(r: MemoryReport): string[] {
+  const out = [MEMORY_HEADING, '', ...r.info, ''];
+  out.push(
+    'Each mesh is opened from a GLB, rigged and written again as `rignet rig` does it (web/src/bench/memoryBench.ts), in a fresh process of its own, after the core and the networks were loaded. Measured at the end of each stage: the geometry core\'s wasm memory (it only grows: the peak so far), onnxruntime\'s wasm memory above its size before the rig, the ArrayBuffers (process.memoryUsage().arrayBuffers, the largest seen at any core call or inference of the stage, above the baseline), and the peak resident memory (getrusage maxRSS) above the resident memory before the file was read. Estimate: `estimateMemory` of the mesh\'s counts (web/src/rig/memoryEstimate.ts); its total is the core\'s need so far + onnxruntime\'s + the stage\'s arrays + a JS heap allowance, what the budget check compares with RigEnvironment.memory. MiB; ratio = estimate / measured.',
+    '',
+    '| mesh | stage | core heap: measured / estimate | onnxruntime heap | JS arrays | V8 heap (measured) | peak RSS rise: measured / estimate total | ratio (total) |',
+    '|---|---|---|---|---|---|---|---|',
+  );
+  for (const run of r.runs) {
+    const name = `${run.vertices.toLocaleString('en')} v, ${run.faces.toLocaleString('en')} f, ${run.joints} joints${run.fixedJoints ? ' (a chain)' : ''}`;
+    run.measured.forEach((m, i) => {
+      const e = run.estimate.stages[i]!;
+      const netsRise = Math.max(0, m.netsHeap - run.baseline.netsHeap);
+      out.push(`| ${i === 0 ? name : ''} | ${m.stage} | ${mibOf(m.coreHeap)} / ${mibOf(e.coreHeap)} | ${mibOf(netsRise)} / ${mibOf(e.netsSoFar)} | ${mibOf(m.js)} / ${mibOf(e.js)} | ${mibOf(m.v8)} | ${mibOf(m.rss)} / ${mibOf(e.total)} | ${ratio(e.total, m.rss)} |`);
+    });
+  }
+  const peaks = r.runs.map((run) => ({ run, rss: Math.max(...run.measured.map((m) => m.rss)), core: Math.max(...run.measured.map((m) => m.coreHeap)) }));
+  out.push('', '| mesh | seconds | peak RSS rise MiB | estimate MiB | ratio | core heap MiB | estimate MiB | ratio |', '|---|---|---|---|---|---|---|---|');
+  for (const { run, rss, core } of peaks) {
+    out.push(`| ${run.vertices.toLocaleString('en')} v x ${run.joints} j | ${run.seconds.toFixed(1)} | ${mibOf(rss)} | ${mibOf(run.estimate.total)} | **${ratio(run.estimate.total, rss)}** | ${mibOf(core)} | ${mibOf(run.estimate.coreHeap)} | **${ratio(run.estimate.coreHeap, core)}** |`);
+  }
+  if (peaks.length) {
+    const range = (xs: number[]) => `${Math.min(...xs).toFixed(2)}-${Math.max(...xs).toFixed(2)}`;
+    const totals = peaks.map(({ run, rss }) => run.estimate.total / rss), cores = peaks.map(({ run, core }) => run.estimate.coreHeap / core);
+    const under = peaks.filter(({ run, rss, core }) => run.estimate.total < rss || run.estimate.coreHeap < core).map(({ run }) => `${run.vertices.toLocaleString('en')} v x ${run.joints} j`);
+    out.push('', `Estimate / measured peak: ${range(totals)} for the whole run, ${range(cores)} for the core's heap; ${under.length ? `**below the measured peak for ${under.join(', ')}**` : 'at or above the measured peak for every mesh'}. Small meshes are dominated by the fixed allowance for the JavaScript heap (64 MiB); the core's heap of preprocessing is sized for the largest simplification measured (the subdivided sample, whose flat patches make the queue of collapses grow; a smooth mesh of as many vertices needs about 40% of it: the notes on SIMPLIFY_PER_FACE in web/src/rig/memoryEstimate.ts).`);
+  }
+  out.push('');
+  return out;
+}
+
+/** `doc` with its section under `heading` (up to the next "## " heading) replaced by `section`, or
+ * the section added before "## Notes" (or at the end) when it has none. */
+export function spliceSection(doc: string, heading: string, section: string[]): string {
+  const lines = doc.split('\n');
+  const start = lines.indexOf(heading);
+  const body = section.at(-1) === '' ? section : [...section, ''];
+  if (start >= 0) {
+    let end = lines.findIndex((l, i) => i > start && l.startsWith('## '));
+    if (end < 0) end = lines.length;
+    return [...lines.slice(0, start), ...body, ...lines.slice(end)].join('\n');
+  }
+  const notes = lines.indexOf('## Notes');
+  const at = notes >= 0 ? notes : lines.length;
+  return [...lines.slice(0, at), ...body, ...lines.slice(at)].join('\n');
+}
+
+/** The section under `heading` of `doc` (to the next "## " heading), or null. */
+export function sectionOf(doc: string, heading: string): string[] | null {
+  const lines = doc.split('\n');
+  const start = lines.indexOf(heading);
+  if (start < 0) return null;
+  let end = lines.findIndex((l, i) => i > start && l.startsWith('## '));
+  if (end < 0) end = lines.length;
+  return lines.slice(start, end);
 }

@@ -36,7 +36,7 @@ export async function runBrowserBench(sizes: number[], runs: number, sampleUrl: 
         resolve(result);
       }
     };
-    worker.postMessage({ type: 'start', sizes, runs, sampleUrl, pageOrigin: performance.timeOrigin, meshes }, Object.values(meshes));
+    worker.postMessage({ type: 'start', sizes, runs, sampleUrl, meshes }, Object.values(meshes));
   }).finally(() => worker.terminate());
 }
 

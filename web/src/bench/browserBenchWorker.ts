@@ -2,8 +2,9 @@
  * The worker of `rignet bench --browser`: the pipeline runs in a Web Worker as in the app (the
  * app's rigWorker.ts), where onnxruntime may use threads; on a page's main thread its threaded
  * build cannot block and would hang. Loads the core and the networks as the app's worker does,
- * rigs the built-in sample once (the first rig after page load), then times each size, asking the
- * page to measure memory after each (only the page can).
+ * rigs the built-in sample once, untimed (the sizes then run on code already compiled; the first
+ * rig after navigation is measured in the built app instead, cli/firstRigBench.ts), then times
+ * each size, asking the page to measure memory after each (only the page can).
  *
  * The inputs come with 'start' (encodeMesh bytes per size, made outside the measured browser), or
  * else are made here from the sample (benchMeshes.ts).
@@ -28,10 +29,7 @@ const scope = self as unknown as Worker;
 const post = (m: unknown) => scope.postMessage(m);
 let measured: ((m: { bytes: number; note?: string }) => void) | undefined;
 
-/** Milliseconds since the page's navigation start (the worker's own clock starts later). */
-const sinceNavigation = (pageOrigin: number) => performance.timeOrigin + performance.now() - pageOrigin;
-
-async function bench(sizes: number[], runs: number, sampleUrl: string, pageOrigin: number, given: Record<number, ArrayBuffer> = {}): Promise<BrowserBench> {
+async function bench(sizes: number[], runs: number, sampleUrl: string, given: Record<number, ArrayBuffer> = {}): Promise<BrowserBench> {
   const threads = self.crossOriginIsolated ? Math.min(4, navigator.hardwareConcurrency || 1) : 1;
   ort.env.wasm.numThreads = threads;
   ort.env.wasm.wasmPaths = new URL('/ort/', self.location.href).href;
@@ -39,14 +37,12 @@ async function bench(sizes: number[], runs: number, sampleUrl: string, pageOrigi
   const core = await loadCore();
   post({ type: 'progress', text: 'core ready; loading the networks' });
   const nets = await loadNets(ort as never);
-  const environmentReadyMs = sinceNavigation(pageOrigin);
   const env: RigEnvironment = { core, nets };
 
   const bytes = await (await fetch(sampleUrl)).arrayBuffer();
   const sample = (await openModel([{ name: 'humanoid.glb', data: bytes }])).mesh;
-  post({ type: 'progress', text: 'first rig' });
+  post({ type: 'progress', text: 'a first rig of the sample, untimed' });
   await rig(env, sample);
-  const firstRigMs = sinceNavigation(pageOrigin);
 
   const timed: SizedTimings[] = [];
   for (const target of sizes) {
@@ -62,18 +58,17 @@ async function bench(sizes: number[], runs: number, sampleUrl: string, pageOrigi
     timed.push({ ...t, target, memoryMiB: memory.bytes / 2 ** 20, memoryNote: memory.note });
   }
   return {
-    userAgent: navigator.userAgent, crossOriginIsolated: self.crossOriginIsolated, ortThreads: threads,
-    environmentReadyMs, firstRigMs, firstRigVertices: sample.positions.length / 3, sizes: timed, notes: [],
+    userAgent: navigator.userAgent, crossOriginIsolated: self.crossOriginIsolated, ortThreads: threads, sizes: timed, notes: [],
   };
 }
 
-scope.onmessage = (event: MessageEvent<Incoming & { pageOrigin?: number }>) => {
+scope.onmessage = (event: MessageEvent<Incoming>) => {
   const m = event.data;
   if (m.type === 'measured') {
     measured?.(m);
     return;
   }
-  bench(m.sizes, m.runs, m.sampleUrl, m.pageOrigin ?? performance.timeOrigin, m.meshes)
+  bench(m.sizes, m.runs, m.sampleUrl, m.meshes)
     .then((result) => post({ type: 'result', result }))
     .catch((e: unknown) => post({ type: 'error', message: e instanceof Error ? e.message : String(e) }));
 };

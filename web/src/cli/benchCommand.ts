@@ -2,7 +2,11 @@
  * `rignet bench`: per-stage timings and peak memory of the pipeline on the built-in sample made
  * into ~1K, 5K, 20K and 100K-vertex inputs (benchMeshes.ts), in Node and, with --browser, in
  * headless Chromium; artefact sizes; and the core steps one by one (`rignet bench core`: wasm under
- * Node beside the native binary when it is built). Medians of --runs runs.
+ * Node beside the native binary when it is built). Medians of --runs runs. `rignet bench memory`:
+ * the memory estimate (rig/memoryEstimate.ts) beside the real peak per stage, on ~1K to 1M-vertex
+ * inputs, written into its own section of the markdown file (the rest of the file is kept).
+ * `rignet bench first-rig`: the first rig after navigation in the built app (firstRigBench.ts),
+ * likewise.
  *
  * Each size runs in its own child process (`rignet bench --size N`), so its peak resident memory is
  * that size's alone and one size's garbage never slows the next. The parent makes each input and
@@ -15,29 +19,40 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { TriangleMesh } from '../base/types.ts';
-import { BENCH_SIZES, decodeMesh, encodeMesh, meshOfSize } from '../bench/benchMeshes.ts';
-import { formatBenchMarkdown, type BenchReport, type SizedTimings } from '../bench/benchReport.ts';
+import { BENCH_SIZES, decodeMesh, encodeMesh, meshGlb, meshOfSize } from '../bench/benchMeshes.ts';
+import { formatBenchMarkdown, formatMemorySection, MEMORY_HEADING, sectionOf, spliceSection, type BenchReport, type SizedTimings } from '../bench/benchReport.ts';
 import { benchScenes } from '../bench/benchScenes.ts';
 import { benchCoreSteps, type CoreStepTiming } from '../bench/coreStepsBench.ts';
+import { installWasmMemoryProbe, measureMemory, type MemoryRun } from '../bench/memoryBench.ts';
 import { benchPipeline } from '../bench/pipelineBench.ts';
 import { loadCore } from '../core/loadCore.ts';
 import { runBrowserBenchmark } from './browserBenchRunner.ts';
+import { benchFirstRig, runFirstRigBench } from './firstRigBench.ts';
 import { numberOption, UsageError, type ParsedCommand } from './cliArgs.ts';
-import { openModelFiles, writeOutput } from './modelFiles.ts';
+import { openModelFiles, parseQuietly, readModelFiles, writeOutput } from './modelFiles.ts';
 import { nodeEnvironment } from './nodeEnvironment.ts';
 import { SAMPLE_PATH } from './rigCommand.ts';
-import { formatRunHeader, runInfo } from './runHeader.ts';
+import { formatRunHeader, runInfo, runInfoLines } from './runHeader.ts';
 
 const REPO = fileURLToPath(new URL('../../../', import.meta.url));
 const BIN = join(REPO, 'bin/rignet.mjs');
 const NATIVE_BENCH = join(REPO, 'wasm/build/native/rignet_core_bench');
 const CHILD_TIMEOUT_MS = 1_800_000;
 
+/** `rignet bench memory`'s cases: ~1K to 1M vertices with the networks' joints, and two with a
+ * chain of many joints (the J x J and V x J terms). */
+export const MEMORY_CASES = ['1000', '10000', '100000', '1000000', '100000x200', '1000000x200'];
+
 export const BENCH_DETAILS = [
   '  core               only the core steps, wasm under Node (and native when wasm/build/native/rignet_core_bench exists)',
+  '  memory             only the memory estimate against the real peak per stage (open, rig, write a GLB), each case in its',
+  `                     own process; --sizes cases: N vertices, or NxJ for a chain of J joints (default ${MEMORY_CASES.join(',')});`,
+  '                     with --md, replaces its section of the file and keeps the rest',
+  '  first-rig          only the first rig after navigation: the production build served statically, --runs visits in fresh',
+  '                     headless Chromium profiles; with --md, replaces its section of the file and keeps the rest',
   '  --runs N           runs per measurement; the median is reported (default 3)',
   `  --sizes LIST       comma-separated vertex counts (default ${BENCH_SIZES.join(',')})`,
-  '  --browser          also time the pipeline in headless Chromium (/usr/bin/chromium), with the first rig after page load,',
+  '  --browser          also time the pipeline in headless Chromium (/usr/bin/chromium), the first rig after navigation (first-rig),',
   '                     and the app itself on the largest size as a dropped .glb (open, rig, show: its peak memory)',
   '  --no-core          skip the core steps section',
   '  --json FILE        write the measurements as JSON',
@@ -48,14 +63,16 @@ export const BENCH_DETAILS = [
 
 export const BENCH_OPTIONS = {
   runs: { type: 'string' }, sizes: { type: 'string' }, browser: { type: 'boolean' }, 'no-core': { type: 'boolean' },
-  json: { type: 'string' }, md: { type: 'string' }, size: { type: 'string' }, mesh: { type: 'string' },
+  json: { type: 'string' }, md: { type: 'string' }, size: { type: 'string' }, mesh: { type: 'string' }, joints: { type: 'string' },
 } as const;
 
 export async function runBench(args: ParsedCommand): Promise<number> {
   const v = args.values;
   const sub = args.positionals[0];
-  if (args.positionals.length > 1 || (sub !== undefined && sub !== 'core')) throw new UsageError(`bench: unexpected argument ${args.positionals.at(-1)} (only "core")`);
+  if (args.positionals.length > 1 || (sub !== undefined && sub !== 'core' && sub !== 'memory' && sub !== 'first-rig')) throw new UsageError(`bench: unexpected argument ${args.positionals.at(-1)} (only "core", "memory" or "first-rig")`);
+  if (sub === 'memory') return runMemoryBench(v);
   const runs = Math.floor(numberOption('bench', 'runs', v.runs, 3, 1, 1000));
+  if (sub === 'first-rig') return runFirstRigBench(runs, typeof v.md === 'string' ? v.md : undefined, typeof v.json === 'string' ? v.json : undefined);
   if (v.size !== undefined) return childSize(Math.floor(numberOption('bench', 'size', v.size, 0, 0, 2_000_000)), runs, typeof v.mesh === 'string' ? v.mesh : undefined);
   const sizes = typeof v.sizes === 'string' ? v.sizes.split(',').map((s) => Math.floor(numberOption('bench', 'sizes', s.trim(), 0, 100, 2_000_000))) : BENCH_SIZES;
 
@@ -65,6 +82,7 @@ export async function runBench(args: ParsedCommand): Promise<number> {
     report.node = await nodePipeline(sizes, runs);
     if (v.browser) {
       process.stderr.write('bench: headless Chromium...\n');
+      report.firstRig = await benchFirstRig(runs);
       report.browser = await runBrowserBenchmark(sizes, runs);
     }
     report.notes.push('Inputs: the built-in humanoid sample (web/public/samples/humanoid.glb) simplified (rn_simplify) or midpoint-subdivided then simplified to each size (web/src/bench/benchMeshes.ts); deterministic. Made by the bench\'s own process and handed to the measured ones (the Node child of each size, the browser\'s worker) as bytes, so the memory figures are the pipeline\'s, not those of making the inputs.',
@@ -74,7 +92,10 @@ export async function runBench(args: ParsedCommand): Promise<number> {
   if (sub === 'core' || !v['no-core']) report.core = await coreSteps(runs);
 
   if (typeof v.json === 'string') await writeOutput(v.json, JSON.stringify({ info, ...report }, null, 1) + '\n');
-  const md = formatBenchMarkdown(report);
+  let md = formatBenchMarkdown(report);
+  // `rignet bench memory`'s section is its own: kept from the file being replaced.
+  const kept = typeof v.md === 'string' && existsSync(v.md) ? sectionOf(readFileSync(v.md, 'utf8'), MEMORY_HEADING) : null;
+  if (kept) md = spliceSection(md, MEMORY_HEADING, kept);
   if (typeof v.md === 'string') await writeOutput(v.md, md);
   else process.stdout.write(md);
   return 0;
@@ -152,6 +173,61 @@ async function coreSteps(runs: number): Promise<NonNullable<BenchReport['core']>
     }
   }
   return { wasm, native, nativeNote, scenes };
+}
+
+type BenchValues = ParsedCommand['values'];
+
+/** `rignet bench memory`: each case in a child (`--size N --mesh FILE.glb [--joints J]`), the parent
+ * making the inputs (the sample at each size, as a GLB) so that the child's memory is the rig's. */
+async function runMemoryBench(v: BenchValues): Promise<number> {
+  if (typeof v.mesh === 'string') {
+    const joints = v.joints === undefined ? undefined : Math.floor(numberOption('bench', 'joints', v.joints, 0, 1, 4096));
+    const mesh = v.mesh;
+    const probe = installWasmMemoryProbe();  // before the core and onnxruntime make their memories
+    const env = await nodeEnvironment();
+    const run = await measureMemory(env, () => readModelFiles([mesh]), probe, parseQuietly, joints);
+    process.stdout.write(JSON.stringify(run) + '\n');
+    return 0;
+  }
+  const cases = (typeof v.sizes === 'string' ? v.sizes.split(',') : MEMORY_CASES).map((c) => {
+    const [n, j] = c.trim().split('x');
+    return {
+      size: Math.floor(numberOption('bench', 'sizes', n, 0, 100, 16_000_000)),
+      joints: j === undefined ? undefined : Math.floor(numberOption('bench', 'sizes', j, 0, 1, 4096)),
+    };
+  });
+  const info = runInfo();
+  const core = await loadCore();
+  const sample = await sampleMesh();
+  const dir = mkdtempSync(join(tmpdir(), 'rignet-bench-memory-'));
+  const runs: MemoryRun[] = [];
+  const made = new Map<number, string>();
+  try {
+    for (const c of cases) {
+      let file = made.get(c.size);
+      if (!file) {
+        file = join(dir, `mesh-${c.size}.glb`);
+        writeFileSync(file, meshGlb(meshOfSize(core, sample, c.size)));
+        made.set(c.size, file);
+      }
+      process.stderr.write(`bench memory: ${c.size.toLocaleString('en')} vertices${c.joints ? `, a chain of ${c.joints} joints` : ''}...\n`);
+      const r = spawnSync(process.execPath, ['--expose-gc', BIN, 'bench', 'memory', '--mesh', file, ...(c.joints ? ['--joints', String(c.joints)] : [])], {
+        encoding: 'utf8', timeout: CHILD_TIMEOUT_MS, stdio: ['ignore', 'pipe', 'inherit'], maxBuffer: 1 << 26,
+      });
+      const line = r.stdout?.trim().split('\n').at(-1);
+      if (r.status !== 0 || !line) throw new Error(`bench memory: the ${c.size}-vertex run failed (exit ${r.status ?? r.signal})`);
+      runs.push(JSON.parse(line) as MemoryRun);
+    }
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+  const section = formatMemorySection({ info: runInfoLines(info), runs });
+  if (typeof v.json === 'string') await writeOutput(v.json, JSON.stringify({ info, runs }, null, 1) + '\n');
+  if (typeof v.md === 'string') {
+    const doc = existsSync(v.md) ? readFileSync(v.md, 'utf8') : '# Benchmarks\n';
+    await writeOutput(v.md, spliceSection(doc, MEMORY_HEADING, section));
+  } else process.stdout.write(section.join('\n') + '\n');
+  return 0;
 }
 
 function artefacts(): { name: string; bytes: number }[] {

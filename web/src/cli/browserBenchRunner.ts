@@ -14,7 +14,7 @@
  * renderer by more than rigging it does.
  *
  * Then the app path, in another fresh profile: the app itself (index.html, which opens the
- * built-in sample), the largest input written as a .glb and given to its file picker (the code a
+ * built-in sample and loads the networks in its worker), the largest input written as a .glb and given to its file picker (the code a
  * dropped file takes: read, parse, show, merge), "Rig the model" clicked (the app's worker), the
  * rigged model built and drawn. Memory is the renderer's peak resident set, sampled from /proc
  * throughout (PeakSampler) and read at the end of each step.
@@ -32,8 +32,8 @@ import { openModelFiles } from './modelFiles.ts';
 import { SAMPLE_PATH } from './rigCommand.ts';
 
 const REPO_ROOT = fileURLToPath(new URL('../../..', import.meta.url));
-const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
-const CHROMIUM_ARGS = [
+export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+export const CHROMIUM_ARGS = [
   '--headless=new', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync',
 ];
@@ -102,7 +102,7 @@ class PeakSampler {
   }
 }
 
-async function freePort(): Promise<number> {
+export async function freePort(): Promise<number> {
   const server = createNetServer();
   await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
   const { port } = server.address() as AddressInfo;
@@ -191,7 +191,8 @@ export async function runBrowserBenchmark(sizes: number[], runs: number, timeout
 }
 
 /**
- * The app path in a fresh profile: the app page (it opens the built-in sample), then `bytes` given
+ * The app path in a fresh profile: the app page (it opens the built-in sample and its worker loads
+ * the networks), then `bytes` given
  * to its file picker as `name` (what a drop does too: both call the same open()), "Rig the model",
  * and the rigged model drawn. The sampled peak is read at the end of each step; the last is the peak
  * of the whole visit. Times are wall clock from Node, so they include the page's waits.
@@ -218,6 +219,9 @@ export async function runApp(url: string, name: string, bytes: Buffer, timeoutMs
     const frames = () => page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))));
     await page.goto(url);
     await page.waitForFunction(() => document.body.dataset.state === 'ready' && document.body.dataset.model === 'humanoid.glb');
+    // The worker loads the networks from the page's first frame: waited for here, so the rig below
+    // is the rig alone, as for a visitor who looked at the model first.
+    await page.waitForFunction(() => document.body.dataset.networks === 'ready');
     const started = sampler.read();
 
     const t0 = performance.now();

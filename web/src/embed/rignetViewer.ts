@@ -1,8 +1,9 @@
 /**
  * <rignet-viewer>: the rigging pipeline (pipeline/) as one HTML element, a stage at a time. It
  * opens a model (the `src` URL, or load(files | url)), shows it in the three.js Viewer inside its
- * shadow DOM, rigs it in a Web Worker (RigClient; rig() or the `auto-rig` attribute), draws the
- * skeleton overlay over the rigged model, and writes the rig as a GLB (exportGlb()).
+ * shadow DOM, rigs it in a Web Worker (RigClient; rig() or the `auto-rig` attribute), which starts
+ * loading the core and the networks as the element connects, draws the skeleton overlay over the
+ * rigged model, and writes the rig as a GLB (exportGlb()).
  *
  * Attributes: src, auto-rig, bandwidth, threshold, symmetry ("off" disables it), up (+y -y +z -z
  * +x -x). They are read when a load or a rig starts; changing `src` loads the new model.
@@ -97,12 +98,15 @@ export class RignetViewerElement extends ElementBase {
 
   connectedCallback(): void {
     this.ensureViewer();
+    // The worker loads the core and the networks while the model opens, not when rig() is called.
+    // A load that fails is tried again, and reported, by rig().
+    this.rigClient().warm().catch(() => {});
     const src = this.getAttribute('src');
     if (src && src !== this.loadedSrc) this.loadQuietly(src);
   }
 
   disconnectedCallback(): void {
-    // The worker holds the networks (tens of MB): let it go; a later rig() starts a new one.
+    // The worker holds the networks (tens of MB): let it go; connecting again, or rig(), starts a new one.
     this.client?.dispose();
     this.client = null;
   }
@@ -141,17 +145,17 @@ export class RignetViewerElement extends ElementBase {
   /**
    * Rigs the loaded model with the networks, in the worker: options override the attributes
    * (bandwidth, threshold, symmetry). Shows the rigged model and its skeleton, fires
-   * rignet-rigged and resolves with the result.
+   * rignet-rigged and resolves with the result (its seconds.load: the wait for the networks, when
+   * the worker was still loading them).
    */
   async rig(options: RigOptions = {}): Promise<RigResult> {
     const generation = this.generation;
     const opened = this.opened;
     if (!opened) throw this.fail(new RigError('load', 'NO_MODEL', 'no model is loaded yet'), generation);
-    this.client ??= new RigClient(createRigWorker, TIME_LIMIT_MS);
     let result: RigResult;
     this.rigging++;
     try {
-      result = await workerRigger(this.client, { ...this.attributeOptions(), ...options })(opened, (stage, fraction) => {
+      result = await workerRigger(this.rigClient(), { ...this.attributeOptions(), ...options })(opened, (stage, fraction) => {
         if (generation === this.generation) this.emit('rignet-progress', { stage, fraction });
       });
     } catch (error) {
@@ -180,6 +184,12 @@ export class RignetViewerElement extends ElementBase {
   }
 
   // ---------------------------------------------------------------- inside
+
+  /** The worker's client, made on connecting (and again after a disconnect let it go). */
+  private rigClient(): RigClient {
+    this.client ??= new RigClient(createRigWorker, TIME_LIMIT_MS);
+    return this.client;
+  }
 
   private ensureViewer(): Viewer {
     if (!this.viewer) {

@@ -45,13 +45,14 @@ export async function createNets(
 ): Promise<Nets> {
   const sessions = {} as Record<NetName, Ort.InferenceSession>;
   let features: FeatureConfig | undefined;
-  for (const net of NET_NAMES) {
-    let bytes: Uint8Array;
-    try {
-      bytes = await modelBytes(net);
-    } catch (e) {
-      throw new RigError('load', 'MODEL_MISSING', `cannot load the ${net} network: ${(e as Error).message}`);
-    }
+  // All four asked for at once: each session is made as its bytes arrive, while the others still
+  // download (the first one also starts onnxruntime's own wasm).
+  const allBytes = NET_NAMES.map((net) => modelBytes(net).catch((e: unknown) => {
+    throw new RigError('load', 'MODEL_MISSING', `cannot load the ${net} network: ${(e as Error).message}`);
+  }));
+  for (const p of allBytes) p.catch(() => {});  // awaited in order below: the first failure is the one thrown
+  for (const [i, net] of NET_NAMES.entries()) {
+    const bytes = await allBytes[i]!;
     sessions[net] = await ort.InferenceSession.create(bytes, { executionProviders: ['wasm'], ...sessionOptions });
     features ??= featureConfigOf(bytes);
   }

@@ -5,10 +5,11 @@
  * mode mirrors across x = 0. Re-running this with another h or threshold needs no network: the
  * viewer's level-of-detail control calls it directly.
  */
-import { RigError } from '../base/rigError';
+import { RigError, type RigStage } from '../base/rigError';
 import type { RignetCore } from '../core/rignetCore';
 import type { JointField } from '../nets/jointNet';
 import { DEFAULT_BANDWIDTH, DEFAULT_THRESHOLD } from './clusteringDefaults';
+import { DEFAULT_MEMORY_BUDGET, memoryRefusal } from './memoryEstimate';
 import type { NetMesh } from './preprocess';
 
 export interface ClusterOptions {
@@ -23,18 +24,13 @@ export interface ClusterOptions {
 /** Beyond this many joints connectivity stalls and no rig is usable: refuse with advice. */
 export const MAX_JOINTS = 200;
 
-/** Skinning holds dense #V x #J weights of the full mesh, several copies at once (JS and wasm):
- * a 1M-vertex run peaked at 1.3 GB with 50 joints, 2.8 GB with 128, 4.1 GB with 200 (the wasm
- * ceiling is 4 GB). 128M entries (512 MiB a copy) keeps the peak under 3 GB: 1M vertices with up
- * to 134 joints, 670K with up to 200. */
-export const MAX_WEIGHT_ENTRIES = 128 * 2 ** 20;
-
-/** Why #J joints on #V full-resolution vertices pass MAX_WEIGHT_ENTRIES, or null when they do not
- * (rig checks its joints here, skin the skeleton it is given). */
-export function weightBudgetExceeded(nJ: number, nV: number): string | null {
-  if (nJ * nV <= MAX_WEIGHT_ENTRIES) return null;
-  const mb = Math.ceil((nJ * nV * 4) / 2 ** 20);
-  return `${nJ} joints for ${nV.toLocaleString('en')} vertices: the skinning weights would need ${mb} MiB per copy (at most ${MAX_WEIGHT_ENTRIES * 4 / 2 ** 20} MiB)`;
+/** Why #J joints on the network mesh's full-resolution mesh do not fit its memory budget (the
+ * memory estimate of the stages still to come, with these joints), as a TOO_LARGE RigError under
+ * `where`, or null (rig checks its joints here, skin the skeleton it is given). */
+export function weightBudgetExceeded(nJ: number, net: NetMesh, where: RigStage, advice: string): RigError | null {
+  const counts = { vertices: net.fullVertices, faces: net.fullFaces ?? 2 * net.fullVertices, joints: nJ, netVertices: net.positions.length / 3 };
+  // The stages still to come: the bone network's J x J (joints), the weights (both).
+  return memoryRefusal(counts, net.memoryBudget ?? DEFAULT_MEMORY_BUDGET, where, { networks: advice, skinning: advice }, where === 'skinning' ? 'skinning' : 'networks');
 }
 
 /** With the default threshold, a mesh unlike the training data can leave one dominant mode (a
@@ -94,8 +90,7 @@ export function jointCountProblem(nJ: number, net: NetMesh): RigError | null {
   if (nJ > MAX_JOINTS) {
     return new RigError('joints', 'TOO_MANY_JOINTS', `${nJ} joints found (at most ${MAX_JOINTS}): raise the bandwidth or the density threshold`);
   }
-  const tooLarge = weightBudgetExceeded(nJ, net.fullVertices);
-  return tooLarge ? new RigError('joints', 'TOO_LARGE', `${tooLarge}; raise the bandwidth for fewer joints, or decimate the mesh`) : null;
+  return weightBudgetExceeded(nJ, net, 'joints', 'raise the bandwidth or the density threshold for fewer joints');
 }
 
 /** -> joints #J x 3, normalised frame, densest first. Notes for the user go to `warnings`. */

@@ -11,6 +11,7 @@ import { RigError } from '../base/rigError';
 import type { TriangleMesh } from '../base/types';
 import type { RignetCore, Normalization, RepairReport } from '../core/rignetCore';
 import type { FeatureConfig } from '../nets/netSession';
+import { badBudget, DEFAULT_MEMORY_BUDGET, memoryRefusal, verticesWithin, type MemoryBudget, type MemoryCounts } from './memoryEstimate';
 import { EXPECTED, orientationWarnings, quarterTurnAboutY, symmetryPlane, turnedSymmetryErrors, turnUpToY, UP_AXES, type UpAxis } from './orientation';
 
 /** The network-resolution mesh, normalised, with its neighbour lists. */
@@ -24,6 +25,10 @@ export interface NetMesh {
   surface: Float32Array;
   /** #V of the full-resolution mesh the skinning weights are carried back to (memory budget). */
   fullVertices: number;
+  /** #F of that mesh (default twice fullVertices) and the budget the run was checked against
+   * (default DEFAULT_MEMORY_BUDGET): the joints and skinning check their counts against it again. */
+  fullFaces?: number;
+  memoryBudget?: MemoryBudget;
 }
 
 export interface Prepared {
@@ -45,8 +50,10 @@ export interface Prepared {
   warnings: string[];
 }
 
-/** Above this the input is refused before any work: simplification alone would take too long. */
-export const MAX_INPUT_VERTICES = 2_000_000;
+/** The largest input the default memory budget accepts (two triangles per vertex, PLANNED_JOINTS
+ * joints, the default vertex budget): not a limit of its own but the estimate's answer
+ * (memoryEstimate.ts), which is what refuses a larger input, before any work, with advice. */
+export const MAX_INPUT_VERTICES = verticesWithin({ vertices: 1_000_000, faces: 2_000_000 }, DEFAULT_MEMORY_BUDGET);
 
 /** The lowest vertex budget accepted: on fewer vertices the networks' neighbourhoods (ring_k, geo_k)
  * would span whole limbs. */
@@ -58,21 +65,31 @@ export interface PrepareOptions {
   /** The most vertices the networks see: a larger mesh is simplified to this many (default: the
    * networks' training budget, features.vertex_budget). Lower needs less memory, at less detail. */
   vertexBudget?: number;
+  /** The memory the run may use (memoryEstimate.ts); default the environment's (RigEnvironment.memory),
+   * else DEFAULT_MEMORY_BUDGET (a browser tab). A mesh whose estimate passes it is refused before
+   * any work, with the stage, the estimate and how far to decimate. */
+  memoryBudget?: MemoryBudget;
 }
 
-export function preprocess(core: RignetCore, input: TriangleMesh, features: FeatureConfig, options: PrepareOptions = {}): Prepared {
+/** What the run will do, for the memory estimate: the joints of a given skeleton (default: as many
+ * as the estimate plans for, PLANNED_JOINTS), and whether the bone network will run. */
+export type MemoryPlan = Pick<MemoryCounts, 'joints' | 'boneNetwork'>;
+
+export function preprocess(core: RignetCore, input: TriangleMesh, features: FeatureConfig, options: PrepareOptions = {}, plan: MemoryPlan = {}): Prepared {
   const c = core.forStage('preprocess');
-  const { up = '+y', vertexBudget = features.vertex_budget } = options;
+  const { up = '+y', vertexBudget = features.vertex_budget, memoryBudget = DEFAULT_MEMORY_BUDGET } = options;
   if (!(UP_AXES as readonly string[]).includes(up)) {
     throw new RigError('preprocess', 'BAD_UP_AXIS', `the up axis must be one of ${UP_AXES.join(', ')}, got ${String(up)}`);
   }
   if (!Number.isInteger(vertexBudget) || vertexBudget < MIN_VERTEX_BUDGET) {
     throw new RigError('preprocess', 'BAD_VERTEX_BUDGET', `the vertex budget must be a whole number of at least ${MIN_VERTEX_BUDGET}, got ${String(vertexBudget)}`);
   }
-  const nIn = input.positions.length / 3;
-  if (nIn > MAX_INPUT_VERTICES) {
-    throw new RigError('preprocess', 'TOO_LARGE', `the mesh has ${nIn.toLocaleString('en')} vertices; at most ${MAX_INPUT_VERTICES.toLocaleString('en')} are accepted (decimate it first)`);
-  }
+  const budgetProblem = badBudget(memoryBudget);
+  if (budgetProblem) throw new RigError('preprocess', 'BAD_MEMORY_BUDGET', budgetProblem);
+  // Before any work: every stage's memory, from the counts (repair can only lower them).
+  const counts = { vertices: input.positions.length / 3, faces: input.faces.length / 3, vertexBudget, ...plan };
+  const tooLarge = memoryRefusal(counts, memoryBudget, 'preprocess');
+  if (tooLarge) throw tooLarge;
   const repaired = c.repairMesh(input.positions, input.faces, 1e-6);
   const warnings = repairWarnings(repaired.report);
   const mesh = { positions: repaired.positions, faces: repaired.faces };
@@ -110,6 +127,8 @@ export function preprocess(core: RignetCore, input: TriangleMesh, features: Feat
     geoNeighbors: c.geodesicNeighbors(netPositions, netFaces, features.geo_radius, features.geo_k, features.seed),
     surface: surfaceOf(c, netPositions, netFaces, features),
     fullVertices: nV,
+    fullFaces: mesh.faces.length / 3,
+    memoryBudget,
   };
   return { mesh, vertexMap: repaired.vertexMap, report: repaired.report, up, transform, turned, normalized, net, transfer, warnings };
 }

@@ -19,13 +19,18 @@ import { clusterJoints, weightBudgetExceeded, type ClusterOptions } from './clus
 import { connectJoints } from './connectJoints';
 import type { UpAxis } from './orientation';
 import { skinField, skinInfluences, type SkinField } from './predictSkin';
-import { fromNetFrame, preprocess, toNetFrame, type NetMesh, type Prepared, type PrepareOptions } from './preprocess';
+import { fromNetFrame, preprocess, toNetFrame, type MemoryPlan, type NetMesh, type Prepared, type PrepareOptions } from './preprocess';
+import type { MemoryBudget } from './memoryEstimate';
 import { makePiecesRigid } from './rigidPieces';
 import { validateInfluences, validateSkeleton } from './validateRig';
 
 export interface RigEnvironment {
   core: RignetCore;
   nets: Nets;
+  /** What a rig may use of this environment's memory (memoryEstimate.ts); default
+   * DEFAULT_MEMORY_BUDGET (a browser tab). Node sets it from the machine (cli/nodeEnvironment.ts);
+   * RigOptions.memoryBudget overrides it for one run. */
+  memory?: MemoryBudget;
 }
 
 /** up (default +y, as RigNet expects: set it for a Z-up export, a mesh lying on its back or upside
@@ -60,10 +65,12 @@ export class RigSession {
   private constructor(private readonly env: RigEnvironment, readonly prepared: Prepared,
     public onProgress: ProgressCallback) {}
 
-  static create(env: RigEnvironment, mesh: TriangleMesh, onProgress: ProgressCallback = () => {}, prepare: PrepareOptions = {}): RigSession {
+  /** plan: for the memory estimate, the joints of a skeleton given to skin (no joint or bone
+   * network then); by default it plans for PLANNED_JOINTS, and the joints found are checked again. */
+  static create(env: RigEnvironment, mesh: TriangleMesh, onProgress: ProgressCallback = () => {}, prepare: PrepareOptions = {}, plan: MemoryPlan = {}): RigSession {
     onProgress('preprocess', STAGE_SHARE.preprocess[0]);
     const t = now();
-    const prepared = preprocess(env.core, mesh, env.nets.features, prepare);
+    const prepared = preprocess(env.core, mesh, env.nets.features, { ...prepare, memoryBudget: prepare.memoryBudget ?? env.memory }, plan);
     const s = new RigSession(env, prepared, onProgress);
     s.seconds.preprocess = now() - t;
     return s;
@@ -146,8 +153,8 @@ export class RigSession {
 export function checkSkinnable(skeleton: Skeleton, net: NetMesh): void {
   validateSkeleton(skeleton);
   // The same memory budget rig's joints meet (clusterJoints), for a skeleton from a file or edits.
-  const tooLarge = weightBudgetExceeded(skeleton.parents.length, net.fullVertices);
-  if (tooLarge) throw new RigError('skinning', 'TOO_LARGE', `${tooLarge}; decimate the mesh, or use a skeleton with fewer joints`);
+  const tooLarge = weightBudgetExceeded(skeleton.parents.length, net, 'skinning', 'use a skeleton with fewer joints');
+  if (tooLarge) throw tooLarge;
 }
 
 /** The skin network's weights for a skeleton in input units. */
@@ -167,6 +174,6 @@ export async function rig(env: RigEnvironment, mesh: TriangleMesh, options: RigO
 export async function skin(env: RigEnvironment, mesh: TriangleMesh, skeleton: Skeleton,
   onProgress?: ProgressCallback, up: UpAxis = '+y', method: SkinMethod = 'network'): Promise<RigResult> {
   if (skeleton.parents.length === 0) throw new RigError('skinning', 'NO_JOINTS', 'the skeleton has no joints');
-  const session = RigSession.create(env, mesh, onProgress, { up });
+  const session = RigSession.create(env, mesh, onProgress, { up }, { joints: skeleton.parents.length, boneNetwork: false });
   return session.result(skeleton, await session.skin(skeleton, method));
 }

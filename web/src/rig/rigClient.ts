@@ -1,12 +1,13 @@
 /**
  * The rig stage in a Web Worker (worker/rigWorker.ts, started by the caller's makeWorker), seen
  * from the page: a RigSession's requests over rig/workerProtocol.ts, one promise per request,
- * progress callbacks, a time limit per request and cancel. Work inside wasm cannot be interrupted,
- * so cancelling (or a time limit running out) terminates the worker. So does a worker that crashed
- * or ran out of memory (workerFailure.ts): its requests fail with a RigError saying which, in the
- * stage each had reached, and the next request starts a fresh worker (which holds no session: the
- * caller hears of it through onLost). A worker the browser stopped without an event (for memory)
- * shows only as silence, which the time limit ends. The page stays usable.
+ * progress callbacks, a time limit per request and cancel; and a warm-up, which has the worker load
+ * the core and the networks before the first request needs them. Work inside wasm cannot be
+ * interrupted, so cancelling (or a time limit running out) terminates the worker. So does a worker
+ * that crashed or ran out of memory (workerFailure.ts): its requests fail with a RigError saying
+ * which, in the stage each had reached, and the next request starts a fresh worker (which holds no
+ * session: the caller hears of it through onLost). A worker the browser stopped without an event
+ * (for memory) shows only as silence, which the time limit ends. The page stays usable.
  */
 import { RigError } from '../base/rigError';
 import type { Skeleton, StageName, TriangleMesh } from '../base/types';
@@ -16,7 +17,7 @@ import { WORKER_LOST, workerFailure } from './workerFailure';
 import type { RigReply, RigRequest, WorkerMessage, WorkerRigResult } from './workerProtocol';
 
 type Pending = {
-  resolve: (r: WorkerRigResult) => void;
+  resolve: (r: RigReply) => void;
   reject: (e: Error) => void;
   onProgress?: (stage: StageName, fraction: number) => void;
   timer: ReturnType<typeof setTimeout>;
@@ -30,6 +31,8 @@ export class RigClient {
   private worker: Worker | null = null;
   private nextId = 1;
   private readonly pending = new Map<number, Pending>();
+  /** The live worker has answered a request: its core and networks are loaded. */
+  private loaded = false;
 
   /**
    * timeLimitMs: a request still running after this stops the worker with a TIMEOUT error.
@@ -70,7 +73,10 @@ export class RigClient {
     this.pending.delete(msg.id);
     clearTimeout(p.timer);
     const reply = msg as RigReply;
-    if (!reply.error) return p.resolve(reply.result!);
+    if (!reply.error) {
+      this.loaded = true;
+      return p.resolve(reply);
+    }
     const error = workerFailure(reply.error.stage, reply.error.code, reply.error.message);
     p.reject(error);
     if (WORKER_LOST.has(error.code)) this.lose(error);
@@ -81,6 +87,7 @@ export class RigClient {
   private lose(reason: RigError) {
     this.worker?.terminate();
     this.worker = null;
+    this.loaded = false;
     for (const p of this.pending.values()) {
       clearTimeout(p.timer);
       p.reject(new RigError(p.stage ?? reason.stage, reason.code, reason.message));
@@ -94,9 +101,15 @@ export class RigClient {
     this.lose(new RigError('core', 'CANCELLED', reason));
   }
 
-  private send(body: RequestBody, onProgress?: Pending['onProgress'], transfer: Transferable[] = []): Promise<WorkerRigResult> {
+  /** Whether the worker has its core and networks loaded: it answered a request (a warm-up's or
+   * any other) since it started. A request made while not is likely to wait for them. */
+  get ready(): boolean {
+    return this.loaded;
+  }
+
+  private send(body: RequestBody, onProgress?: Pending['onProgress'], transfer: Transferable[] = []): Promise<RigReply> {
     const id = this.nextId++;
-    return new Promise<WorkerRigResult>((resolve, reject) => {
+    return new Promise<RigReply>((resolve, reject) => {
       // Posted first: a request that cannot be cloned throws here, with nothing left behind.
       this.live().postMessage({ ...body, id } as RigRequest, transfer);
       const timer = setTimeout(() => this.lose(new RigError('core', 'TIMEOUT', silence(this.timeLimitMs))), this.timeLimitMs);
@@ -104,21 +117,31 @@ export class RigClient {
     });
   }
 
+  /** A request answered with a rig. */
+  private rigRequest(body: RequestBody, onProgress?: Pending['onProgress']): Promise<WorkerRigResult> {
+    return this.send(body, onProgress).then((reply) => reply.result!);
+  }
+
+  /** Starts the worker loading the core and the networks, so that the first request need not wait
+   * for them; resolves once they are ready. */
+  warm(): Promise<void> {
+    return this.send({ type: 'warm' }).then(() => {});
+  }
   rig(mesh: TriangleMesh, options: RigOptions = {}, onProgress?: Pending['onProgress']) {
-    return this.send({ type: 'rig', mesh: wireMesh(mesh), options }, onProgress);
+    return this.rigRequest({ type: 'rig', mesh: wireMesh(mesh), options }, onProgress);
   }
   recluster(options: RigOptions, onProgress?: Pending['onProgress']) {
-    return this.send({ type: 'recluster', options }, onProgress);
+    return this.rigRequest({ type: 'recluster', options }, onProgress);
   }
   reconnect(joints: Float32Array, options: RigOptions = {}, onProgress?: Pending['onProgress']) {
-    return this.send({ type: 'reconnect', joints, options }, onProgress);
+    return this.rigRequest({ type: 'reconnect', joints, options }, onProgress);
   }
   reskin(skeleton: Skeleton, onProgress?: Pending['onProgress']) {
-    return this.send({ type: 'reskin', skeleton }, onProgress);
+    return this.rigRequest({ type: 'reskin', skeleton }, onProgress);
   }
   /** options: how the mesh is prepared (up axis, vertex budget), as for rig. */
   skin(mesh: TriangleMesh, skeleton: Skeleton, options: PrepareOptions = {}, onProgress?: Pending['onProgress']) {
-    return this.send({ type: 'skin', mesh: wireMesh(mesh), skeleton, options }, onProgress);
+    return this.rigRequest({ type: 'skin', mesh: wireMesh(mesh), skeleton, options }, onProgress);
   }
 
   dispose() {

@@ -10,6 +10,10 @@ import type { PrepareOptions } from './preprocess';
 import type { RigOptions } from './rig';
 
 export type RigRequest =
+  /** Load the core and the networks now, before anything is asked of them (the page sends it when it
+   * opens): answered, with no result, once they are ready. A request sent meanwhile waits for the
+   * same load. */
+  | { type: 'warm'; id: number }
   /** Full rig of a new mesh; the worker keeps the session for the requests below. */
   | { type: 'rig'; id: number; mesh: TriangleMesh; options: RigOptions }
   /** Re-cluster the current session's joint field (new bandwidth / threshold / symmetry), then connect and skin. */
@@ -28,12 +32,19 @@ export interface WireError {
 }
 
 /** A rig from the worker: with the bandwidths the detection controls start from, after a network
- * run: the network's (the slider's reference) and the one this rig's joints came from. */
-export type WorkerRigResult = RigResult & { learntBandwidth?: number; bandwidth?: number };
+ * run: the network's (the slider's reference) and the one this rig's joints came from. Its
+ * seconds.load: how long the request waited for the core and the networks to load, when they were
+ * not ready as it arrived (absent when they were). */
+export type WorkerRigResult = RigResult & {
+  learntBandwidth?: number;
+  bandwidth?: number;
+  seconds: RigResult['seconds'] & { load?: number };
+};
 
 export interface RigReply {
   type: RigRequest['type'];
   id: number;
+  /** Every successful reply but a warm-up's. */
   result?: WorkerRigResult;
   error?: WireError;
 }

@@ -1,5 +1,6 @@
 /**
- * The rigging worker: owns the wasm core and the onnxruntime sessions, keeps the current
+ * The rigging worker: owns the wasm core and the onnxruntime sessions (loaded once, from the page's
+ * warm-up or its first request; a rig that had to wait for them says how long), keeps the current
  * RigSession, and answers the messages of rig/workerProtocol.ts. The UI thread never runs geometry
  * or networks, so it never freezes. An error nothing here caught is reported as a crash, and a wasm
  * trap as one too: the page then replaces this worker (rig/workerFailure.ts).
@@ -12,7 +13,7 @@ import { loadCore } from '../core/loadCore';
 import { loadNets } from '../nets/loadNets';
 import { chooseSkeleton } from '../rig/chooseSkeleton';
 import { RigSession, type RigEnvironment } from '../rig/rig';
-import { resultBuffers, type RigReply, type RigRequest, type WireError, type WorkerMessage } from '../rig/workerProtocol';
+import { resultBuffers, type RigReply, type RigRequest, type WireError, type WorkerMessage, type WorkerRigResult } from '../rig/workerProtocol';
 
 // Threads only when the page is cross-origin isolated (COOP/COEP); the ort wasm files are served
 // from the site itself (vite copies them to ort/), never from a CDN.
@@ -21,12 +22,18 @@ ort.env.wasm.numThreads = self.crossOriginIsolated ? Math.min(4, navigator.hardw
 ort.env.wasm.wasmPaths = new URL('../ort/', self.location.href).href;
 
 let env: Promise<RigEnvironment> | undefined;
+let loaded: RigEnvironment | undefined;
 let session: RigSession | undefined;
 
-function environment(): Promise<RigEnvironment> {
+/** The core and the networks, loaded once (the page's warm-up usually starts it), and the seconds
+ * this call waited for them: undefined when they were ready already. */
+async function environment(): Promise<{ e: RigEnvironment; waited?: number }> {
+  if (loaded) return { e: loaded };
+  const t = performance.now();
   env ??= Promise.all([loadCore(), loadNets(ort as never)]).then(([core, nets]) => ({ core, nets }));
   env.catch(() => { env = undefined; });  // a failed start (network, memory) is retried next time
-  return env;
+  loaded = await env;
+  return { e: loaded, waited: (performance.now() - t) / 1000 };
 }
 
 function post(msg: WorkerMessage, transfer: ArrayBuffer[] = []) {
@@ -34,7 +41,8 @@ function post(msg: WorkerMessage, transfer: ArrayBuffer[] = []) {
 }
 
 async function handle(req: RigRequest): Promise<RigReply> {
-  const e = await environment();
+  const { e, waited } = await environment();
+  if (req.type === 'warm') return { type: req.type, id: req.id };
   const progress = (stage: StageName, fraction: number) => post({ type: 'progress', id: req.id, stage, fraction });
   switch (req.type) {
     case 'rig':
@@ -50,7 +58,8 @@ async function handle(req: RigRequest): Promise<RigReply> {
   if (req.type === 'skin' || req.type === 'reskin') skeleton = req.skeleton;
   else if (req.type === 'reconnect') skeleton = await s.connect(req.joints, { symmetry: req.options.symmetry, root: req.options.root });
   else ({ skeleton, findings } = await chooseSkeleton(s, req.options));
-  const result = { ...s.result(skeleton, await s.skin(skeleton), findings), learntBandwidth: s.learntBandwidth, bandwidth: s.bandwidth };
+  const result: WorkerRigResult = { ...s.result(skeleton, await s.skin(skeleton), findings), learntBandwidth: s.learntBandwidth, bandwidth: s.bandwidth };
+  if (waited !== undefined) result.seconds.load = waited;
   return { type: req.type, id: req.id, result };
 }
 
