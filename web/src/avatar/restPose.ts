@@ -8,7 +8,8 @@
  *    cleaned skeleton, for each of the six axes, arms along x or z; the file's own +Y wins when it
  *    works). A creature keeps the file's up unless the caller names one.
  *  - Facing: where the feet point (the last bone of each leg, ankle to toe tip, averaged over both
- *    feet so their splay cancels), snapped to a quarter turn. Without toes the file's facing stays.
+ *    feet so their splay cancels), snapped to a quarter turn; without toes, where the mesh's soles
+ *    reach past the ankles (the toes against the heels); with neither, the file's facing stays.
  *  - Scale: a humanoid is made `height` tall (default 1.7 m); a creature keeps its size unless a
  *    height is given.
  */
@@ -81,7 +82,7 @@ function frameWithUp(s: Skeleton, weighted: Uint8Array, up: Matrix4): { frame: H
  * over both feet so their splay cancels. quarters: how many quarter turns it faced away (0: +z,
  * 1: +x, 2: -z, 3: -x); 0 without toes, or when the two feet disagree.
  */
-export function facingTurn(s: Skeleton, frame: HumanoidFrame): { quarters: number; rotation: Matrix4 } {
+export function facingTurn(s: Skeleton, frame: HumanoidFrame, mesh?: Float32Array): { quarters: number; rotation: Matrix4 } {
   const forward = new Vector3();
   let feet = 0;
   for (const foot of frame.feet) {
@@ -96,9 +97,48 @@ export function facingTurn(s: Skeleton, frame: HumanoidFrame): { quarters: numbe
     }
   }
   // Both feet must agree (within about 90 degrees): tips pointing at each other say nothing.
-  if (feet === 0 || forward.length() < 0.7 * feet) return { quarters: 0, rotation: new Matrix4() };
+  if (feet === 0 || forward.length() < 0.7 * feet) {
+    const sole = mesh ? soleForward(mesh, s, frame) : null;
+    if (!sole) return { quarters: 0, rotation: new Matrix4() };
+    forward.copy(sole);
+  }
   const quarters = (((Math.round(Math.atan2(forward.x, forward.z) / (Math.PI / 2))) % 4) + 4) % 4;
   return { quarters, rotation: new Matrix4().makeRotationY(-quarters * (Math.PI / 2)) };
+}
+
+/** The soles: the mesh's points within this share of its height above its lowest point. */
+const SOLE_SLAB = 0.04;
+/** A sole point belongs to the nearer foot joint within this share of the height (horizontally). */
+const SOLE_REACH = 0.15;
+
+/**
+ * Where the feet point by the mesh, for a skeleton whose legs end at the ankles: each foot's sole
+ * points (mesh: #V x 3, already in the skeleton's frame) reach further forward of its ankle than
+ * behind it (the toes against the heel). The horizontal direction of their mean offset from the
+ * ankle, summed over both feet; null when a foot has no sole or the two disagree by 90 degrees or
+ * more.
+ */
+function soleForward(mesh: Float32Array, s: Skeleton, frame: HumanoidFrame): Vector3 | null {
+  let lo = Infinity, hi = -Infinity;
+  for (let i = 1; i < mesh.length; i += 3) {
+    lo = Math.min(lo, mesh[i]!);
+    hi = Math.max(hi, mesh[i]!);
+  }
+  const height = hi - lo, slab = lo + SOLE_SLAB * height, reach = SOLE_REACH * height;
+  const ankles = frame.feet.map((f) => position(s, f));
+  const sums = ankles.map(() => ({ x: 0, z: 0, n: 0 }));
+  for (let i = 0; i < mesh.length; i += 3) {
+    if (mesh[i + 1]! > slab) continue;
+    const d = ankles.map((a) => Math.hypot(mesh[i]! - a[0], mesh[i + 2]! - a[2]));
+    const k = d[0]! <= d[1]! ? 0 : 1;
+    if (d[k]! > reach) continue;
+    sums[k]!.x += mesh[i]! - ankles[k]![0];
+    sums[k]!.z += mesh[i + 2]! - ankles[k]![2];
+    sums[k]!.n++;
+  }
+  const dirs = sums.map((t) => (t.n > 0 && Math.hypot(t.x, t.z) > 0 ? new Vector3(t.x, 0, t.z).normalize() : null));
+  if (!dirs[0] || !dirs[1] || dirs[0].dot(dirs[1]) <= 0) return null;
+  return dirs[0].add(dirs[1]);
 }
 
 export function restPoseTransform(rig: RigResult, options: RestPoseOptions = {}): RestPoseFix {
@@ -124,7 +164,9 @@ export function restPoseTransform(rig: RigResult, options: RestPoseOptions = {})
   // Facing: where the feet point.
   let yaw = new Matrix4();
   if (found) {
-    const turn = facingTurn(found.cleaned, found.frame);
+    const positions = rig.mesh.positions, mesh = new Float32Array(positions.length), p = new Vector3();
+    for (let i = 0; i < positions.length; i += 3) mesh.set(p.fromArray(positions, i).applyMatrix4(upRot).toArray(), i);
+    const turn = facingTurn(found.cleaned, found.frame, mesh);
     yaw = turn.rotation;
     // The search's own quarter turn (arms along z) counts towards where the file faced.
     const faced = (turn.quarters - turned + 4) % 4;
