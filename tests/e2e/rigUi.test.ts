@@ -468,7 +468,7 @@ describe('rigging with the trained networks', () => {
     await server?.close();
   });
 
-  it.skipIf(!HAVE_NETWORKS || !existsSync(SAMPLE))(`rigs the sample and shows a skeleton${reason}`, async () => {
+  it.skipIf(!HAVE_NETWORKS || !existsSync(SAMPLE))(`rigs the sample, shows a skeleton and exports a VRM once its author is given${reason}`, async () => {
     server = await startDevServer();
     browser = await launchBrowser({ width: 1280, height: 800 });
     const { page } = browser;
@@ -480,5 +480,24 @@ describe('rigging with the trained networks', () => {
     expect(await dataset(page, 'rig')).toBe('ready');
     expect(Number(await dataset(page, 'joints'))).toBeGreaterThan(2);
     expect(countColor(await viewShot(page), JOINT_RGB)).toBeGreaterThan(100);
-  }, 180_000);
+
+    // The VRM export asks for its required author where the user pressed, instead of doing nothing.
+    const avatar = '#avatar-section';
+    await page.click(`${avatar} >> text="Make avatar"`);
+    await page.click(`${avatar} >> text="VRM"`);
+    const report = page.locator(`${avatar} .avatar-report`);
+    await report.waitFor({ state: 'visible' });
+    expect(await report.textContent()).toMatch(/must name its author/);
+    expect(await report.getAttribute('data-kind')).toBe('error');
+    const author = page.locator(`${avatar} input[placeholder="author"]`);
+    expect(await author.getAttribute('aria-invalid')).toBe('true');
+    expect(await author.evaluate((e) => e === document.activeElement)).toBe(true);
+    expect(await dataset(page, 'avatarExported')).toBeUndefined();
+    await author.fill('Test Author');
+    expect(await author.getAttribute('aria-invalid')).toBeNull();
+    await page.click(`${avatar} >> text="VRM"`);
+    await page.waitForFunction(() => document.body.dataset.avatarExported !== undefined, undefined, { timeout: 60_000 });
+    expect(JSON.parse((await dataset(page, 'avatarExported'))!)).toMatchObject({ profile: 'vrm', errors: 0 });
+    expect(await report.getAttribute('data-kind')).toBe('info');
+  }, 240_000);
 });

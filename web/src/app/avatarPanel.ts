@@ -64,7 +64,7 @@ export class AvatarPanel {
   private readonly mixamo = el('button', { type: 'button', className: 'button', textContent: 'Mixamo GLB' });
   private readonly vrm = el('button', { type: 'button', className: 'button', textContent: 'VRM' });
   private readonly named = el('button', { type: 'button', className: 'button', textContent: 'Named GLB' });
-  private readonly report = el('p', { className: 'panel-note', hidden: true });
+  private readonly report = el('p', { className: 'panel-note avatar-report', hidden: true });
 
   private result: RigResult | null = null;
   private avatar: AvatarRig | null = null;
@@ -115,6 +115,7 @@ export class AvatarPanel {
     this.mixamo.addEventListener('click', () => void this.download('mixamo'));
     this.vrm.addEventListener('click', () => void this.download('vrm'));
     this.named.addEventListener('click', () => void this.download('avatar'));
+    this.vrmAuthor.addEventListener('input', () => this.vrmAuthor.removeAttribute('aria-invalid'));
   }
 
   hide(): void {
@@ -278,9 +279,23 @@ export class AvatarPanel {
 
   // ---------------------------------------------------------------- downloads
 
+  /** What the last download said, next to its buttons, until the next one. */
+  private showReport(text: string, kind: 'info' | 'error'): void {
+    this.report.hidden = false;
+    this.report.textContent = text;
+    this.report.dataset.kind = kind;
+  }
+
   private async download(profile: AvatarProfile): Promise<void> {
     const source = this.events.source();
     if (!source || !this.avatar) return;
+    // VRM 1.0 requires meta.authors: ask for it here, where the user pressed, not after a silent no-op.
+    if (profile === 'vrm' && !this.vrmAuthor.value.trim()) {
+      this.vrmAuthor.setAttribute('aria-invalid', 'true');
+      this.vrmAuthor.focus();
+      this.showReport('A VRM file must name its author: type it under "VRM author", then press VRM again.', 'error');
+      return;
+    }
     this.stop();
     const button = profile === 'vrm' ? this.vrm : profile === 'mixamo' ? this.mixamo : this.named;
     button.disabled = true;
@@ -293,11 +308,12 @@ export class AvatarPanel {
       const { bytes, validation } = await writeAvatarProfile(profile, this.avatar, rigged, { meta, animation, warnings });
       const name = `${source.baseName}_${profile === 'avatar' ? 'named' : profile}.${profile === 'vrm' ? 'vrm' : 'glb'}`;
       offerDownload(new Blob([bytes], { type: 'model/gltf-binary' }), name);
-      this.report.hidden = false;
-      this.report.textContent = `${name}, ${Math.round(bytes.byteLength / 1e3)} kB. glTF validator: ${validation.errors} errors, ${validation.warnings} warnings.${warnings.length ? ` ${warnings.join('; ')}.` : ''}`;
+      this.showReport(`${name}, ${Math.round(bytes.byteLength / 1e3)} kB. glTF validator: ${validation.errors} errors, ${validation.warnings} warnings.${warnings.length ? ` ${warnings.join('; ')}.` : ''}`, 'info');
       document.body.dataset.avatarExported = JSON.stringify({ profile, errors: validation.errors, bytes: bytes.byteLength });
     } catch (error) {
-      this.events.status((error as Error).message ?? String(error), 'error');
+      const message = (error as Error).message ?? String(error);
+      this.showReport(message, 'error');
+      this.events.status(message, 'error');
     } finally {
       button.disabled = false;
     }
