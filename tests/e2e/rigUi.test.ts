@@ -499,5 +499,15 @@ describe('rigging with the trained networks', () => {
     await page.waitForFunction(() => document.body.dataset.avatarExported !== undefined, undefined, { timeout: 60_000 });
     expect(JSON.parse((await dataset(page, 'avatarExported'))!)).toMatchObject({ profile: 'vrm', errors: 0 });
     expect(await report.getAttribute('data-kind')).toBe('info');
+
+    // Every button's label fits, at 1280 x 800 and on a phone.
+    const clipped = () => page.evaluate(() => [...document.querySelectorAll<HTMLElement>('aside button, #avatar-section button')]
+      .filter((b) => b.offsetParent !== null && b.scrollWidth > b.clientWidth + 1).map((b) => b.textContent?.trim()));
+    expect(await clipped()).toEqual([]);
+    await page.setViewportSize({ width: 390, height: 844 });
+    expect(await clipped()).toEqual([]);
+    // ... and on the phone nothing of the page lies past the screen's right edge.
+    expect(await page.evaluate(() => Math.max(...[...document.querySelectorAll('header, .workspace, #rig-panel, #view')]
+      .map((e) => e.getBoundingClientRect().right)))).toBeLessThanOrEqual(390);
   }, 240_000);
 });
