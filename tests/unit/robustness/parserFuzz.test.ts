@@ -1,6 +1,6 @@
 // A seeded random-mutation property test of the file parsers (TypeScript over three's loaders, so
-// libFuzzer cannot reach them): 300 buffers mutated from the built-in samples (GLB as shipped; OBJ,
-// PLY and STL written from the same mesh). Each must either load, giving a mesh whose positions are
+// libFuzzer cannot reach them): 375 buffers mutated from the built-in samples (GLB as shipped; OBJ,
+// PLY, STL and ASCII FBX written from the same mesh). Each must either load, giving a mesh whose positions are
 // finite and whose indices are in range, or be refused with a LoadError that names the file;
 // never another exception, never a hang. Deterministic: the same seeds give the same buffers.
 import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
@@ -9,9 +9,10 @@ import { LoadError, parseModel } from '../../../web/src/load/loadModel.ts';
 import {
   bytes, joinGlb, meshObject, objText, plyText, sampleBytes, sampleMesh, splitGlb, stlBinary, type RawMesh,
 } from '../../fixtures/badInputs.ts';
+import { asciiFbx } from '../../fixtures/asciiFbx.ts';
 import { toPly } from '../../fixtures/testModels.ts';
 
-const PER_FORMAT = 75; // x 4 formats = 300 buffers
+const PER_FORMAT = 75; // x 5 formats = 375 buffers
 const TIME_LIMIT_MS = 3000; // per buffer; the slowest seen is recorded in the log line
 
 /** xorshift32: small, seedable, the same everywhere. */
@@ -75,7 +76,7 @@ function mutateGlbJson(glb: ArrayBuffer, r: Rng): Uint8Array {
   return new Uint8Array(joinGlb(out, bin));
 }
 
-interface Sources { glb: Uint8Array[]; obj: string; ply: string; plyBinary: Uint8Array; stl: Uint8Array }
+interface Sources { glb: Uint8Array[]; obj: string; ply: string; plyBinary: Uint8Array; stl: Uint8Array; fbx: string }
 let sources: Sources;
 let mesh: RawMesh;
 const outcomes = { parsed: 0, refused: 0, slowestMs: 0 };
@@ -91,6 +92,10 @@ beforeAll(async () => {
     ply: plyText(mesh),
     plyBinary: new Uint8Array(toPly(meshObject(mesh), true)),
     stl: new Uint8Array(stlBinary(mesh)),
+    fbx: asciiFbx({
+      vertices: Array.from(mesh.positions),
+      polygons: Array.from({ length: mesh.faces.length / 3 }, (_, f) => Array.from(mesh.faces.subarray(3 * f, 3 * f + 3))),
+    }),
   };
 });
 
@@ -151,8 +156,19 @@ describe('mutated model files load soundly or fail with a LoadError', () => {
     await check(`mutant-${seed}.stl`, mutateBytes(sources.stl, r, [80]));
   });
 
+  it('the unmutated FBX loads (the mutants start from a file the loader reads)', async () => {
+    const model = await parseModel([{ name: 'source.fbx', data: bytes(sources.fbx) }]);
+    expect(extractMesh(model.object, { weld: 'all' }).faces.length).toBe(mesh.faces.length);
+  });
+
+  it.each(seeds)('FBX #%i', async (seed) => {
+    const r = rng(seed * 49979687);
+    const data = seed % 3 ? bytes(mutateText(sources.fbx, r)) : mutateBytes(new Uint8Array(bytes(sources.fbx)), r);
+    await check(`mutant-${seed}.fbx`, new Uint8Array(data));
+  });
+
   it('the mutants are varied: some still load, most are refused', () => {
-    expect(outcomes.parsed + outcomes.refused).toBe(4 * PER_FORMAT);
+    expect(outcomes.parsed + outcomes.refused).toBe(5 * PER_FORMAT);
     expect(outcomes.parsed).toBeGreaterThan(20);
     expect(outcomes.refused).toBeGreaterThan(20);
   });
