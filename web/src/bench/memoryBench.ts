@@ -21,6 +21,7 @@ import { openModel, type ModelParser } from '../pipeline/openModel';
 import { glbWriter } from '../pipeline/rigModelFile';
 import { estimateMemory, MEMORY_STAGES, type MemoryEstimate, type MemoryStage } from '../rig/memoryEstimate';
 import { RigSession, type RigEnvironment } from '../rig/rig';
+import { coreCallProxy } from './coreCallProxy';
 
 export interface StagePeak {
   stage: MemoryStage;
@@ -188,22 +189,14 @@ export async function measureMemory(env: RigEnvironment, read: () => Promise<Mod
 
 /** The core with `sample` run before and after every call (whichever stage's view made it). */
 function sampledCore(core: RignetCore, sample: () => void): RignetCore {
-  const wrap = (target: RignetCore): RignetCore => new Proxy(target, {
-    get(t, prop, receiver) {
-      const value = Reflect.get(t, prop, receiver);
-      if (typeof value !== 'function' || typeof prop !== 'string' || prop === 'constructor') return value;
-      if (prop === 'forStage') return (stage: Parameters<RignetCore['forStage']>[0]) => wrap(t.forStage(stage));
-      return (...args: unknown[]) => {
-        sample();
-        try {
-          return (value as (...a: unknown[]) => unknown).apply(t, args);
-        } finally {
-          sample();
-        }
-      };
-    },
+  return coreCallProxy(core, (_, call) => {
+    sample();
+    try {
+      return call();
+    } finally {
+      sample();
+    }
   });
-  return wrap(core);
 }
 
 /** The networks with `sample` run before and after every inference. */

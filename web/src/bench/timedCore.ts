@@ -5,6 +5,7 @@
  * with the real arguments: the steps inside each stage without copying the stage's code.
  */
 import type { RignetCore } from '../core/rignetCore';
+import { coreCallProxy } from './coreCallProxy';
 
 export interface CoreTimings {
   /** "label.function" -> total milliseconds and number of calls since the last reset. */
@@ -17,24 +18,17 @@ export interface CoreTimings {
 export function timedCore(core: RignetCore): { core: RignetCore; timings: CoreTimings } {
   const totals = new Map<string, { ms: number; calls: number }>();
   const timings: CoreTimings = { totals, label: 'core', reset: () => totals.clear() };
-  const wrap = (target: RignetCore): RignetCore => new Proxy(target, {
-    get(t, prop, receiver) {
-      const value = Reflect.get(t, prop, receiver);
-      if (typeof value !== 'function' || typeof prop !== 'string' || prop === 'constructor') return value;
-      if (prop === 'forStage') return (stage: Parameters<RignetCore['forStage']>[0]) => wrap(t.forStage(stage));
-      return (...args: unknown[]) => {
-        const t0 = performance.now();
-        try {
-          return (value as (...a: unknown[]) => unknown).apply(t, args);
-        } finally {
-          const key = `${timings.label}.${prop}`;
-          const entry = totals.get(key) ?? { ms: 0, calls: 0 };
-          entry.ms += performance.now() - t0;
-          entry.calls++;
-          totals.set(key, entry);
-        }
-      };
-    },
+  const timed = coreCallProxy(core, (name, call) => {
+    const t0 = performance.now();
+    try {
+      return call();
+    } finally {
+      const key = `${timings.label}.${name}`;
+      const entry = totals.get(key) ?? { ms: 0, calls: 0 };
+      entry.ms += performance.now() - t0;
+      entry.calls++;
+      totals.set(key, entry);
+    }
   });
-  return { core: wrap(core), timings };
+  return { core: timed, timings };
 }
