@@ -156,32 +156,5 @@ export function relation(parents: ArrayLike<number>, r: number, p: number): Rela
   return 'other';
 }
 
-/**
- * The skeleton with a virtual end joint after every leaf (a bone with no child, not the root): at
- * leaf + factor x (leaf - parent), so the leaf's bone becomes a segment along its parent's
- * direction instead of a point (what a Blender bone's tail would be, which glTF does not store).
- * owner[i]: the joint whose weight column joint i adds to (itself for the original joints).
- * only: when given, just the leaves it marks get a tail.
- */
-export function withLeafTails(joints: Float32Array, parents: Int32Array, factor: number, only?: ArrayLike<number>): { joints: Float32Array; parents: Int32Array; owner: Int32Array } {
-  const n = parents.length;
-  const hasChild = new Uint8Array(n);
-  for (let j = 0; j < n; j++) if (parents[j] >= 0) hasChild[parents[j]] = 1;
-  const tails: number[] = [], tailParents: number[] = [];
-  for (let j = 0; j < n; j++) {
-    const p = parents[j];
-    if (hasChild[j] || p < 0 || (only && !only[j])) continue;
-    const d = [0, 1, 2].map((c) => joints[3 * j + c] - joints[3 * p + c]);
-    if (Math.hypot(d[0], d[1], d[2]) === 0) continue;
-    tails.push(...d.map((x, c) => joints[3 * j + c] + factor * x));
-    tailParents.push(j);
-  }
-  const owner = new Int32Array(n + tailParents.length);
-  for (let j = 0; j < n; j++) owner[j] = j;
-  tailParents.forEach((j, i) => { owner[n + i] = j; });
-  return {
-    joints: Float32Array.from([...joints, ...tails]),
-    parents: Int32Array.from([...parents, ...tailParents]),
-    owner,
-  };
-}
+// The leaf tails of the skin-breakdown experiment are the pipeline's (the rigid pieces use them too).
+export { withLeafTails } from '../../web/src/base/leafTails.ts';

@@ -10,7 +10,12 @@
  * parents[j] -> j belongs to the influence parents[j]; a leaf's, to a short tail past it.)
  */
 import type { SkinInfluences, TriangleMesh } from '../base/types';
+import { withLeafTails } from '../base/leafTails';
 import type { RignetCore } from '../core/rignetCore';
+
+/** Leaf tail length over the leaf's own bone: a leaf's influence reaches past its joint (a head
+ * beyond the head joint, a finger tip), which a point alone would not show inside a piece. */
+const LEAF_TAIL = 0.5;
 
 /** Per piece: the influence all its vertices take, or -1 where it keeps its weights. */
 export function rigidPieceBones(core: RignetCore, mesh: TriangleMesh, joints: Float32Array, parents: Int32Array,
@@ -19,8 +24,8 @@ export function rigidPieceBones(core: RignetCore, mesh: TriangleMesh, joints: Fl
   const { component, count } = core.connectedComponents(mesh.faces, nV);
   const bone = new Int32Array(count).fill(-1);
   if (count < 2) return { component, bone };
-  const tailed = withLeafTails(joints, parents);
-  const nT = tailed.parents.length;
+  const tailed = withLeafTails(joints, parents, LEAF_TAIL);
+  const nT = tailed.parents.length, owner = tailed.owner;
   const inside = core.bonesInPieces(mesh.positions, mesh.faces, component, count, tailed.joints, tailed.parents);
   const share = weightShares(mesh, component, count, influences, nJ);
   for (let c = 0; c < count; c++) {
@@ -28,8 +33,8 @@ export function rigidPieceBones(core: RignetCore, mesh: TriangleMesh, joints: Fl
     for (let j = 0; j < nT; j++) {
       // A joint inside also ends its segment inside: both its influence and its parent's are
       // held. A tail's end stands for its leaf.
-      if (inside.joints[c * nT + j]) held.add(j < nJ ? j : tailed.parents[j]!);
-      if (inside.bones[c * nT + j]) held.add(tailed.parents[j]!);
+      if (inside.joints[c * nT + j]) held.add(owner[j]!);
+      if (inside.bones[c * nT + j]) held.add(owner[tailed.parents[j]!]!);
     }
     if (held.size < 2) bone[c] = largest(share, c * nJ, nJ);
   }
@@ -51,26 +56,6 @@ export function makePiecesRigid(core: RignetCore, mesh: TriangleMesh, joints: Fl
     out.weights[v * k] = 1;
   }
   return out;
-}
-
-/** Leaf tail length over the leaf's own bone: a leaf's influence reaches past its joint (a head
- * beyond the head joint, a finger tip), which a point alone would not show inside a piece. */
-const LEAF_TAIL = 0.5;
-
-/** The skeleton with a segment added past each leaf (joint nJ + i, child of the i-th leaf), along
- * its bone from the parent. */
-function withLeafTails(joints: Float32Array, parents: Int32Array): { joints: Float32Array; parents: Int32Array } {
-  const nJ = parents.length;
-  const hasChild = new Uint8Array(nJ);
-  for (let j = 0; j < nJ; j++) if (parents[j]! >= 0) hasChild[parents[j]!] = 1;
-  const J = Array.from(joints), P = Array.from(parents);
-  for (let j = 0; j < nJ; j++) {
-    const p = parents[j]!;
-    if (hasChild[j] || p < 0) continue;
-    for (let a = 0; a < 3; a++) J.push(joints[3 * j + a]! + LEAF_TAIL * (joints[3 * j + a]! - joints[3 * p + a]!));
-    P.push(j);
-  }
-  return { joints: Float32Array.from(J), parents: Int32Array.from(P) };
 }
 
 /** #pieces x #J: each piece's weight per influence, each vertex counting with a third of the area
