@@ -1,27 +1,26 @@
-# The `rignet` CLI for batch rigging (docs/BATCH.md): Node 20, the package's production
-# dependencies, the TypeScript sources (run through tsx, as bin/rignet.mjs does), the built wasm
-# core and the trained networks. Nothing is fetched at run time: the pods can run with no egress.
+# The `rignet` CLI for batch rigging (docs/BATCH.md): Node 20 and the npm package, installed from
+# the tarball `npm pack` makes (the built CLI, lib/node/cli.js, with the wasm core and the networks)
+# with its production dependencies. Nothing is fetched at run time: the pods can run with no egress.
 #
 #   docker build -f scripts/batch.Dockerfile -t rignet-batch .
 #   docker run --rm --network none -v "$PWD/assets:/assets:ro" -v "$PWD/rigged:/rigged" \
 #     rignet-batch rig /assets -o /rigged --jobs 2
-FROM node:20-slim
+FROM node:20-slim AS pack
+WORKDIR /src
+COPY package.json package-lock.json ./
+RUN npm ci --ignore-scripts
+COPY . .
+RUN npm pack --pack-destination /pack
 
+FROM node:20-slim
 WORKDIR /opt/rignet
 ENV NODE_ENV=production
-COPY package.json package-lock.json ./
-RUN npm ci --omit=dev --ignore-scripts && npm cache clean --force
-
-COPY bin/ bin/
-COPY web/src/ web/src/
-COPY web/public/samples/ web/public/samples/
-COPY wasm/dist/ wasm/dist/
-COPY models/onnx/ models/onnx/
+COPY --from=pack /pack/ /pack/
+RUN npm install --omit=dev --no-audit --no-fund /pack/rignet-web-*.tgz three && rm -rf /pack && npm cache clean --force
 
 # Smoke test at build time: the built-in sample, rigged offline.
-RUN node bin/rignet.mjs rig -o /tmp/smoke.glb && rm -rf /tmp/*
+RUN node node_modules/rignet-web/bin/rignet.mjs rig -o /tmp/smoke.glb && rm -rf /tmp/*
 
-# tsx keeps its compile cache in $TMPDIR (/tmp): give the pods a writable /tmp (an emptyDir).
 USER node
-ENTRYPOINT ["node", "/opt/rignet/bin/rignet.mjs"]
+ENTRYPOINT ["node", "/opt/rignet/node_modules/rignet-web/bin/rignet.mjs"]
 CMD ["--help"]

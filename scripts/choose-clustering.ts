@@ -18,7 +18,7 @@ import { fileURLToPath } from 'node:url';
 import { dataPath } from '../tests/fixtures/sharedData.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
 import { openModelFiles } from '../web/src/cli/modelFiles.ts';
-import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
+import { nodeEnvironment } from '../web/src/pipeline/nodeEnvironment.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
 import { skeletonMetrics } from '../web/src/eval/skeletonMetrics.ts';
 import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';

@@ -12,7 +12,7 @@ import { fileURLToPath } from 'node:url';
 import { dataPath } from '../tests/fixtures/sharedData.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
 import { openModelFiles } from '../web/src/cli/modelFiles.ts';
-import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
+import { nodeEnvironment } from '../web/src/pipeline/nodeEnvironment.ts';
 import { denseWeights } from '../web/src/eval/denseWeights.ts';
 import { skinningScorer } from '../web/src/eval/evaluateModel.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';

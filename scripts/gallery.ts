@@ -16,7 +16,7 @@ import type { Finding } from '../web/src/base/finding.ts';
 import type { Skeleton } from '../web/src/base/types.ts';
 import { datasetEntries, type DatasetEntry } from '../web/src/cli/evalDataset.ts';
 import { openModelFiles } from '../web/src/cli/modelFiles.ts';
-import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
+import { nodeEnvironment } from '../web/src/pipeline/nodeEnvironment.ts';
 import { formatRunHeader, runInfo } from '../web/src/cli/runHeader.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
 import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';

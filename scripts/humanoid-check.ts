@@ -12,7 +12,7 @@ import { dataPath } from '../tests/fixtures/sharedData.ts';
 import { prepareAvatar } from '../web/src/avatar/avatarRig.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
 import { openModelFiles } from '../web/src/cli/modelFiles.ts';
-import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
+import { nodeEnvironment } from '../web/src/pipeline/nodeEnvironment.ts';
 import { formatRunHeader, runInfo } from '../web/src/cli/runHeader.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
 import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';

@@ -17,7 +17,7 @@ import { mixamoName, MIXAMO_PREFIX } from '../web/src/avatar/mixamoNames.ts';
 import type { Skeleton } from '../web/src/base/types.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
 import { openModelFiles } from '../web/src/cli/modelFiles.ts';
-import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
+import { nodeEnvironment } from '../web/src/pipeline/nodeEnvironment.ts';
 import { formatRunHeader, runInfo } from '../web/src/cli/runHeader.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
 import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';

@@ -9,7 +9,7 @@
 import { dataPath } from '../tests/fixtures/sharedData.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
 import { openModelFiles } from '../web/src/cli/modelFiles.ts';
-import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
+import { nodeEnvironment } from '../web/src/pipeline/nodeEnvironment.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
 import { fillMissingDiameters } from '../web/src/eval/shapeDiameters.ts';
 import { matchedReferenceJoints } from '../web/src/eval/skeletonMetrics.ts';

@@ -15,7 +15,7 @@ import { linearBlendSkinning } from '../web/src/base/linearBlendSkinning.ts';
 import type { TriangleMesh } from '../web/src/base/types.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
 import { openModelFiles } from '../web/src/cli/modelFiles.ts';
-import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
+import { nodeEnvironment } from '../web/src/pipeline/nodeEnvironment.ts';
 import { symmetricChamfer } from '../web/src/eval/chamfer.ts';
 import { randomPoses } from '../web/src/eval/randomPoses.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';

@@ -31,7 +31,7 @@ import type { SkinInfluences } from '../web/src/base/types.ts';
 import { dataPath } from '../tests/fixtures/sharedData.ts';
 import { datasetEntries, type DatasetEntry } from '../web/src/cli/evalDataset.ts';
 import { openModelFiles } from '../web/src/cli/modelFiles.ts';
-import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
+import { nodeEnvironment } from '../web/src/pipeline/nodeEnvironment.ts';
 import { formatRunHeader, runInfo } from '../web/src/cli/runHeader.ts';
 import { denseWeights } from '../web/src/eval/denseWeights.ts';
 import { pipelineMethod, skinningScorer } from '../web/src/eval/evaluateModel.ts';

@@ -43,7 +43,7 @@ import { dataPath } from '../tests/fixtures/sharedData.ts';
 import type { Skeleton, TriangleMesh } from '../web/src/base/types.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
 import { openModelFiles } from '../web/src/cli/modelFiles.ts';
-import { nodeEnvironment } from '../web/src/cli/nodeEnvironment.ts';
+import { nodeEnvironment } from '../web/src/pipeline/nodeEnvironment.ts';
 import { formatRunHeader, runInfo } from '../web/src/cli/runHeader.ts';
 import type { RignetCore } from '../web/src/core/rignetCore.ts';
 import { normalisationScale, scaled } from '../web/src/eval/normalisation.ts';

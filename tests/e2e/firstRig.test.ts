@@ -76,9 +76,10 @@ describe('the first rig on the built site', () => {
     await site?.remove();
   });
 
-  it('holds one copy of each wasm (onnxruntime\'s only in ort/, where the worker asks for it)', async () => {
+  it('holds one copy of each wasm (onnxruntime\'s only where the worker imports it by URL)', async () => {
     const files = await wasmFiles(site!.dir);
-    expect(files.map((f) => f.name).sort()).toEqual([expect.stringMatching(/^assets\/rignet_core-[\w-]+\.wasm$/), 'ort/ort-wasm-simd-threaded.wasm']);
+    expect(files.map((f) => f.name).sort()).toEqual([
+      expect.stringMatching(/^assets\/ort-wasm-simd-threaded-[\w-]+\.wasm$/), expect.stringMatching(/^assets\/rignet_core-[\w-]+\.wasm$/)]);
     expect(new Set(files.map((f) => f.hash)).size).toBe(files.length);
     expect(new Set(files.map((f) => f.size)).size).toBe(files.length);
   });
@@ -95,7 +96,8 @@ describe('the first rig on the built site', () => {
     await page.waitForFunction(() => document.body.dataset.networks === 'ready', undefined, { timeout: 120_000 });
     // No click yet: the page asked for the core, onnxruntime and the four networks by itself.
     expect(await page.evaluate(() => (window as unknown as { rigTimes: { click?: number } }).rigTimes.click)).toBeUndefined();
-    for (const file of ['ort-wasm-simd-threaded.wasm', 'joint', 'bone', 'root', 'skin']) expect(requested.some((p) => p.includes(file)), file).toBe(true);
+    for (const file of ['joint', 'bone', 'root', 'skin']) expect(requested.some((p) => p.includes(file)), file).toBe(true);
+    expect(requested.some((p) => /ort-wasm-simd-threaded-[\w-]+\.wasm$/.test(p))).toBe(true);
     expect(requested.some((p) => /rignet_core-[\w-]+\.wasm$/.test(p))).toBe(true);
 
     const { status, loadLine, wallS } = await rigAndTime(page);

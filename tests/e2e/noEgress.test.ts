@@ -1,5 +1,5 @@
 // "No file leaves the page", enforced (issue #23): the built site ships its Content-Security-
-// Policy (web/contentSecurityPolicy.ts) in both pages, and rigs and exports with it on and nothing
+// Policy (web/build/contentSecurityPolicy.ts) in both pages, and rigs and exports with it on and nothing
 // refused; files that name outside URLs (https://, //host, file:///, ../../) are opened, rigged,
 // edited and exported, and no page or worker requests anything but the site's own files, blob:
 // and data:. One build, one browser; every request in the context (workers' included) is seen.
@@ -9,7 +9,7 @@ import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openModelFiles } from '../../web/src/cli/modelFiles.ts';
-import { CONTENT_SECURITY_POLICY } from '../../web/contentSecurityPolicy.ts';
+import { CONTENT_SECURITY_POLICY } from '../../web/build/contentSecurityPolicy.ts';
 import { OUTSIDE_URIS, fbxFile, gltfFile, objDrop, tinyPng, type DroppedFile } from '../fixtures/externalReferences.ts';
 import { REPO_ROOT, buildSite, launchBrowser, startStaticServer, waitForState } from './harness.ts';
 import { dataset } from './rigPage.ts';
@@ -168,7 +168,7 @@ describe('no egress: the built site', () => {
       await exportGlb(page, 'outside-texture');
 
       // The log does see the workers' requests: the rigging worker fetched onnxruntime's runtime.
-      expect(requests.some((url) => url === `${server.url}ort/ort-wasm-simd-threaded.wasm`)).toBe(true);
+      expect(requests.some((url) => url.startsWith(`${server.url}assets/ort-wasm-simd-threaded-`) && url.endsWith('.wasm'))).toBe(true);
       expect({ outside: outsideRequests(server.url), violations, pageErrors }).toEqual({ outside: [], violations: [], pageErrors: [] });
     } finally {
       await server.close();

@@ -9,7 +9,7 @@ import { VRM_REQUIRED, type HumanBoneName } from '../../../web/src/avatar/humano
 import { cleanRig } from '../../../web/src/avatar/rigCleanup.ts';
 import { mergeJoints, reattachJoint } from '../../../web/src/avatar/rigEdits.ts';
 import type { RigResult, Skeleton } from '../../../web/src/base/types.ts';
-import { nodeEnvironment } from '../../../web/src/cli/nodeEnvironment.ts';
+import { nodeEnvironment } from '../../../web/src/pipeline/nodeEnvironment.ts';
 import { extractMesh } from '../../../web/src/load/extractMesh.ts';
 import { parseModel } from '../../../web/src/load/loadModel.ts';
 import { rig as rigMesh } from '../../../web/src/rig/rig.ts';

@@ -12,7 +12,7 @@ import { FIT_BODY_NAMES, FIT_JOINTS, facingFromLabels, fitHumanoid, type Humanoi
 import { fittedAvatar } from '../../../web/src/avatar/fittedAvatar.ts';
 import { VRM_REQUIRED } from '../../../web/src/avatar/humanoidLabels.ts';
 import { MIXAMO_PREFIX } from '../../../web/src/avatar/mixamoNames.ts';
-import { nodeEnvironment } from '../../../web/src/cli/nodeEnvironment.ts';
+import { nodeEnvironment } from '../../../web/src/pipeline/nodeEnvironment.ts';
 import { mixamoBodyJoints } from '../../fixtures/mixamoReference.ts';
 import { haveData, needsData } from '../../fixtures/sharedData.ts';
 import { HUMANOID, loadRig, QUATERNIUS } from './avatarFixtures.ts';

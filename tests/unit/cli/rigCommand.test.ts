@@ -6,7 +6,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { nodeEnvironment } from '../../../web/src/cli/nodeEnvironment';
+import { nodeEnvironment } from '../../../web/src/pipeline/nodeEnvironment';
 import { SAMPLE_PATH } from '../../../web/src/cli/rigCommand';
 import { buildSkinnedObject } from '../../../web/src/export/buildSkinnedObject';
 import { exportGlb } from '../../../web/src/export/exportGlb';

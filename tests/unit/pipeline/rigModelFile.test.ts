@@ -4,7 +4,7 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { nodeEnvironment } from '../../../web/src/cli/nodeEnvironment.ts';
+import { nodeEnvironment } from '../../../web/src/pipeline/nodeEnvironment.ts';
 import { extractMesh } from '../../../web/src/load/extractMesh.ts';
 import { parseModel, type ModelFile } from '../../../web/src/load/loadModel.ts';
 import { readSkeleton } from '../../../web/src/load/readSkeleton.ts';

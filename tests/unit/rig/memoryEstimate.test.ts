@@ -4,7 +4,7 @@
 // default budget refuses none of the built-in samples.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { RigError } from '../../../web/src/base/rigError.ts';
-import { nodeMemoryBudget } from '../../../web/src/cli/nodeEnvironment.ts';
+import { nodeMemoryBudget } from '../../../web/src/pipeline/nodeEnvironment.ts';
 import { loadCore } from '../../../web/src/core/loadCore.ts';
 import type { RignetCore } from '../../../web/src/core/rignetCore.ts';
 import { DEFAULT_FEATURES, type Nets } from '../../../web/src/nets/netSession.ts';

@@ -135,6 +135,38 @@ export function formatBenchMarkdown(r: BenchReport): string {
 }
 
 /** The heading of the first-rig section, which `rignet bench first-rig --md` replaces on its own. */
+/** One input and one CLI build of `rignet bench cli` (cli/cliWallClockBench.ts): medians of `runs` processes. */
+export interface CliWallClockCase {
+  input: string;
+  vertices: number;
+  /** 'built': the package's lib/node/cli.js; 'tsx': the repository's TypeScript through tsx. */
+  cli: 'built' | 'tsx';
+  joints: number;
+  wallS: number;
+  /** The CLI's own total (its --json summary). */
+  totalS: number;
+  runs: number;
+}
+
+export interface CliWallClockBench {
+  cases: CliWallClockCase[];
+  loadAverage: number[];
+  node: string;
+}
+
+export const CLI_WALL_CLOCK_HEADING = '## Command line, wall clock';
+
+export function formatCliWallClockSection(b: CliWallClockBench, info: string[] = []): string[] {
+  const lines = [
+    CLI_WALL_CLOCK_HEADING, '', ...(info.length ? [...info, ''] : []),
+    `\`rignet rig FILE -o OUT.glb\` timed from outside the process (a fresh \`node bin/rignet.mjs\` per run, Node ${b.node}; the median of ${b.cases[0]?.runs ?? 0} runs each), load average ${b.loadAverage.map((l) => l.toFixed(2)).join(' / ')} (1 / 5 / 15 min) as the runs began. "built": the package's CLI (lib/node/cli.js, what an installed \`rignet\` runs); "tsx": the repository's TypeScript, transpiled as it loads. "CLI total" is the time the CLI itself reports (from loading the file to writing the GLB, the core and the networks included); the rest of the wall clock is Node starting and the modules loading.`, '',
+    '| input | vertices | CLI | joints | **wall clock s** | CLI total s |',
+    '|---|---|---|---|---|---|',
+  ];
+  for (const c of b.cases) lines.push(`| ${c.input} | ${c.vertices.toLocaleString('en')} | ${c.cli} | ${c.joints} | **${c.wallS.toFixed(2)}** | ${c.totalS.toFixed(2)} |`);
+  return lines;
+}
+
 export const FIRST_RIG_HEADING = '## First rig after navigation';
 
 /** The first rig after navigation (cli/firstRigBench.ts); `info`: the run's facts, when the section

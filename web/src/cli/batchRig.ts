@@ -31,11 +31,16 @@ export interface BatchRunOptions {
 /** A worker has at least this long to load the core and the networks (or the per-file limit, if longer). */
 const MIN_START_MS = 120_000;
 
-// The CLI runs unbuilt through tsx (bin/rignet.mjs); a worker thread does not inherit the loader
-// that registered, so it registers tsx itself before importing its .ts entry.
+// The package's CLI runs built (the Node build points this URL at the worker's own chunk); in the
+// repository it runs unbuilt through tsx (bin/rignet.mjs), and a worker thread does not inherit the
+// loader that registered, so it registers tsx itself before importing its .ts entry.
 const WORKER_ENTRY = new URL('./batchWorker.ts', import.meta.url).href;
-const BOOT = `import(${JSON.stringify(import.meta.resolve('tsx/esm/api'))})
+
+function workerBoot(): string {
+  if (!WORKER_ENTRY.endsWith('.ts')) return `import(${JSON.stringify(WORKER_ENTRY)})`;
+  return `import(${JSON.stringify(import.meta.resolve('tsx/esm/api'))})
   .then(({ register }) => { register(); return import(${JSON.stringify(WORKER_ENTRY)}); })`;
+}
 
 const oneLine = (s: string) => s.replace(/\s*\n\s*/g, '; ');
 
@@ -59,7 +64,7 @@ export function runBatch(inputs: readonly BatchInput[], options: BatchRunOptions
 
   const spawn = () => {
     live++;
-    const worker = new Worker(BOOT, { eval: true, workerData: options.setup, stdout: true });
+    const worker = new Worker(workerBoot(), { eval: true, workerData: options.setup, stdout: true });
     worker.stdout.on('data', (chunk: Buffer) => process.stderr.write(chunk));
     let ready = false, stopping = false;
     let crash: Error | undefined;

@@ -20,7 +20,7 @@ import type { BatchInput } from './batchInputs.ts';
 import { partialPath, type FromWorker, type ToWorker, type WorkerSetup } from './batchProtocol.ts';
 import { errorLine } from './exitCode.ts';
 import { readModelFiles } from './modelFiles.ts';
-import { nodeEnvironment } from './nodeEnvironment.ts';
+import { nodeEnvironment } from '../pipeline/nodeEnvironment.ts';
 import { avatarRequest, rigOptions, rigToFile } from './rigCommand.ts';
 import { mentionedSideFiles } from './sideFiles.ts';
 

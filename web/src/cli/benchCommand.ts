@@ -29,8 +29,9 @@ import { loadCore } from '../core/loadCore.ts';
 import { runBrowserBenchmark } from './browserBenchRunner.ts';
 import { benchFirstRig, runFirstRigBench } from './firstRigBench.ts';
 import { numberOption, UsageError, type ParsedCommand } from './cliArgs.ts';
+import { runCliWallClockBench } from './cliWallClockBench.ts';
 import { openModelFiles, parseQuietly, readModelFiles, writeOutput } from './modelFiles.ts';
-import { nodeEnvironment } from './nodeEnvironment.ts';
+import { nodeEnvironment } from '../pipeline/nodeEnvironment.ts';
 import { SAMPLE_PATH } from './rigCommand.ts';
 import { formatRunHeader, runInfo, runInfoLines } from './runHeader.ts';
 
@@ -50,6 +51,8 @@ export const BENCH_DETAILS = [
   '                     with --md, replaces its section of the file and keeps the rest',
   '  first-rig          only the first rig after navigation: the production build served statically, --runs visits in fresh',
   '                     headless Chromium profiles; with --md, replaces its section of the file and keeps the rest',
+  '  cli                only the CLI\'s wall clock from outside the process: a fresh `rignet rig` per run, built and',
+  '                     unbuilt, on 1.2K and 80K vertices and the sample; with --md, replaces its section of the file',
   '  --runs N           runs per measurement; the median is reported (default 3)',
   `  --sizes LIST       comma-separated vertex counts (default ${BENCH_SIZES.join(',')})`,
   '  --browser          also time the pipeline in headless Chromium (/usr/bin/chromium), the first rig after navigation (first-rig),',
@@ -69,9 +72,11 @@ export const BENCH_OPTIONS = {
 export async function runBench(args: ParsedCommand): Promise<number> {
   const v = args.values;
   const sub = args.positionals[0];
-  if (args.positionals.length > 1 || (sub !== undefined && sub !== 'core' && sub !== 'memory' && sub !== 'first-rig')) throw new UsageError(`bench: unexpected argument ${args.positionals.at(-1)} (only "core", "memory" or "first-rig")`);
+  if (!existsSync(join(REPO, 'vite.config.ts'))) throw new UsageError('bench measures a checkout of the rignet-web repository (it builds the app, drives Chromium and runs the native bench): run it there');
+  if (args.positionals.length > 1 || (sub !== undefined && !['core', 'memory', 'first-rig', 'cli'].includes(sub))) throw new UsageError(`bench: unexpected argument ${args.positionals.at(-1)} (only "core", "memory", "first-rig" or "cli")`);
   if (sub === 'memory') return runMemoryBench(v);
   const runs = Math.floor(numberOption('bench', 'runs', v.runs, 3, 1, 1000));
+  if (sub === 'cli') return runCliWallClockBench(runs, typeof v.md === 'string' ? v.md : undefined);
   if (sub === 'first-rig') return runFirstRigBench(runs, typeof v.md === 'string' ? v.md : undefined, typeof v.json === 'string' ? v.json : undefined);
   if (v.size !== undefined) return childSize(Math.floor(numberOption('bench', 'size', v.size, 0, 0, 2_000_000)), runs, typeof v.mesh === 'string' ? v.mesh : undefined);
   const sizes = typeof v.sizes === 'string' ? v.sizes.split(',').map((s) => Math.floor(numberOption('bench', 'sizes', s.trim(), 0, 100, 2_000_000))) : BENCH_SIZES;

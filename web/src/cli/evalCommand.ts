@@ -18,7 +18,7 @@ import { numberOption, UsageError, type ParsedCommand } from './cliArgs.ts';
 import { datasetEntries } from './evalDataset.ts';
 import { errorLine } from './exitCode.ts';
 import { openModelFiles, writeOutput } from './modelFiles.ts';
-import { nodeEnvironment } from './nodeEnvironment.ts';
+import { nodeEnvironment } from '../pipeline/nodeEnvironment.ts';
 import { formatRunHeader, runInfo, runInfoLines } from './runHeader.ts';
 
 /** CLI spelling of each method. */

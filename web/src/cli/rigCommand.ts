@@ -23,7 +23,7 @@ import { SKIN_METHODS, type SkinMethod } from '../rig/boneHeatSkinning.ts';
 import { skin, type RigOptions } from '../rig/rig.ts';
 import { numberOption, UsageError, type ParsedCommand } from './cliArgs.ts';
 import { parseQuietly, readModelFiles, writeOutput } from './modelFiles.ts';
-import { nodeEnvironment } from './nodeEnvironment.ts';
+import { nodeEnvironment } from '../pipeline/nodeEnvironment.ts';
 
 export const SAMPLE_PATH = fileURLToPath(new URL('../../public/samples/humanoid.glb', import.meta.url));
 

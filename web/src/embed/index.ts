@@ -1,7 +1,8 @@
 /**
- * The public ES-module API of RigNet Web (docs/API.md): load a model, rig it (in the page, or in
- * a Web Worker through RigClient), build the rigged three.js object, write and check a GLB.
- * Importing this module also registers the <rignet-viewer> element (in a browser).
+ * The public ES-module API of RigNet Web (docs/API.md), the package's browser entry: load a model,
+ * rig it (in the page, or in a Web Worker through RigClient), build the rigged three.js object,
+ * write and check a GLB. Importing this module also registers the <rignet-viewer> element (in a
+ * browser). The package's Node entry (node.ts) adds the Node environment to the same API.
  */
 import { RignetViewerElement } from './rignetViewer.ts';
 
@@ -20,6 +21,11 @@ export { RigClient } from '../rig/rigClient.ts';
 export { loadCore } from '../core/loadCore.ts';
 export { loadNets } from '../nets/loadNets.ts';
 export type { Nets, OrtModule } from '../nets/netSession.ts';
+
+// The whole pipeline in one call: a model file's bytes -> rig -> the rigged object and its GLB
+export { rigModelFile, glbWriter, type RiggedFile, type RigFileOptions, type RigWriter, type WrittenRig } from '../pipeline/rigModelFile.ts';
+export { networkRigger, workerRigger, type Rigger } from '../pipeline/rigger.ts';
+export { openModel, type OpenedModel } from '../pipeline/openModel.ts';
 
 // Export
 export { buildSkinnedObject, type BuildOptions } from '../export/buildSkinnedObject.ts';

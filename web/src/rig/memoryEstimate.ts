@@ -38,7 +38,7 @@ export const CORE_HEAP_MAXIMUM = 4 * GiB;
 
 /** The budget when the environment names none: a browser tab on an ordinary desktop or laptop (the
  * core's wasm maximum, and 3 GiB for the whole run: the page, the viewer and the GPU process need
- * their share of an 8 GB machine). Node sets its own from the machine (cli/nodeEnvironment.ts). */
+ * their share of an 8 GB machine). Node sets its own from the machine (pipeline/nodeEnvironment.ts). */
 export const DEFAULT_MEMORY_BUDGET: MemoryBudget = { coreHeapBytes: CORE_HEAP_MAXIMUM, totalBytes: 3 * GiB };
 
 /** Joints assumed before the joint network has run (the bench's meshes find 34-57, the CC0

@@ -28,7 +28,7 @@ export interface RigEnvironment {
   core: RignetCore;
   nets: Nets;
   /** What a rig may use of this environment's memory (memoryEstimate.ts); default
-   * DEFAULT_MEMORY_BUDGET (a browser tab). Node sets it from the machine (cli/nodeEnvironment.ts);
+   * DEFAULT_MEMORY_BUDGET (a browser tab). Node sets it from the machine (pipeline/nodeEnvironment.ts);
    * RigOptions.memoryBudget overrides it for one run. */
   memory?: MemoryBudget;
 }

@@ -11,15 +11,15 @@ import type { Finding } from '../base/finding';
 import type { Skeleton, StageName } from '../base/types';
 import { loadCore } from '../core/loadCore';
 import { loadNets } from '../nets/loadNets';
+import { ortRuntimeFiles } from '../nets/ortRuntimeFiles';
 import { chooseSkeleton } from '../rig/chooseSkeleton';
 import { RigSession, type RigEnvironment } from '../rig/rig';
 import { resultBuffers, type RigReply, type RigRequest, type WireError, type WorkerMessage, type WorkerRigResult } from '../rig/workerProtocol';
 
-// Threads only when the page is cross-origin isolated (COOP/COEP); the ort wasm files are served
-// from the site itself (vite copies them to ort/), never from a CDN.
+// Threads only when the page is cross-origin isolated (COOP/COEP); the runtime's files come from the
+// site itself, never from a CDN.
 ort.env.wasm.numThreads = self.crossOriginIsolated ? Math.min(4, navigator.hardwareConcurrency || 1) : 1;
-// The worker runs from <base>assets/ in a build (<base>src/worker/ in dev, where any */ort/* path is served).
-ort.env.wasm.wasmPaths = new URL('../ort/', self.location.href).href;
+ort.env.wasm.wasmPaths = ortRuntimeFiles(self.location.href);
 
 let env: Promise<RigEnvironment> | undefined;
 let loaded: RigEnvironment | undefined;
