@@ -24,11 +24,12 @@ import { runInfo, runInfoLines } from './runHeader.ts';
 const REPO = fileURLToPath(new URL('../../../', import.meta.url));
 const BIN = join(REPO, 'bin/rignet.mjs');
 const SIZES = [1_200, 80_000];
+const CLIS: CliWallClockCase['cli'][] = ['built', 'tsx'];
 
 /** One fresh `rignet rig` process: its wall clock and the total it reported. */
-function timedRig(input: string, dir: string, built: boolean): { wallS: number; totalS: number; joints: number } {
+function timedRig(input: string, dir: string, cli: CliWallClockCase['cli']): { wallS: number; totalS: number; joints: number } {
   const summary = join(dir, 'summary.json');
-  const env = { ...process.env, RIGNET_CLI: built ? 'built' : '' };
+  const env = { ...process.env, RIGNET_CLI: cli === 'tsx' ? '' : 'built' };
   const started = performance.now();
   const run = spawnSync(process.execPath, [BIN, 'rig', input, '-o', join(dir, 'out.glb'), '--json', summary], { env, encoding: 'utf8' });
   const wallS = (performance.now() - started) / 1000;
@@ -54,11 +55,11 @@ export async function benchCliWallClock(runs: number): Promise<CliWallClockBench
     const loadAverage = loadavg();
     const cases: CliWallClockCase[] = [];
     for (const input of inputs) {
-      for (const built of [true, false]) {
-        process.stderr.write(`bench: ${input.name}, ${built ? 'built' : 'unbuilt (tsx)'} CLI, ${runs} runs...\n`);
-        const timed = Array.from({ length: runs }, () => timedRig(input.file, dir, built));
+      for (const cli of CLIS) {
+        process.stderr.write(`bench: ${input.name}, CLI ${cli}, ${runs} runs...\n`);
+        const timed = Array.from({ length: runs }, () => timedRig(input.file, dir, cli));
         cases.push({
-          input: input.name, vertices: input.vertices, cli: built ? 'built' : 'tsx', joints: timed[0]!.joints,
+          input: input.name, vertices: input.vertices, cli, joints: timed[0]!.joints,
           wallS: median(timed.map((t) => t.wallS)), totalS: median(timed.map((t) => t.totalS)), runs,
         });
       }
