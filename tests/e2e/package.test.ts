@@ -5,7 +5,8 @@
 //   of its own, served statically, rigs the sample in Chromium and exports a GLB;
 // - a plain HTML page (an import map for three, the package's module by path) does the same, with
 //   and without cross-origin isolation;
-// - Node runs the package's `rignet` command and its API (the 'node' export);
+// - Node runs the package's `rignet` command (on the native onnxruntime, the optional peer) and
+//   its API (the 'node' export; on onnxruntime-web's wasm build);
 // - TypeScript type-checks a consumer's use of the API from the package's declarations.
 // Every request the pages make stays on their own server; every bare import the package's code
 // makes is a dependency it declares, so the assembled node_modules hides no missing one.
@@ -25,8 +26,9 @@ const reason = HAVE_NETWORKS ? '' : ' (skipped: models/onnx/*.onnx or the sample
 const GLTF_MAGIC = 0x46546c67;
 
 /** The packages a consumer's `npm install rignet-web` (and its vite, its TypeScript) would bring,
- * taken from this repository's node_modules: the package's dependencies and peer, their types. */
-const CONSUMER_PACKAGES = ['three', 'onnxruntime-web', 'gltf-validator', 'vite', 'typescript', '@types/three'];
+ * taken from this repository's node_modules: the package's dependencies and peers (onnxruntime-node,
+ * the optional one, too), their types. */
+const CONSUMER_PACKAGES = ['three', 'onnxruntime-web', 'onnxruntime-node', 'gltf-validator', 'vite', 'typescript', '@types/three'];
 
 /** The same script for both pages: rig with the element, export, report on <body>. */
 const PAGE_SCRIPT = (specifier: string) => `
@@ -162,20 +164,25 @@ describe('the npm package, installed outside the repository', () => {
 
   it.skipIf(!HAVE_NETWORKS)(`runs under Node: the rignet command and the API${reason}`, () => {
     const out = join(project, 'rigged.glb');
-    const cli = execFileSync(process.execPath, [join(installed, 'bin/rignet.mjs'), 'rig', join(project, 'public/humanoid.glb'), '-o', out], { cwd: project, encoding: 'utf8' });
+    const summary = join(project, 'summary.json');
+    const cli = execFileSync(process.execPath, [join(installed, 'bin/rignet.mjs'), 'rig', join(project, 'public/humanoid.glb'), '-o', out, '--json', summary], { cwd: project, encoding: 'utf8' });
     expect(cli).toMatch(/rigged\.glb: \d+ joints, 4968 vertices/);
     expect(readFileSync(out).readUInt32LE(0)).toBe(GLTF_MAGIC);
+    // With the optional peer installed, the networks run on the native onnxruntime.
+    expect(JSON.parse(readFileSync(summary, 'utf8')).runtime).toBe('onnxruntime-node');
 
     const script = `
       import { readFile } from 'node:fs/promises';
-      import { networkRigger, nodeEnvironment, rigModelFile, validateGlb } from 'rignet-web';
+      import { networkRigger, nodeEnvironment, nodeRuntime, rigModelFile, validateGlb } from 'rignet-web';
       const data = (await readFile('public/humanoid.glb')).buffer;
       const rigged = await rigModelFile([{ name: 'humanoid.glb', data }], networkRigger(nodeEnvironment));
       const report = await validateGlb(rigged.bytes);
-      console.log(JSON.stringify({ joints: rigged.result.skeleton.parents.length, errors: report.errors }));
+      console.log(JSON.stringify({ joints: rigged.result.skeleton.parents.length, errors: report.errors, runtime: (await nodeRuntime()).name }));
     `;
-    const api = JSON.parse(execFileSync(process.execPath, ['--input-type=module', '-e', script], { cwd: project, encoding: 'utf8' }));
+    // The API on the wasm runtime, the browser's (what runs when onnxruntime-node is absent).
+    const api = JSON.parse(execFileSync(process.execPath, ['--input-type=module', '-e', script], { cwd: project, encoding: 'utf8', env: { ...process.env, RIGNET_ORT: 'web' } }));
     expect(api.errors).toBe(0);
+    expect(api.runtime).toBe('onnxruntime-web');
     expect(api.joints).toBeGreaterThan(10);
   });
 

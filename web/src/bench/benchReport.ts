@@ -141,6 +141,8 @@ export interface CliWallClockCase {
   vertices: number;
   /** 'built': the package's lib/node/cli.js; 'tsx': the repository's TypeScript through tsx. */
   cli: 'built' | 'tsx';
+  /** The onnxruntime the networks ran on, as the CLI's summary names it. */
+  runtime: string;
   joints: number;
   wallS: number;
   /** The CLI's own total (its --json summary). */
@@ -159,11 +161,11 @@ export const CLI_WALL_CLOCK_HEADING = '## Command line, wall clock';
 export function formatCliWallClockSection(b: CliWallClockBench, info: string[] = []): string[] {
   const lines = [
     CLI_WALL_CLOCK_HEADING, '', ...(info.length ? [...info, ''] : []),
-    `\`rignet rig FILE -o OUT.glb\` timed from outside the process (a fresh \`node bin/rignet.mjs\` per run, Node ${b.node}; the median of ${b.cases[0]?.runs ?? 0} runs each), load average ${b.loadAverage.map((l) => l.toFixed(2)).join(' / ')} (1 / 5 / 15 min) as the runs began. "built": the package's CLI (lib/node/cli.js, what an installed \`rignet\` runs); "tsx": the repository's TypeScript, transpiled as it loads. "CLI total" is the time the CLI itself reports (from loading the file to writing the GLB, the core and the networks included); the rest of the wall clock is Node starting and the modules loading.`, '',
-    '| input | vertices | CLI | joints | **wall clock s** | CLI total s |',
-    '|---|---|---|---|---|---|',
+    `\`rignet rig FILE -o OUT.glb\` timed from outside the process (a fresh \`node bin/rignet.mjs\` per run, Node ${b.node}; the median of ${b.cases[0]?.runs ?? 0} runs each), load average ${b.loadAverage.map((l) => l.toFixed(2)).join(' / ')} (1 / 5 / 15 min) as the runs began. "built": the package's CLI (lib/node/cli.js, what an installed \`rignet\` runs); "tsx": the repository's TypeScript, transpiled as it loads. The runtime: onnxruntime-node (native) when installed, else onnxruntime-web's wasm build (\`RIGNET_ORT=web\` forces it). "CLI total" is the time the CLI itself reports (from loading the file to writing the GLB, the core and the networks included); the rest of the wall clock is Node starting and the modules loading.`, '',
+    '| input | vertices | CLI | runtime | joints | **wall clock s** | CLI total s |',
+    '|---|---|---|---|---|---|---|',
   ];
-  for (const c of b.cases) lines.push(`| ${c.input} | ${c.vertices.toLocaleString('en')} | ${c.cli} | ${c.joints} | **${c.wallS.toFixed(2)}** | ${c.totalS.toFixed(2)} |`);
+  for (const c of b.cases) lines.push(`| ${c.input} | ${c.vertices.toLocaleString('en')} | ${c.cli} | ${c.runtime} | ${c.joints} | **${c.wallS.toFixed(2)}** | ${c.totalS.toFixed(2)} |`);
   return lines;
 }
 

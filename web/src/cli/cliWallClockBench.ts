@@ -2,8 +2,9 @@
  * `rignet bench cli`: the command line tool's wall-clock time measured from outside the process, as
  * a user or a build script gets it: `node bin/rignet.mjs rig FILE -o OUT.glb`, a fresh process per
  * run, once for the package's built CLI (lib/node/cli.js, rebuilt first by scripts/build-lib: what
- * `npm install rignet-web` runs) and once for the repository's unbuilt one (its TypeScript through
- * tsx). Inputs: meshes of about 1,200 and 80,000 vertices made from the built-in sample
+ * `npm install rignet-web` runs) on each onnxruntime (native when onnxruntime-node is installed,
+ * and the wasm build, RIGNET_ORT=web; pipeline/nodeEnvironment.ts), and once for the repository's
+ * unbuilt one (its TypeScript through tsx). Inputs: meshes of about 1,200 and 80,000 vertices made from the built-in sample
  * (benchMeshes.ts), written as GLB, and the sample itself. The CLI's own "total" (its --json
  * summary) is shown beside the clock: the gap is process start-up and module loading.
  */
@@ -24,18 +25,20 @@ import { runInfo, runInfoLines } from './runHeader.ts';
 const REPO = fileURLToPath(new URL('../../../', import.meta.url));
 const BIN = join(REPO, 'bin/rignet.mjs');
 const SIZES = [1_200, 80_000];
-const CLIS: CliWallClockCase['cli'][] = ['built', 'tsx'];
+/** The built CLI on each runtime (RIGNET_ORT=web forces onnxruntime-web), and the unbuilt one on the default. */
+interface Variant { cli: CliWallClockCase['cli']; ort: '' | 'web' }
+const VARIANTS: Variant[] = [{ cli: 'built', ort: '' }, { cli: 'built', ort: 'web' }, { cli: 'tsx', ort: '' }];
 
 /** One fresh `rignet rig` process: its wall clock and the total it reported. */
-function timedRig(input: string, dir: string, cli: CliWallClockCase['cli']): { wallS: number; totalS: number; joints: number } {
+function timedRig(input: string, dir: string, variant: Variant): { wallS: number; totalS: number; joints: number; runtime: string } {
   const summary = join(dir, 'summary.json');
-  const env = { ...process.env, RIGNET_CLI: cli === 'tsx' ? '' : 'built' };
+  const env = { ...process.env, RIGNET_CLI: variant.cli === 'tsx' ? '' : 'built', RIGNET_ORT: variant.ort };
   const started = performance.now();
   const run = spawnSync(process.execPath, [BIN, 'rig', input, '-o', join(dir, 'out.glb'), '--json', summary], { env, encoding: 'utf8' });
   const wallS = (performance.now() - started) / 1000;
   if (run.status !== 0) throw new Error(`bench cli: rignet rig ${input} exited ${run.status}: ${run.stderr.trim()}`);
-  const s = JSON.parse(readFileSync(summary, 'utf8')) as { seconds: { total: number }; joints: number };
-  return { wallS, totalS: s.seconds.total, joints: s.joints };
+  const s = JSON.parse(readFileSync(summary, 'utf8')) as { seconds: { total: number }; joints: number; runtime: string };
+  return { wallS, totalS: s.seconds.total, joints: s.joints, runtime: s.runtime };
 }
 
 export async function benchCliWallClock(runs: number): Promise<CliWallClockBench> {
@@ -55,11 +58,11 @@ export async function benchCliWallClock(runs: number): Promise<CliWallClockBench
     const loadAverage = loadavg();
     const cases: CliWallClockCase[] = [];
     for (const input of inputs) {
-      for (const cli of CLIS) {
-        process.stderr.write(`bench: ${input.name}, CLI ${cli}, ${runs} runs...\n`);
-        const timed = Array.from({ length: runs }, () => timedRig(input.file, dir, cli));
+      for (const variant of VARIANTS) {
+        process.stderr.write(`bench: ${input.name}, CLI ${variant.cli}${variant.ort ? `, RIGNET_ORT=${variant.ort}` : ''}, ${runs} runs...\n`);
+        const timed = Array.from({ length: runs }, () => timedRig(input.file, dir, variant));
         cases.push({
-          input: input.name, vertices: input.vertices, cli, joints: timed[0]!.joints,
+          input: input.name, vertices: input.vertices, cli: variant.cli, runtime: timed[0]!.runtime, joints: timed[0]!.joints,
           wallS: median(timed.map((t) => t.wallS)), totalS: median(timed.map((t) => t.totalS)), runs,
         });
       }

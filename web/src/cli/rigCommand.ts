@@ -23,7 +23,7 @@ import { SKIN_METHODS, type SkinMethod } from '../rig/boneHeatSkinning.ts';
 import { skin, type RigOptions } from '../rig/rig.ts';
 import { numberOption, UsageError, type ParsedCommand } from './cliArgs.ts';
 import { parseQuietly, readModelFiles, writeOutput } from './modelFiles.ts';
-import { nodeEnvironment } from '../pipeline/nodeEnvironment.ts';
+import { nodeEnvironment, nodeRuntime, type NodeRuntime } from '../pipeline/nodeEnvironment.ts';
 
 export const SAMPLE_PATH = fileURLToPath(new URL('../../public/samples/humanoid.glb', import.meta.url));
 
@@ -110,6 +110,8 @@ export interface RigSummary {
   humanoid?: boolean;
   labels?: number;
   seconds: RigResult['seconds'] & { total: number };
+  /** The onnxruntime the networks ran on (pipeline/nodeEnvironment.ts). */
+  runtime: NodeRuntime;
   warnings: string[];
   problems: (RigResult['findings'][number] & { jointNames: string[] })[];
 }
@@ -146,6 +148,7 @@ export async function rigToFile(out: string, files: ModelFile[], rigger: Rigger,
     joints: made ? made.avatar.result.skeleton.parents.length : result.skeleton.parents.length,
     ...profile,
     seconds: { ...result.seconds, total: (performance.now() - started) / 1000 },
+    runtime: (await nodeRuntime()).name,
     warnings,
     // Of the rig's own skeleton (an avatar export re-fits it; its findings are still the cause).
     problems: result.findings.map((f) => ({ ...f, jointNames: f.joints.map((j) => result.skeleton.names[j]) })),

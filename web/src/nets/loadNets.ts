@@ -2,8 +2,10 @@
  * Load the committed networks (models/onnx/*.onnx) once per thread. In the browser the bytes are
  * fetched from the URLs vite gives the artefacts and kept in the Cache API, so a second visit
  * compiles from the cache without the network; in Node they are read from disk. The onnxruntime
- * module is passed in: the worker imports 'onnxruntime-web/wasm', the CLI 'onnxruntime-web'.
+ * module is passed in: the worker imports 'onnxruntime-web/wasm', Node onnxruntime-node or
+ * 'onnxruntime-web' (pipeline/nodeEnvironment.ts).
  */
+import type * as Ort from 'onnxruntime-web';
 import { createNets, type NetName, type Nets, type OrtModule } from './netSession';
 
 const MODEL_URLS: Record<NetName, URL> = {
@@ -33,9 +35,11 @@ async function readFromDisk(url: URL): Promise<Uint8Array> {
   return new Uint8Array(await readFile(fileURLToPath(url)));
 }
 
-export function loadNets(ort: OrtModule): Promise<Nets> {
+/** `sessionOptions`: onnxruntime's, on top of the wasm execution provider (Node's native runtime
+ * names its own, 'cpu'). */
+export function loadNets(ort: OrtModule, sessionOptions: Ort.InferenceSession.SessionOptions = {}): Promise<Nets> {
   const node = typeof process !== 'undefined' && !!process.versions?.node;
-  instance ??= createNets(ort, (net) => (node ? readFromDisk(MODEL_URLS[net]) : fetchCached(MODEL_URLS[net])));
+  instance ??= createNets(ort, (net) => (node ? readFromDisk(MODEL_URLS[net]) : fetchCached(MODEL_URLS[net])), sessionOptions);
   instance.catch(() => { instance = undefined; });
   return instance;
 }

@@ -1,7 +1,7 @@
 /**
  * The four RigNet networks as onnxruntime sessions. The caller supplies the onnxruntime module
- * (browser: 'onnxruntime-web/wasm'; Node: 'onnxruntime-web', which resolves to its Node build) and a
- * way to get each model's bytes, so this file runs unchanged in a worker, a page or the CLI.
+ * (browser: 'onnxruntime-web/wasm'; Node: onnxruntime-node, or 'onnxruntime-web', which resolves
+ * to its Node build; all share onnxruntime-common's API) and a way to get each model's bytes, so this file runs unchanged in a worker, a page or the CLI.
  * The geometric feature settings (neighbour counts, radius, skin k) travel inside each model's
  * metadata (feature_config), so the app always computes what the network was trained on.
  */

@@ -1,9 +1,12 @@
 /**
- * The pipeline's environment in Node: the wasm core and the networks on onnxruntime-web's Node
- * build (the same runtime and models as the browser, so CLI results match the app's).
+ * The pipeline's environment in Node: the wasm core and the networks on onnxruntime. The runtime is
+ * onnxruntime-node, the native build of the same library, when it is installed (an optional peer
+ * dependency of the package: it loads the four networks several times faster than the wasm build
+ * and runs them on every core, which is most of a small character's rig; docs/BENCHMARKS.md,
+ * "Command line, wall clock"), else onnxruntime-web's Node build, the very runtime the browser uses.
+ * RIGNET_ORT=web picks the latter anyway. Both run the same models on onnxruntime's CPU kernels.
  */
 import { totalmem } from 'node:os';
-import * as ort from 'onnxruntime-web';
 import { loadCore } from '../core/loadCore.ts';
 import { loadNets } from '../nets/loadNets.ts';
 import type { OrtModule } from '../nets/netSession.ts';
@@ -21,10 +24,32 @@ export function nodeMemoryBudget(): MemoryBudget {
   return { coreHeapBytes: CORE_HEAP_MAXIMUM, totalBytes: Math.max(256 * 2 ** 20, USABLE_SHARE * limit - process.memoryUsage.rss()) };
 }
 
+export type NodeRuntime = 'onnxruntime-node' | 'onnxruntime-web';
+
+let runtime: Promise<{ name: NodeRuntime; ort: OrtModule }> | undefined;
+
+/** The onnxruntime this process rigs with (see above). */
+export function nodeRuntime(): Promise<{ name: NodeRuntime; ort: OrtModule }> {
+  runtime ??= (async () => {
+    if (process.env.RIGNET_ORT !== 'web') {
+      // By a name in a variable: bundlers leave it to Node, where it may well be absent.
+      const native = 'onnxruntime-node';
+      const loaded = await import(/* @vite-ignore */ native).catch(() => null) as { default?: OrtModule } | null;
+      if (loaded) return { name: 'onnxruntime-node' as const, ort: loaded.default ?? (loaded as unknown as OrtModule) };
+    }
+    return { name: 'onnxruntime-web' as const, ort: (await import('onnxruntime-web')) as unknown as OrtModule };
+  })();
+  return runtime;
+}
+
 let env: Promise<RigEnvironment> | undefined;
 
 export function nodeEnvironment(): Promise<RigEnvironment> {
-  ort.env.logLevel = 'error';
-  env ??= Promise.all([loadCore(), loadNets(ort as unknown as OrtModule)]).then(([core, nets]) => ({ core, nets, memory: nodeMemoryBudget() }));
+  env ??= nodeRuntime().then(async ({ name, ort }) => {
+    ort.env.logLevel = 'error';
+    const sessionOptions = name === 'onnxruntime-node' ? { executionProviders: ['cpu'] } : {};
+    const [core, nets] = await Promise.all([loadCore(), loadNets(ort, sessionOptions)]);
+    return { core, nets, memory: nodeMemoryBudget() };
+  });
   return env;
 }
