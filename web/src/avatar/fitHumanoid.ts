@@ -89,11 +89,13 @@ export interface HumanoidFit {
 }
 
 // Human proportions, fractions of the character's height H unless said otherwise. They place a
-// joint where the geometry has no feature for it (a straight limb, the spine).
+// joint where the geometry has no feature for it (a straight limb, the spine). Those a rig's own
+// joints show (HUMAN_PROPORTIONS) are the medians of train.txt's humanoid reference rigs
+// (scripts/humanoid-proportions.ts, docs/HUMAN-PROPORTIONS.md); the others need the mesh.
 /** Sole band: vertices this close to the ground belong to the feet. */
 const SOLE = 0.04;
 /** Ankle height above the ground. */
-const ANKLE = 0.045;
+const ANKLE = 0.06;
 /** The ankle stands this far from the heel towards the toe tip (fraction of the foot's length). */
 const ANKLE_ALONG_FOOT = 0.3;
 /** The ball of the foot (toe base) this far from the heel towards the toe tip. */
@@ -105,13 +107,13 @@ const PELVIS_ABOVE_HIPS = 0.03;
 /** Knee at this fraction of hip -> ankle when the leg is straight. */
 const KNEE = 0.5;
 /** Elbow at this fraction of shoulder joint -> wrist when the arm is straight. */
-const ELBOW = 0.48;
+const ELBOW = 0.5;
 /** Wrist at this fraction of shoulder joint -> fingertip. */
 const WRIST = 0.73;
 /** Spine joints at these fractions of hips -> neck. */
-const SPINE = [0.2, 0.45, 0.7] as const;
+const SPINE = [0.25, 0.5, 0.67] as const;
 /** The clavicle (Mixamo Shoulder) starts this far out from the plane to the shoulder joint. */
-const CLAVICLE = 0.35;
+const CLAVICLE = 0.33;
 /** A leg's section wider than this many times its median below has entered the body. */
 const LEG_INTO_BODY = 4;
 /** The neck and head joints this far below and above the narrowest section of the neck. */
@@ -120,6 +122,19 @@ const NECK_SPAN = 0.02;
 const NECK_WINDOW = 0.15;
 /** A limb's centre line bends (elbow, knee) when it strays this far (fraction of H) from the straight line. */
 const BEND = 0.03;
+
+/** The proportions above that a rig's own joints show, for scripts/humanoid-proportions.ts, which
+ * measures them on a data set's reference humanoids. */
+export const HUMAN_PROPORTIONS = {
+  knee: { what: 'knee along hip -> ankle', value: KNEE },
+  elbow: { what: 'elbow along shoulder joint -> wrist', value: ELBOW },
+  spine: { what: 'Spine height along hips -> neck', value: SPINE[0] },
+  chest: { what: 'Spine1 height along hips -> neck', value: SPINE[1] },
+  upperChest: { what: 'Spine2 height along hips -> neck', value: SPINE[2] },
+  pelvisAboveHips: { what: 'hips above the hip joints (x H)', value: PELVIS_ABOVE_HIPS },
+  ankle: { what: 'ankle above the ground (x H)', value: ANKLE },
+  clavicle: { what: 'clavicle out from the plane, of the shoulder joint\'s', value: CLAVICLE },
+} as const;
 
 /** The feet's forward cue below this (fraction of H) says nothing: the glTF convention (+z, or +x when the arms lie along z) is kept. */
 const WEAK_FACING = 0.01;
