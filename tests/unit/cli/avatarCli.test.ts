@@ -11,6 +11,8 @@ import { describe, expect, it } from 'vitest';
 import { readGlbJson } from '../../../web/src/avatar/glbJson.ts';
 import { VRM_REQUIRED } from '../../../web/src/avatar/humanoidLabels.ts';
 import { validateGlb } from '../../../web/src/export/validateGlb.ts';
+import { FIT_JOINTS } from '../../../web/src/avatar/fitHumanoid.ts';
+import { dataPath, haveData, needsData } from '../../fixtures/sharedData.ts';
 
 const BIN = fileURLToPath(new URL('../../../bin/rignet.mjs', import.meta.url));
 const SAMPLE = fileURLToPath(new URL('../../../web/public/samples/humanoid.glb', import.meta.url));
@@ -75,4 +77,27 @@ describe.skipIf(!haveModels)('rignet --profile (needs models/onnx/*.onnx)', () =
     expect(rr.code).toBe(0);
     expect((await validateGlb(readFileSync(named))).errors).toBe(0);
   }, 180_000);
+});
+
+// A CC0 humanoid in a long dress whose predicted skeleton is not read as a humanoid (no foot on
+// either side): the profile is refused, saying why and offering --biped, which fits the body.
+const DRESS = 'quaternius-cc0/Female_Dress.glb';
+describe.skipIf(!haveModels || !haveData(DRESS))(`rignet --profile mixamo --biped (${needsData(DRESS)})`, () => {
+  const dir = mkdtempSync(join(tmpdir(), 'rignet-biped-'));
+
+  it('refuses a character not read as a humanoid, naming why and the way out', () => {
+    const r = rignet('rig', dataPath(DRESS), '-o', join(dir, 'refused.glb'), '--profile', 'mixamo');
+    expect(r.code).toBe(2);
+    expect(r.stderr).toMatch(/not read as a humanoid: .+--biped fits the humanoid body/);
+  }, 120_000);
+
+  it('fits the humanoid body when declared a biped: every Mixamo body joint and end, by Mixamo\'s names', async () => {
+    const out = join(dir, 'biped.glb');
+    const r = rignet('rig', dataPath(DRESS), '-o', out, '--profile', 'mixamo', '--biped');
+    expect(r.code).toBe(0);
+    expect(r.stderr).toMatch(/declared a biped: fitted the humanoid body/);
+    expect((await validateGlb(readFileSync(out))).errors).toBe(0);
+    const names = (readGlbJson(arrayBuffer(out)).nodes as { name?: string }[]).map((n) => n.name).filter((n) => n?.startsWith('mixamorig:'));
+    expect(names.sort()).toEqual(FIT_JOINTS.map((j) => `mixamorig:${j.name}`).sort());
+  }, 120_000);
 });

@@ -16,7 +16,7 @@ import { exportGlb } from '../export/exportGlb.ts';
 import type { InfluenceSlots } from '../export/skinAttributes.ts';
 import type { ExtractedMesh } from '../load/extractMesh.ts';
 import { buildAvatarObject } from './avatarObject.ts';
-import { prepareAvatar, type AvatarRig } from './avatarRig.ts';
+import { prepareAvatar, type AvatarOptions, type AvatarRig } from './avatarRig.ts';
 import { exportMixamoGlb } from './mixamoExport.ts';
 import { builtInClip, type BuiltInClip } from './proceduralClips.ts';
 import { retargetClip, type RetargetTarget } from './retargetClip.ts';
@@ -37,6 +37,9 @@ export interface AvatarExportRequest {
   clip?: BuiltInClip | SourceMotion;
   /** Required for VRM. */
   meta?: VrmMeta;
+  /** The caller says the character is a biped (fittedAvatar.ts fits the humanoid body when its
+   * skeleton is not read as one; the caller hands exportAvatar that avatar). */
+  biped?: boolean;
   influences?: InfluenceSlots;
 }
 
@@ -85,14 +88,25 @@ export async function writeAvatarProfile(
   return { bytes, validation: { errors: verdict.errors, warnings: verdict.warnings } };
 }
 
-/** prepareAvatar + buildAvatarObject + clip + profile, for a model and the rig computed on it. */
-export async function exportAvatar(source: Object3D, input: RigResult, extracted: ExtractedMesh, request: AvatarExportRequest): Promise<AvatarExport> {
-  const avatar = prepareAvatar(input, { tPose: request.tPose ?? request.profile === 'vrm', height: request.height });
+/** The avatar preparation a request asks for. */
+export function avatarOptions(request: AvatarExportRequest): AvatarOptions {
+  return { tPose: request.tPose ?? request.profile === 'vrm', height: request.height };
+}
+
+/**
+ * prepareAvatar + buildAvatarObject + clip + profile, for a model and the rig computed on it.
+ * `prepared`: the avatar already made from `input` (fittedAvatar's, with its `notes`), else
+ * prepareAvatar makes it.
+ */
+export async function exportAvatar(source: Object3D, input: RigResult, extracted: ExtractedMesh, request: AvatarExportRequest,
+  prepared?: AvatarRig, preparedNotes: string[] = []): Promise<AvatarExport> {
+  const avatar = prepared ?? prepareAvatar(input, avatarOptions(request));
   if (request.profile !== 'avatar' && !avatar.humanoid) {
-    throw new RigError('export', 'NOT_HUMANOID', `The ${request.profile} profile needs a humanoid (a biped with arms); this character is not one. Use --profile avatar.`);
+    const why = avatar.notes.find((n) => n.startsWith('not read as a humanoid')) ?? 'not read as a humanoid';
+    throw new RigError('export', 'NOT_HUMANOID', `The ${request.profile} profile needs a humanoid (a biped with arms); this character is ${why}. If it is a biped, --biped fits the humanoid body to the mesh; else use --profile avatar.`);
   }
   const rigged = buildAvatarObject(source, input, avatar, { extracted });
-  const notes = [...avatar.notes, ...rigged.warnings];
+  const notes = [...preparedNotes, ...avatar.notes, ...rigged.warnings];
   const animation = request.clip ? avatarClip(request.clip, avatar, rigged) : undefined;
   const { bytes, validation } = await writeAvatarProfile(request.profile, avatar, rigged, { meta: request.meta, animation, influences: request.influences, warnings: notes });
   return { bytes, avatar, rigged, notes, validation };

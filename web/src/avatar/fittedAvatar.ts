@@ -28,6 +28,8 @@ export interface FittedAvatarOptions extends AvatarOptions {
 export interface FittedAvatar {
   /** The avatar to use: the fitted one when a fit was made, else today's. */
   avatar: AvatarRig;
+  /** The rig `avatar` was prepared from, input frame: the fitted skeleton skinned, else the input. */
+  rig: RigResult;
   /** Today's path: the input rig through prepareAvatar. */
   predicted: AvatarRig;
   /** The fit, input frame; null when none was made. */
@@ -42,21 +44,44 @@ export async function fittedAvatar(env: RigEnvironment, input: RigResult, option
   const predicted = prepareAvatar(input, options);
   const mode = options.fit ?? 'biped';
   const wanted = mode === 'always' ? predicted.humanoid || options.biped === true : mode === 'biped' && !predicted.humanoid && options.biped === true;
-  if (!wanted) return { avatar: predicted, predicted, fit: null, comparison: {}, notes: [] };
+  if (!wanted) return { avatar: predicted, rig: input, predicted, fit: null, comparison: {}, notes: [] };
 
   const back = predicted.humanoid ? inputFrameRig(predicted, input).skeleton : null;
   const fit = fitHumanoid(env.core, input.mesh, back ? { predicted: { skeleton: back, labels: predicted.labels } } : {});
-  const skinned = await skin(env, input.mesh, fit.skeleton, undefined, '+y', options.weights ?? 'network');
+  const skinned = endsUnweighted(await skin(env, input.mesh, fit.skeleton, undefined, '+y', options.weights ?? 'network'));
   // skin() saw input.mesh as its input: compose its vertex map with the input's.
   const vertexMap = input.vertexMap.map((v) => (v >= 0 ? skinned.vertexMap[v]! : -1));
-  const avatar = prepareAvatar({ ...skinned, vertexMap, warnings: [...input.warnings, ...skinned.warnings] }, options);
+  const rig = { ...skinned, vertexMap, warnings: [...input.warnings, ...skinned.warnings] };
+  const avatar = prepareAvatar(rig, options);
   const notes = [...fit.notes, predicted.humanoid ? 'fitted the humanoid body to the mesh' : 'declared a biped: fitted the humanoid body to the mesh'];
-  return { avatar, predicted, fit, comparison: back ? compare(fit, back.joints, predicted.labels) : {}, notes };
+  return { avatar, rig, predicted, fit, comparison: back ? compare(fit, back.joints, predicted.labels) : {}, notes };
 }
 
 /** The networks' rig of a mesh, then fittedAvatar: the whole path for a bare mesh. */
 export async function rigFittedAvatar(env: RigEnvironment, input: RigResult['mesh'], options: FittedAvatarOptions = {}): Promise<FittedAvatar> {
   return fittedAvatar(env, await rigMesh(env, input), options);
+}
+
+/** The fit's ends (HeadTop_End, the toe ends) are tips, not body parts: their weight goes to the
+ * joint above, so prepareAvatar reads them as ends (the head is then the Head joint, not its top). */
+function endsUnweighted(rig: RigResult): RigResult {
+  const { k, joints, weights } = rig.influences;
+  const out = { k, joints: joints.slice(), weights: weights.slice() };
+  for (let row = 0; row < out.joints.length; row += k) {
+    for (let i = row; i < row + k; i++) {
+      const fitJoint = FIT_JOINTS[out.joints[i]!];
+      if (!fitJoint || fitJoint.bone || out.weights[i] === 0) continue;
+      const parent = fitJoint.parent;
+      const same = Array.from({ length: k }, (_, s) => row + s).find((t) => t !== i && out.joints[t] === parent && out.weights[t]! > 0);
+      if (same === undefined) out.joints[i] = parent;
+      else {
+        out.weights[same] += out.weights[i]!;
+        out.joints[i] = 0;
+        out.weights[i] = 0;
+      }
+    }
+  }
+  return { ...rig, influences: out };
 }
 
 function compare(fit: HumanoidFit, joints: Float32Array, labels: (HumanBoneName | null)[]): Partial<Record<HumanBoneName, number>> {

@@ -16,6 +16,11 @@ import { nodeIndex, readGlbJson, writeGlbJson } from './glbJson.ts';
 import { missingBones } from './humanoidLabels.ts';
 import { MIXAMO_PREFIX, mixamoName } from './mixamoNames.ts';
 
+/** The tips Mixamo names, by the bone they end. */
+const MIXAMO_ENDS: Record<string, string> = {
+  head: `${MIXAMO_PREFIX}HeadTop_End`, leftToes: `${MIXAMO_PREFIX}LeftToe_End`, rightToes: `${MIXAMO_PREFIX}RightToe_End`,
+};
+
 /** Per joint of the avatar: its Mixamo node name. */
 export function mixamoJointNames(avatar: AvatarRig): string[] {
   const s = avatar.result.skeleton;
@@ -23,7 +28,7 @@ export function mixamoJointNames(avatar: AvatarRig): string[] {
   return avatar.labels.map((bone, j) => {
     const parent = s.parents[j]!;
     let name = bone ? mixamoName(bone) : null;
-    if (!name && avatar.ends[j] && parent >= 0 && avatar.labels[parent] === 'head') name = `${MIXAMO_PREFIX}HeadTop_End`;
+    if (!name && avatar.ends[j] && parent >= 0) name = MIXAMO_ENDS[avatar.labels[parent] ?? ''] ?? null;
     name ??= MIXAMO_PREFIX + s.names[j]!;
     for (let n = 1, base = name; used.has(name); n++) name = `${base}_${n}`;
     used.add(name);

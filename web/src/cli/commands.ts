@@ -33,6 +33,7 @@ const PROFILE_OPTIONS: OptionSpec = {
   height: { type: 'string' },
   tpose: { type: 'boolean' },
   'keep-pose': { type: 'boolean' },
+  biped: { type: 'boolean' },
   clip: { type: 'string' },
 };
 
@@ -42,6 +43,8 @@ const PROFILE_DETAILS = [
   '  --vrm-name N, --vrm-author A, --vrm-license-url U   VRM meta (U goes in otherLicenseUrl)',
   '  --height M            height in metres (humanoids: 1.7)',
   '  --tpose | --keep-pose straighten the arms to a T-pose (vrm: on unless --keep-pose)',
+  '  --biped               the character is a biped: when its skeleton is not read as a humanoid, fit the',
+  '                        standard humanoid body to the mesh and skin that (mixamo, vrm: instead of refusing)',
   '  --clip C              bake a clip in: idle | walk | swing | a BVH/GLB/VRMA/FBX file',
 ];
 

@@ -8,7 +8,8 @@
 import { readFile } from 'node:fs/promises';
 import { basename } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { AVATAR_PROFILES, exportAvatar, type AvatarExport, type AvatarExportRequest, type AvatarProfile } from '../avatar/avatarExport.ts';
+import { AVATAR_PROFILES, avatarOptions, exportAvatar, type AvatarExport, type AvatarExportRequest, type AvatarProfile } from '../avatar/avatarExport.ts';
+import { fittedAvatar } from '../avatar/fittedAvatar.ts';
 import { motionFromFile } from '../avatar/modelClip.ts';
 import { BUILT_IN_CLIPS, type BuiltInClip } from '../avatar/proceduralClips.ts';
 import { RigError } from '../base/rigError.ts';
@@ -40,7 +41,7 @@ export async function avatarRequest(command: string, args: ParsedCommand): Promi
   const v = args.values;
   const profile = v.profile;
   if (profile === undefined || profile === 'glb') {
-    const stray = ['vrm-name', 'vrm-author', 'vrm-license-url', 'height', 'tpose', 'keep-pose', 'clip'].find((o) => v[o] !== undefined);
+    const stray = ['vrm-name', 'vrm-author', 'vrm-license-url', 'height', 'tpose', 'keep-pose', 'clip', 'biped'].find((o) => v[o] !== undefined);
     if (stray) throw new UsageError(`${command}: --${stray} needs --profile avatar, mixamo or vrm`);
     return null;
   }
@@ -49,6 +50,7 @@ export async function avatarRequest(command: string, args: ParsedCommand): Promi
   const request: AvatarExportRequest = {
     profile: profile as AvatarProfile,
     tPose: v.tpose ? true : v['keep-pose'] ? false : undefined,
+    biped: v.biped === true ? true : undefined,
     height: v.height === undefined ? undefined : numberOption(command, 'height', v.height, 1.7, 0.01, 1000),
   };
   if (request.profile === 'vrm') {
@@ -126,7 +128,11 @@ export async function rigToFile(out: string, files: ModelFile[], rigger: Rigger,
   let made: AvatarExport | undefined;
   const writer: RigWriter = avatar
     ? async (opened, result) => {
-      made = await exportAvatar(opened.model.object, result, opened.mesh, avatar);
+      // A declared biped the skeleton does not show as one: the humanoid body fitted to the mesh.
+      const fitted = avatar.biped ? await fittedAvatar(await nodeEnvironment(), result, { biped: true, ...avatarOptions(avatar) }) : null;
+      made = fitted?.fit
+        ? await exportAvatar(opened.model.object, fitted.rig, opened.mesh, avatar, fitted.avatar, fitted.notes)
+        : await exportAvatar(opened.model.object, result, opened.mesh, avatar);
       return { rigged: made.rigged, bytes: made.bytes, warnings: made.notes };
     }
     : glbWriter({ influences: 4 });
