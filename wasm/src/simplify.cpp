@@ -12,8 +12,9 @@
 // - A collapse is refused when it would break the surface: the link condition (the two ends
 //   share no neighbour other than the edge's opposite vertices, Dey et al. 1999), an interior edge
 //   joining two boundary vertices, the last triangle of a strip end, a tetrahedron (that would
-//   make two coincident faces), or a face whose normal would turn by 90 degrees or more (a flip)
-//   or vanish. Vertices on non-manifold edges or with several fans are never moved.
+//   make two coincident faces), a face whose normal would turn by 90 degrees or more (a flip)
+//   or vanish, or a vertex left with more than kMaxValence neighbours (a star). Vertices on
+//   non-manifold edges or with several fans are never moved.
 // - Refused edges may become valid after their neighbourhood changed: when the queue runs dry
 //   above the target, all edges are queued again, until a pass collapses nothing.
 // Deterministic: everything runs in index order, and costs are compared rounded (cost_key): in
@@ -42,6 +43,12 @@ namespace {
 constexpr double kBoundaryWeight = 100.0;  // boundary planes vs. face planes, per unit area
 constexpr int kCostBitsDropped = 12;       // of float's 23 mantissa bits: 11 are compared
 constexpr double kCostFloor = 1e-13;       // mean squared distances below this x L^2 compare as 0
+// A collapse may leave its vertex at most this many neighbours. On a flat region every collapse
+// costs 0 and ties go to the lowest index, so without a bound one vertex swallows its neighbours
+// one after another: a star whose valence, and the queue entries each collapse pushes for it,
+// grow without end (a 300K-vertex box ran out of memory). Simplified characters stay well below
+// it (at most 21 on the CC0 set), so it only stops stars.
+constexpr int kMaxValence = 32;
 
 // Symmetric 4x4 quadric of planes n.x + d = 0: a weighted sum of (n, d)(n, d)^T.
 struct Quadric {
@@ -348,6 +355,8 @@ bool Simplifier::can_collapse(const Candidate& c, const double* p) {
     else { ++common; ++i; ++j; }
   }
   if (common != n_opp) return false;
+  // The merged vertex's neighbours: both ends' but the two themselves and the shared ones once.
+  if (static_cast<int>(scratch_a_.size() + scratch_b_.size()) - common - 2 > kMaxValence) return false;
   // A tetrahedron: faces (u, a, b) and (v, a, b) would become the same face.
   if (n_opp == 2) {
     const int a = opposite[0], b = opposite[1];

@@ -190,6 +190,47 @@ TEST(Simplify, SeparateComponentsAreKept) {
   EXPECT_GE(right, 4);
 }
 
+TEST(Simplify, AFlatBoxGrowsNoStar) {
+  // Every collapse on a flat face costs nothing and ties go to the lowest index: unbounded, one
+  // vertex would swallow its neighbours one by one (a 300K-vertex box ran out of memory so).
+  const int n = 40;  // a 2 x 1 x 0.5 box, each face an n x n grid
+  TestMesh box;
+  std::map<std::vector<int>, int> index;  // grid coordinates -> vertex
+  const float size[3] = {2.0f, 1.0f, 0.5f};
+  auto vertex = [&](int axis, int sign, int i, int j) {
+    const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+    std::vector<int> key(3);
+    key[axis] = sign > 0 ? n : 0;
+    key[u] = i;
+    key[w] = j;
+    auto it = index.find(key);
+    if (it != index.end()) return it->second;
+    for (int a = 0; a < 3; ++a) box.V.push_back((static_cast<float>(key[a]) / n - 0.5f) * size[a]);
+    return index[key] = box.nV() - 1;
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int sign : {-1, 1})
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          const int a = vertex(axis, sign, i, j), b = vertex(axis, sign, i + 1, j);
+          const int c = vertex(axis, sign, i + 1, j + 1), d = vertex(axis, sign, i, j + 1);
+          for (int x : sign > 0 ? std::vector<int>{a, b, c, a, c, d} : std::vector<int>{a, c, b, a, d, c}) box.F.push_back(x);
+        }
+  ASSERT_TRUE(is_closed_oriented(box));
+  const TestMesh out = simplify(box, 500);
+  EXPECT_LE(out.nV(), 500);
+  EXPECT_TRUE(is_closed_oriented(out));
+  std::vector<std::set<int>> neighbours(out.nV());
+  for (size_t f = 0; f < out.F.size(); f += 3)
+    for (int k = 0; k < 3; ++k) {
+      neighbours[out.F[f + k]].insert(out.F[f + (k + 1) % 3]);
+      neighbours[out.F[f + (k + 1) % 3]].insert(out.F[f + k]);
+    }
+  size_t most = 0;
+  for (const auto& s : neighbours) most = std::max(most, s.size());
+  EXPECT_LE(most, 32u);
+}
+
 TEST(Simplify, TinyTargetsStopAtAValidClosedMesh) {
   // An octahedron cannot lose two vertices without breaking: it stops at a closed mesh.
   const TestMesh octa = {{1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1},
