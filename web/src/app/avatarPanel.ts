@@ -37,6 +37,9 @@ export interface AvatarPanelEvents {
   status(message: string, kind?: StatusKind): void;
   /** The preview starts (true) or stops: the workspace hides or shows its own rig. */
   previewing(on: boolean): void;
+  /** The user says the character is a biped: fit the humanoid body in place of the shown skeleton;
+   * `done` runs once its rig is shown. */
+  fitHumanoid(done: () => void): void;
 }
 
 function el<K extends keyof HTMLElementTagNameMap>(tag: K, props: Partial<HTMLElementTagNameMap[K]> = {}, ...children: (Node | string)[]): HTMLElementTagNameMap[K] {
@@ -49,6 +52,10 @@ export class AvatarPanel {
   private readonly section: HTMLElement;
   private readonly summary = el('span', { className: 'panel-aside' });
   private readonly make = el('button', { type: 'button', className: 'button button-primary', textContent: 'Make avatar' });
+  private readonly fit = el('button', {
+    type: 'button', id: 'avatar-fit', className: 'button', hidden: true, textContent: 'It is a biped: fit a humanoid body',
+    title: 'Replace the skeleton with the standard humanoid body fitted to the mesh, so the Mixamo and VRM exports work',
+  });
   private readonly height = el('input', { type: 'number', min: '0.1', max: '100', step: '0.01', placeholder: 'auto', title: 'Height in metres (humanoids: 1.7)' });
   private readonly tPose = el('input', { type: 'checkbox' });
   private readonly body = el('div');
@@ -94,6 +101,7 @@ export class AvatarPanel {
     );
     this.body.append(
       this.notes,
+      el('div', { className: 'panel-row' }, this.fit),
       this.labels,
       field('Clip', this.clipSelect),
       this.clipFile,
@@ -106,6 +114,8 @@ export class AvatarPanel {
       this.report,
     );
     this.make.addEventListener('click', () => this.makeAvatar());
+    // The fitted rig comes back as a new shown rig (show()); the avatar is then made from it.
+    this.fit.addEventListener('click', () => this.events.fitHumanoid(() => this.makeAvatar()));
     this.clipSelect.addEventListener('change', () => {
       if (this.clipSelect.value === 'file') this.clipFile.click();
       this.stop();
@@ -135,7 +145,7 @@ export class AvatarPanel {
       this.summary.textContent = '';
       this.shownLabels = '';
     }
-    for (const control of [this.make, this.play, this.named]) control.disabled = !enabled;
+    for (const control of [this.make, this.play, this.named, this.fit]) control.disabled = !enabled;
     this.mixamo.disabled = this.vrm.disabled = !enabled || !this.avatar?.humanoid;
     if (!enabled) this.stop();
   }
@@ -164,6 +174,7 @@ export class AvatarPanel {
     const missing = missingBones(avatar.labels);
     this.summary.textContent = avatar.humanoid ? `humanoid · ${avatar.labels.filter(Boolean).length} bones` : `not humanoid${missing.length < 15 ? ` · missing ${missing.length}` : ''}`;
     this.notes.textContent = avatar.notes.length ? avatar.notes.join('; ') + '.' : 'Nothing needed fixing.';
+    this.fit.hidden = avatar.humanoid;
     const key = avatar.labels.join(',') + avatar.result.skeleton.names.join(',');
     if (key !== this.shownLabels) {
       this.shownLabels = key;

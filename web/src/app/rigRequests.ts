@@ -142,6 +142,24 @@ export class RigRequests {
       });
   }
 
+  /** The user says the character is a biped: the humanoid body fitted to the mesh replaces the
+   * shown skeleton, skinned (the worker's fitHumanoid; a session on this mesh is made first, with
+   * the shown skeleton, when there is none). Undone like any other action. */
+  fitHumanoid(shown: Skeleton, source: RigSource, done?: () => void): void {
+    const skeleton = cloneSkeleton(shown);
+    const fresh = this.session === 'none';
+    void this.request('Fitting a humanoid body', fresh ? ['preprocess', 'skinning'] : ['skinning'], () => this.fitHumanoid(skeleton, source, done),
+      (c) => async (opened, p) => {
+        if (fresh) await c.skin(opened.mesh, skeleton, this.prepare(), p);
+        return c.fitHumanoid(p);
+      }, (r) => {
+        if (this.session === 'none') this.session = 'skin';
+        this.host.show(r, source, 'fit a humanoid body');
+        this.status.show(`Humanoid body fitted: ${r.skeleton.parents.length} joints.`);
+        done?.();
+      });
+  }
+
   /** How a fresh session (one not started by a fresh rig) prepares the mesh: as the rig shown was. */
   private prepare(): PrepareOptions {
     return { up: this.panel.upAxis, vertexBudget: this.vertexBudget };

@@ -142,6 +142,9 @@ export class RigWorkspace {
         if (this.rig) this.rig.rigged.group.visible = !on;
         this.refresh();
       },
+      fitHumanoid: (done) => {
+        if (this.rig) this.requests.fitHumanoid(this.rig.result.skeleton, this.rig.source, done);
+      },
     });
     installEditShortcuts(document, {
       active: () => this.rig !== null,

@@ -7,8 +7,10 @@
  * the fitted one. The fitted skeleton is skinned by the skin network (or bone heat) and goes
  * through prepareAvatar like any rig, so the exports (Mixamo, VRM) and the clips take it as is.
  */
-import type { RigResult } from '../base/types.ts';
-import { rig as rigMesh, skin, type RigEnvironment } from '../rig/rig.ts';
+import { RigError } from '../base/rigError.ts';
+import type { RigResult, SkinInfluences } from '../base/types.ts';
+import type { RignetCore } from '../core/rignetCore.ts';
+import { rig as rigMesh, skin, type RigEnvironment, type RigSession } from '../rig/rig.ts';
 import type { SkinMethod } from '../rig/boneHeatSkinning.ts';
 import { inputFrameRig, prepareAvatar, type AvatarOptions, type AvatarRig } from './avatarRig.ts';
 import { FIT_JOINTS, fitHumanoid, type HumanoidFit } from './fitHumanoid.ts';
@@ -62,10 +64,29 @@ export async function rigFittedAvatar(env: RigEnvironment, input: RigResult['mes
   return fittedAvatar(env, await rigMesh(env, input), options);
 }
 
+/**
+ * The page's path (its rigging worker holds the session): the humanoid body fitted to a rig
+ * session's mesh (input units, Y up) and skinned by the session, its ends without weight.
+ */
+export async function fittedHumanoidRig(core: RignetCore, session: RigSession): Promise<RigResult> {
+  if (session.prepared.up !== '+y') {
+    throw new RigError('skinning', 'FIT_NEEDS_Y_UP', `the humanoid fit needs the model upright in +y; its up axis is set to ${session.prepared.up}`);
+  }
+  const fit = fitHumanoid(core, session.prepared.mesh);
+  const influences = endsUnweightedInfluences(await session.skin(fit.skeleton));
+  const result = session.result(fit.skeleton, influences);
+  result.warnings.push(...fit.notes, 'declared a biped: fitted the humanoid body to the mesh');
+  return result;
+}
+
 /** The fit's ends (HeadTop_End, the toe ends) are tips, not body parts: their weight goes to the
  * joint above, so prepareAvatar reads them as ends (the head is then the Head joint, not its top). */
 function endsUnweighted(rig: RigResult): RigResult {
-  const { k, joints, weights } = rig.influences;
+  return { ...rig, influences: endsUnweightedInfluences(rig.influences) };
+}
+
+function endsUnweightedInfluences(influences: SkinInfluences): SkinInfluences {
+  const { k, joints, weights } = influences;
   const out = { k, joints: joints.slice(), weights: weights.slice() };
   for (let row = 0; row < out.joints.length; row += k) {
     for (let i = row; i < row + k; i++) {
@@ -81,7 +102,7 @@ function endsUnweighted(rig: RigResult): RigResult {
       }
     }
   }
-  return { ...rig, influences: out };
+  return out;
 }
 
 function compare(fit: HumanoidFit, joints: Float32Array, labels: (HumanBoneName | null)[]): Partial<Record<HumanBoneName, number>> {

@@ -139,6 +139,10 @@ export class RigClient {
   reskin(skeleton: Skeleton, onProgress?: Pending['onProgress']) {
     return this.rigRequest({ type: 'reskin', skeleton }, onProgress);
   }
+  /** The humanoid body fitted to the session's mesh, skinned (a declared biped). */
+  fitHumanoid(onProgress?: Pending['onProgress']) {
+    return this.rigRequest({ type: 'fitHumanoid' }, onProgress);
+  }
   /** options: how the mesh is prepared (up axis, vertex budget), as for rig. */
   skin(mesh: TriangleMesh, skeleton: Skeleton, options: PrepareOptions = {}, onProgress?: Pending['onProgress']) {
     return this.rigRequest({ type: 'skin', mesh: wireMesh(mesh), skeleton, options }, onProgress);

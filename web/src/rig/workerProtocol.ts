@@ -22,6 +22,9 @@ export type RigRequest =
   | { type: 'reconnect'; id: number; joints: Float32Array; options: RigOptions }
   /** Skin an edited skeleton as it is. */
   | { type: 'reskin'; id: number; skeleton: Skeleton }
+  /** The character is a biped (the user says so): the standard humanoid body fitted to the
+   * session's mesh (avatar/fittedAvatar.ts fittedHumanoidSkeleton) in place of its skeleton, skinned. */
+  | { type: 'fitHumanoid'; id: number }
   /** Predict weights for a given skeleton on a new mesh, prepared as a rig's would be. */
   | { type: 'skin'; id: number; mesh: TriangleMesh; skeleton: Skeleton; options: PrepareOptions };
 

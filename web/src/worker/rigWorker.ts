@@ -6,6 +6,7 @@
  * trap as one too: the page then replaces this worker (rig/workerFailure.ts).
  */
 import * as ort from 'onnxruntime-web/wasm';
+import { fittedHumanoidRig } from '../avatar/fittedAvatar';
 import { RigError } from '../base/rigError';
 import type { Finding } from '../base/finding';
 import type { Skeleton, StageName } from '../base/types';
@@ -54,6 +55,10 @@ async function handle(req: RigRequest): Promise<RigReply> {
   }
   const s = session!;
   s.onProgress = progress;  // a kept session reports under the current request's id
+  if (req.type === 'fitHumanoid') {
+    const fitted = await fittedHumanoidRig(e.core, s);
+    return { type: req.type, id: req.id, result: { ...fitted, learntBandwidth: s.learntBandwidth, bandwidth: s.bandwidth, seconds: { ...fitted.seconds, ...(waited !== undefined ? { load: waited } : {}) } } };
+  }
   let skeleton: Skeleton, findings: Finding[] | undefined;
   if (req.type === 'skin' || req.type === 'reskin') skeleton = req.skeleton;
   else if (req.type === 'reconnect') skeleton = await s.connect(req.joints, { symmetry: req.options.symmetry, root: req.options.root });
