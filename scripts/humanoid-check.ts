@@ -3,7 +3,11 @@
  * model, is its own (reference, deforming) skeleton detected as a biped with arms, and is the
  * skeleton rignet-web predicts for the bare mesh? Both go through prepareAvatar (rest-pose fixes,
  * cleanup, detection), the reference with weights predicted for its own skeleton (`skin`).
- * Each predicted skeleton that is not read as a humanoid gets the detection's reason.
+ * Each predicted skeleton that is not read as a humanoid gets the detection's reason. Every
+ * character whose own skeleton is a humanoid is then exported as the CLI's `--profile mixamo
+ * --biped` and `--profile vrm --biped` do (the humanoid body fitted to the mesh, pulled towards the
+ * predicted joints that agree where the predicted skeleton is read as a humanoid): the Mixamo file's body joints counted by name, the VRM loaded with three-vrm
+ * and its required humanoid bones counted.
  *   npx tsx scripts/humanoid-check.ts [--data DIR] [--md FILE]   (default $RIGNET_DATA/quaternius-cc0; the data root defaults to ../shared/data)
  * --md writes the report with its header (command, machine, commit): docs/AVATAR.md.
  */
@@ -16,7 +20,25 @@ import { nodeEnvironment } from '../web/src/pipeline/nodeEnvironment.ts';
 import { formatRunHeader, runInfo } from '../web/src/cli/runHeader.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
 import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
-import { rig, skin } from '../web/src/rig/rig.ts';
+import { rig, skin, type RigEnvironment } from '../web/src/rig/rig.ts';
+import { VRMLoaderPlugin, type VRM } from '@pixiv/three-vrm';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { avatarOptions, exportAvatar, type AvatarExportRequest } from '../web/src/avatar/avatarExport.ts';
+import { fittedAvatar } from '../web/src/avatar/fittedAvatar.ts';
+import { FIT_BODY_NAMES } from '../web/src/avatar/fitHumanoid.ts';
+import { readGlbJson } from '../web/src/avatar/glbJson.ts';
+import { VRM_REQUIRED } from '../web/src/avatar/humanoidLabels.ts';
+import type { RigResult } from '../web/src/base/types.ts';
+import type { OpenedModel } from '../web/src/pipeline/openModel.ts';
+
+/** The profile's file as `rignet rig --profile P --biped` writes it. */
+async function bipedExport(env: RigEnvironment, opened: OpenedModel, predicted: RigResult, request: AvatarExportRequest): Promise<ArrayBuffer> {
+  const fitted = await fittedAvatar(env, predicted, { biped: true, fit: 'always', ...avatarOptions(request) });
+  const made = fitted.fit
+    ? await exportAvatar(opened.model.object, fitted.rig, opened.mesh, request, fitted.avatar, fitted.notes)
+    : await exportAvatar(opened.model.object, predicted, opened.mesh, request);
+  return made.bytes;
+}
 
 const mdArg = process.argv.indexOf('--md');
 const mdFile = mdArg > 0 ? process.argv[mdArg + 1]! : null;
@@ -28,15 +50,16 @@ if (!existsSync(data)) {
 }
 installNodePolyfills();
 const env = await nodeEnvironment();
-const counts = { models: 0, reference: 0, predicted: 0, both: 0, failed: 0 };
-const lines: string[] = ['| model | reference joints | humanoid | predicted joints | humanoid |', '|---|---|---|---|---|'];
+const counts = { models: 0, reference: 0, predicted: 0, both: 0, failed: 0, mixamo: 0, vrm: 0 };
+const lines: string[] = ['| model | reference joints | humanoid | predicted joints | humanoid | --biped: Mixamo body joints | --biped: VRM required bones (three-vrm) |', '|---|---|---|---|---|---|---|'];
 const say = (line: string) => {
   lines.push(line);
   console.log(line);
 };
 for (const entry of datasetEntries(data)) {
   try {
-    const ref = referenceRig(await openModelFiles([entry.path]), 'deforming');
+    const opened = await openModelFiles([entry.path]);
+    const ref = referenceRig(opened, 'deforming');
     const refAvatar = prepareAvatar(await skin(env, ref.mesh, ref.skeleton));
     const predicted = await rig(env, ref.mesh);
     const avatar = prepareAvatar(predicted);
@@ -45,14 +68,30 @@ for (const entry of datasetEntries(data)) {
     if (avatar.humanoid) counts.predicted++;
     if (refAvatar.humanoid && avatar.humanoid) counts.both++;
     const why = avatar.humanoid ? '' : avatar.notes.find((n) => n.startsWith('not read as a humanoid: '))?.slice(24) ?? '';
-    say(`| ${entry.name} | ${ref.skeleton.parents.length} | ${refAvatar.humanoid ? 'yes' : 'no'} | ${predicted.skeleton.parents.length} | ${avatar.humanoid ? 'yes' : `no${why ? `: ${why}` : ''}`} |`);
+    let mixamo = '–', vrm = '–';
+    if (refAvatar.humanoid) {
+      const mixamoFile = await bipedExport(env, opened, predicted, { profile: 'mixamo' });
+      const nodes = new Set((readGlbJson(mixamoFile).nodes as { name?: string }[]).map((n) => n.name));
+      const body = FIT_BODY_NAMES.filter((n) => nodes.has(`mixamorig:${n}`)).length;
+      if (body === FIT_BODY_NAMES.length) counts.mixamo++;
+      mixamo = `${body} / ${FIT_BODY_NAMES.length}`;
+      const vrmFile = await bipedExport(env, opened, predicted, { profile: 'vrm', meta: { name: entry.name, authors: ['humanoid-check'] } });
+      const loader = new GLTFLoader();
+      loader.register((parser) => new VRMLoaderPlugin(parser));
+      const loaded = (await loader.parseAsync(vrmFile, '')).userData.vrm as VRM | undefined;
+      const bones = loaded ? VRM_REQUIRED.filter((b) => loaded.humanoid.getRawBoneNode(b)).length : 0;
+      if (bones === VRM_REQUIRED.length) counts.vrm++;
+      vrm = `${bones} / ${VRM_REQUIRED.length}`;
+    }
+    say(`| ${entry.name} | ${ref.skeleton.parents.length} | ${refAvatar.humanoid ? 'yes' : 'no'} | ${predicted.skeleton.parents.length} | ${avatar.humanoid ? 'yes' : `no${why ? `: ${why}` : ''}`} | ${mixamo} | ${vrm} |`);
   } catch (e) {
     counts.failed++;
     say(`| ${entry.name} | – | – | – | failed: ${(e as Error).message.split('\n')[0]} |`);
   }
 }
 const summary = `${counts.models} models: reference skeleton humanoid ${counts.reference}, predicted humanoid ${counts.predicted}, ` +
-  `predicted humanoid where the reference is ${counts.both} / ${counts.reference}; ${counts.failed} failed`;
+  `predicted humanoid where the reference is ${counts.both} / ${counts.reference}; declared bipeds (--biped) where the reference is a humanoid: ` +
+  `all ${FIT_BODY_NAMES.length} Mixamo body joints ${counts.mixamo} / ${counts.reference}, a VRM three-vrm loads with every required bone ${counts.vrm} / ${counts.reference}; ${counts.failed} failed`;
 console.log(`\n${summary}`);
 if (mdFile) {
   const info = { ...runInfo(), command: `npx tsx scripts/humanoid-check.ts ${process.argv.slice(2).join(' ')}` };
@@ -62,6 +101,6 @@ if (mdFile) {
     `**${summary}.**`, '',
     ...lines, '',
     '## The humanoid body fit', '',
-    'The humanoids whose predicted skeleton is not read as one (and any character the user declares a biped) can get the humanoid body fitted to the mesh instead (web/src/avatar/fitHumanoid.ts, fittedAvatar.ts). Its joint errors against each CC0 humanoid\'s own rig, beside the predicted path\'s, are in docs/AVATAR-FIT.md: `npx tsx scripts/humanoid-fit-check.ts --md docs/AVATAR-FIT.md`.', '',
+    'The humanoids whose predicted skeleton is not read as one (and any character the user declares a biped: `--biped`, the app\'s "It is a biped") get the humanoid body fitted to the mesh instead (web/src/avatar/fitHumanoid.ts, fittedAvatar.ts; where the predicted skeleton is read as a humanoid, the fit is pulled towards its agreeing joints): the two last columns above, for every character whose own rig is a humanoid. The fit has no fingers yet. Its joint errors against each CC0 humanoid\'s own rig, beside the predicted path\'s, are in docs/AVATAR-FIT.md: `npx tsx scripts/humanoid-fit-check.ts --md docs/AVATAR-FIT.md`.', '',
   ].join('\n'));
 }

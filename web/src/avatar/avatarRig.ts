@@ -14,12 +14,13 @@ import { endFlags, weightedFlags, type Point3 } from '../base/skeletonTopology.t
 import type { RigResult } from '../base/types.ts';
 import { movedJoints, rebindRig } from './bindPose.ts';
 import { creatureNames, humanoidNames } from './creatureNames.ts';
-import { detectHumanoid, humanoidFrameOrReason, type Insertion } from './detectHumanoid.ts';
+import { detectHumanoid, humanoidFrameOrReason, type HumanoidDetection, type Insertion } from './detectHumanoid.ts';
 import { AVATAR_REQUIRED, missingBones, VRM_REQUIRED, type HumanBoneName, type JointLabels } from './humanoidLabels.ts';
 import { restPoseTransform, type RestPoseOptions } from './restPose.ts';
 import { cleanRig, planCleanup } from './rigCleanup.ts';
 import { insertJoint, reattachJoint, reroot } from './rigEdits.ts';
 import { tPoseTransforms } from './tPose.ts';
+import { fittedBodyBones } from './fitHumanoid.ts';
 
 export interface AvatarOptions extends RestPoseOptions {
   /** Straighten the arms of a humanoid to a T-pose (default false). */
@@ -47,12 +48,18 @@ export function prepareAvatar(input: RigResult, options: AvatarOptions = {}): Av
   const fix = restPoseTransform(input, options);
   const notes = [...fix.notes];
   const all = (n: number) => Array.from({ length: n }, () => fix.transform.clone());
+  // A fitted body (fitHumanoid.ts) names its joints: it is one clean tree already, and its joints'
+  // bones are known, not read from its shape (unweighted toes, say, stay).
+  const known = fittedBodyBones(input.skeleton.names);
   // The input's names ride along as the skeleton's names until the avatar names replace them.
-  let rig = cleanRig(rebindRig(input, all(input.skeleton.parents.length)), notes, { twinTrunk: fix.twinTrunk });
+  const rebound = rebindRig(input, all(input.skeleton.parents.length));
+  let rig = known ? rebound : cleanRig(rebound, notes, { twinTrunk: fix.twinTrunk });
   let ends = endFlags(rig.skeleton.parents, weightedFlags(rig.influences, rig.skeleton.parents.length));
   let labels: JointLabels = new Array(rig.skeleton.parents.length).fill(null);
 
-  const detection = fix.humanoid ? detectHumanoid(rig.skeleton, ends) : null;
+  const detection: HumanoidDetection | null = !fix.humanoid ? null
+    : known ? { labels: rig.skeleton.names.map((n) => known(n)), reattachments: [], insertions: [] }
+    : detectHumanoid(rig.skeleton, ends);
   if (!fix.humanoid) {
     // Say why, so the user knows what to fix (or to label the joints by hand); read with twin
     // trunk joints merged, the furthest the detection went.

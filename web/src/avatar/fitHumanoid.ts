@@ -64,6 +64,15 @@ export const FIT_JOINTS: readonly { name: string; bone: HumanBoneName | null; pa
   { name: 'RightToe_End', bone: null, parent: 23 },
 ];
 
+const FIT_BONES = new Map(FIT_JOINTS.map((j) => [MIXAMO_PREFIX + j.name, j.bone]));
+
+/** A skeleton whose every joint is named as a fitted one ("mixamorig:LeftArm", ...: a fitted body,
+ * perhaps edited) -> each joint's bone by its name; else null (its bones are to be detected). */
+export function fittedBodyBones(names: readonly string[]): ((name: string) => HumanBoneName | null) | null {
+  if (names.length === 0 || !names.every((n) => FIT_BONES.has(n)) || !names.includes(MIXAMO_PREFIX + 'Hips')) return null;
+  return (name) => FIT_BONES.get(name) ?? null;
+}
+
 /** The 22 body joints (the ends left out), Mixamo base names. */
 export const FIT_BODY_NAMES: readonly string[] = FIT_JOINTS.filter((j) => j.bone).map((j) => j.name);
 

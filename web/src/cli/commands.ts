@@ -43,8 +43,8 @@ const PROFILE_DETAILS = [
   '  --vrm-name N, --vrm-author A, --vrm-license-url U   VRM meta (U goes in otherLicenseUrl)',
   '  --height M            height in metres (humanoids: 1.7)',
   '  --tpose | --keep-pose straighten the arms to a T-pose (vrm: on unless --keep-pose)',
-  '  --biped               the character is a biped: when its skeleton is not read as a humanoid, fit the',
-  '                        standard humanoid body to the mesh and skin that (mixamo, vrm: instead of refusing)',
+  '  --biped               the character is a biped: fit the standard humanoid body (the 22 Mixamo body joints)',
+  '                        to the mesh and skin it, even where the skeleton is not read as a humanoid',
   '  --clip C              bake a clip in: idle | walk | swing | a BVH/GLB/VRMA/FBX file',
 ];
 

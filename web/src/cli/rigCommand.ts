@@ -128,8 +128,9 @@ export async function rigToFile(out: string, files: ModelFile[], rigger: Rigger,
   let made: AvatarExport | undefined;
   const writer: RigWriter = avatar
     ? async (opened, result) => {
-      // A declared biped the skeleton does not show as one: the humanoid body fitted to the mesh.
-      const fitted = avatar.biped ? await fittedAvatar(await nodeEnvironment(), result, { biped: true, ...avatarOptions(avatar) }) : null;
+      // A declared biped: the standard humanoid body fitted to the mesh (pulled towards the predicted
+      // joints that agree with it, where the skeleton is read as a humanoid).
+      const fitted = avatar.biped ? await fittedAvatar(await nodeEnvironment(), result, { biped: true, fit: 'always', ...avatarOptions(avatar) }) : null;
       made = fitted?.fit
         ? await exportAvatar(opened.model.object, fitted.rig, opened.mesh, avatar, fitted.avatar, fitted.notes)
         : await exportAvatar(opened.model.object, result, opened.mesh, avatar);
