@@ -42,6 +42,7 @@ describe.skipIf(!HAVE_NETWORKS || !existsSync(dataPath(DRESS)))(`the app fits a 
     expect(await page.textContent(`${avatar} .panel-note >> nth=1`)).toMatch(/not read as a humanoid: /);
     expect(await page.isDisabled(`${avatar} >> text="Mixamo GLB"`)).toBe(true);
     expect(await page.isVisible('#avatar-fit')).toBe(true);
+    expect(await page.textContent('#avatar-fit')).toBe('It is a biped: fit a humanoid body');
 
     await page.click('#avatar-fit');
     await page.waitForFunction(() => /humanoid · \d+ bones/.test(document.getElementById('avatar-title')?.textContent ?? ''), undefined, { timeout: 170_000 });

@@ -12,6 +12,7 @@
 import { AnimationMixer, Matrix4, type AnimationAction, type AnimationClip, type Object3D } from 'three';
 import { avatarClip, writeAvatarProfile, type AvatarProfile } from '../avatar/avatarExport.ts';
 import { buildAvatarObject } from '../avatar/avatarObject.ts';
+import { fittedBodyBones } from '../avatar/fitHumanoid.ts';
 import { prepareAvatar, relabel, type AvatarRig } from '../avatar/avatarRig.ts';
 import { HUMAN_BONES, missingBones, type HumanBoneName } from '../avatar/humanoidLabels.ts';
 import { motionFromFile } from '../avatar/modelClip.ts';
@@ -54,7 +55,7 @@ export class AvatarPanel {
   private readonly make = el('button', { type: 'button', className: 'button button-primary', textContent: 'Make avatar' });
   private readonly fit = el('button', {
     type: 'button', id: 'avatar-fit', className: 'button', hidden: true, textContent: 'It is a biped: fit a humanoid body',
-    title: 'Replace the skeleton with the standard humanoid body fitted to the mesh, so the Mixamo and VRM exports work',
+    title: 'Replace the skeleton with the standard humanoid body (the 22 Mixamo body joints) fitted to the mesh',
   });
   private readonly height = el('input', { type: 'number', min: '0.1', max: '100', step: '0.01', placeholder: 'auto', title: 'Height in metres (humanoids: 1.7)' });
   private readonly tPose = el('input', { type: 'checkbox' });
@@ -174,7 +175,10 @@ export class AvatarPanel {
     const missing = missingBones(avatar.labels);
     this.summary.textContent = avatar.humanoid ? `humanoid · ${avatar.labels.filter(Boolean).length} bones` : `not humanoid${missing.length < 15 ? ` · missing ${missing.length}` : ''}`;
     this.notes.textContent = avatar.notes.length ? avatar.notes.join('; ') + '.' : 'Nothing needed fixing.';
-    this.fit.hidden = avatar.humanoid;
+    // The fit is offered unless the rig shown is a fitted body already: to a character not read as
+    // a humanoid (the user knows it is a biped), and to one that is, for the full standard body.
+    this.fit.hidden = this.result !== null && fittedBodyBones(this.result.skeleton.names) !== null;
+    this.fit.textContent = avatar.humanoid ? 'Fit the standard humanoid body' : 'It is a biped: fit a humanoid body';
     const key = avatar.labels.join(',') + avatar.result.skeleton.names.join(',');
     if (key !== this.shownLabels) {
       this.shownLabels = key;
