@@ -101,6 +101,6 @@ if (mdFile) {
     `**${summary}.**`, '',
     ...lines, '',
     '## The humanoid body fit', '',
-    'The humanoids whose predicted skeleton is not read as one (and any character the user declares a biped: `--biped`, the app\'s "It is a biped") get the humanoid body fitted to the mesh instead (web/src/avatar/fitHumanoid.ts, fittedAvatar.ts; where the predicted skeleton is read as a humanoid, the fit is pulled towards its agreeing joints): the two last columns above, for every character whose own rig is a humanoid. The fit has no fingers yet. Its joint errors against each CC0 humanoid\'s own rig, beside the predicted path\'s, are in docs/AVATAR-FIT.md: `npx tsx scripts/humanoid-fit-check.ts --md docs/AVATAR-FIT.md`.', '',
+    'The humanoids whose predicted skeleton is not read as one (and any character the user declares a biped: `--biped`, the app\'s "It is a biped") get the humanoid body fitted to the mesh instead (web/src/avatar/fitHumanoid.ts, fittedAvatar.ts; where the predicted skeleton is read as a humanoid, the fit is pulled towards its agreeing joints): the two last columns above, for every character whose own rig is a humanoid. The fit has no fingers yet. Its joint errors against each CC0 humanoid\'s own rig, beside the predicted path\'s, are in docs/AVATAR-FIT.md: `npx tsx scripts/humanoid-fit-check.ts --md docs/AVATAR-FIT.md`; how a clip moves it against the character\'s own rig in docs/AVATAR-MOTION.md (`scripts/humanoid-motion-check.ts`).', '',
   ].join('\n'));
 }
