@@ -17,11 +17,10 @@ import { prepareAvatar, type AvatarRig } from '../web/src/avatar/avatarRig.ts';
 import { fittedAvatar } from '../web/src/avatar/fittedAvatar.ts';
 import type { BuiltInClip } from '../web/src/avatar/proceduralClips.ts';
 import type { RiggedObject } from '../web/src/base/riggedObject.ts';
-import type { RigResult } from '../web/src/base/types.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
 import { openModelFiles } from '../web/src/cli/modelFiles.ts';
 import { formatRunHeader, runInfo } from '../web/src/cli/runHeader.ts';
-import { referenceRig, type ReferenceRig } from '../web/src/eval/referenceRig.ts';
+import { referenceAsRigResult, referenceRig } from '../web/src/eval/referenceRig.ts';
 import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
 import { nodeEnvironment } from '../web/src/pipeline/nodeEnvironment.ts';
 import { rig } from '../web/src/rig/rig.ts';
@@ -42,22 +41,6 @@ const env = await nodeEnvironment();
 const HEIGHT = 1.7;
 const FRAMES = 12;
 const CLIPS: BuiltInClip[] = ['walk', 'idle'];
-
-/** A reference rig as the pipeline's result: its own weights, the 4 largest per vertex. */
-function asRigResult(ref: ReferenceRig): RigResult {
-  const nV = ref.mesh.positions.length / 3, nJ = ref.skeleton.parents.length, k = 4;
-  const joints = new Uint16Array(nV * k), weights = new Float32Array(nV * k);
-  for (let v = 0; v < nV; v++) {
-    const row = ref.weights.subarray(v * nJ, (v + 1) * nJ);
-    const top = Array.from(row.keys()).sort((a, b) => row[b]! - row[a]!).slice(0, k);
-    const sum = top.reduce((t, j) => t + row[j]!, 0) || 1;
-    top.forEach((j, i) => { joints[v * k + i] = j; weights[v * k + i] = row[j]! / sum; });
-  }
-  return {
-    mesh: ref.mesh, vertexMap: Int32Array.from({ length: nV }, (_, v) => v), skeleton: ref.skeleton, influences: { k, joints, weights },
-    seconds: { preprocess: 0, joints: 0, connectivity: 0, skinning: 0 }, findings: [], warnings: [],
-  };
-}
 
 /** Every skinned vertex of `rigged` at time t of `clip`, world space, in mesh order. */
 function posed(rigged: RiggedObject, clip: AnimationClip, t: number): Float32Array {
@@ -99,7 +82,7 @@ const all: Record<string, number[]> = Object.fromEntries(CLIPS.map((c) => [c, []
 let models = 0;
 for (const entry of datasetEntries(data)) {
   const opened = await openModelFiles([entry.path]);
-  const ownRig = asRigResult(referenceRig(opened, 'deforming'));
+  const ownRig = referenceAsRigResult(referenceRig(opened, 'deforming'));
   let own: AvatarRig;
   try {
     own = prepareAvatar(ownRig, { height: HEIGHT });

@@ -14,11 +14,11 @@ import { existsSync, writeFileSync } from 'node:fs';
 import { prepareAvatar } from '../web/src/avatar/avatarRig.ts';
 import { HUMAN_PROPORTIONS } from '../web/src/avatar/fitHumanoid.ts';
 import type { HumanBoneName } from '../web/src/avatar/humanoidLabels.ts';
-import type { RigResult, Skeleton } from '../web/src/base/types.ts';
+import type { Skeleton } from '../web/src/base/types.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
 import { openModelFiles } from '../web/src/cli/modelFiles.ts';
 import { formatRunHeader, runInfo } from '../web/src/cli/runHeader.ts';
-import { referenceRig, type ReferenceRig } from '../web/src/eval/referenceRig.ts';
+import { referenceAsRigResult, referenceRig } from '../web/src/eval/referenceRig.ts';
 import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
 import { dataPath } from '../tests/fixtures/sharedData.ts';
 
@@ -43,22 +43,6 @@ const dot = (a: P3, b: P3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 /** Where p projects on a -> b, as a fraction of it. */
 const along = (p: P3, a: P3, b: P3) => dot(sub(p, a), sub(b, a)) / Math.max(dot(sub(b, a), sub(b, a)), 1e-12);
 
-/** A reference rig as the pipeline's result: its own weights, the 4 largest per vertex. */
-function asRigResult(ref: ReferenceRig): RigResult {
-  const nV = ref.mesh.positions.length / 3, nJ = ref.skeleton.parents.length, k = 4;
-  const joints = new Uint16Array(nV * k), weights = new Float32Array(nV * k);
-  for (let v = 0; v < nV; v++) {
-    const row = ref.weights.subarray(v * nJ, (v + 1) * nJ);
-    const top = Array.from(row.keys()).sort((a, b) => row[b]! - row[a]!).slice(0, k);
-    const sum = top.reduce((t, j) => t + row[j]!, 0) || 1;
-    top.forEach((j, i) => { joints[v * k + i] = j; weights[v * k + i] = row[j]! / sum; });
-  }
-  return {
-    mesh: ref.mesh, vertexMap: Int32Array.from({ length: nV }, (_, v) => v), skeleton: ref.skeleton, influences: { k, joints, weights },
-    seconds: { preprocess: 0, joints: 0, connectivity: 0, skinning: 0 }, findings: [], warnings: [],
-  };
-}
-
 const samples: Record<keyof typeof HUMAN_PROPORTIONS, number[]> = {
   knee: [], elbow: [], spine: [], chest: [], upperChest: [], pelvisAboveHips: [], ankle: [], clavicle: [],
 };
@@ -67,7 +51,7 @@ for (const entry of datasetEntries(data, list, limit)) {
   models++;
   let avatar;
   try {
-    avatar = prepareAvatar(asRigResult(referenceRig(await openModelFiles([entry.path]))));
+    avatar = prepareAvatar(referenceAsRigResult(referenceRig(await openModelFiles([entry.path]))));
   } catch {
     continue;
   }

@@ -7,7 +7,7 @@
  * pipeline sees exactly what a user's file gives it and the weights live on the same vertices.
  * For game rigs the reference keeps only its deforming joints (deformingJoints.ts).
  */
-import type { Skeleton, TriangleMesh } from '../base/types';
+import type { RigResult, Skeleton, TriangleMesh } from '../base/types';
 import { readSkeleton } from '../load/readSkeleton';
 import type { OpenedModel } from '../pipeline/openModel';
 import { deformingJoints } from './deformingJoints';
@@ -46,4 +46,21 @@ export function referenceRig({ model, mesh }: OpenedModel, joints: ReferenceJoin
   }
   const weights = denseWeights(reading.influences, nV, skeleton.parents.length, { jointMap });
   return { mesh, skeleton, weights, scale: normalisationScale(mesh.positions), fileJoints, warnings: reading.warnings };
+}
+
+/** A reference rig as the pipeline's result (what prepareAvatar and the exports take): its own
+ * weights, the 4 largest of each vertex renormalised; no findings, no timings. */
+export function referenceAsRigResult(ref: ReferenceRig): RigResult {
+  const nV = ref.mesh.positions.length / 3, nJ = ref.skeleton.parents.length, k = 4;
+  const joints = new Uint16Array(nV * k), weights = new Float32Array(nV * k);
+  for (let v = 0; v < nV; v++) {
+    const row = ref.weights.subarray(v * nJ, (v + 1) * nJ);
+    const top = Array.from(row.keys()).sort((a, b) => row[b]! - row[a]!).slice(0, k);
+    const sum = top.reduce((t, j) => t + row[j]!, 0) || 1;
+    top.forEach((j, i) => { joints[v * k + i] = j; weights[v * k + i] = row[j]! / sum; });
+  }
+  return {
+    mesh: ref.mesh, vertexMap: Int32Array.from({ length: nV }, (_, v) => v), skeleton: ref.skeleton, influences: { k, joints, weights },
+    seconds: { preprocess: 0, joints: 0, connectivity: 0, skinning: 0 }, findings: [], warnings: [],
+  };
 }
