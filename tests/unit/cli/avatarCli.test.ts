@@ -36,6 +36,8 @@ describe('rignet --profile: usage errors', () => {
     [['rig', '-o', 'x.glb', '--profile', 'mixamo', '--vrm-author', 'A'], /need --profile vrm/],
     [['rig', '-o', 'x.glb', '--profile', 'avatar', '--tpose', '--keep-pose'], /contradict/],
     [['rig', '-o', 'x.glb', '--profile', 'avatar', '--clip', 'nowhere.bvh'], /--clip must be idle, walk, swing or a clip file/],
+    [['rig', '-o', 'x.glb', '--biped'], /--biped needs --profile/],
+    [['rig', '-o', 'x.glb', '--profile', 'mixamo', '--biped', '--up', '+z'], /--biped needs the model upright along \+y/],
   ])('%j', (args, message) => {
     const r = rignet(...args);
     expect(r.code).toBe(2);

@@ -53,6 +53,8 @@ export async function avatarRequest(command: string, args: ParsedCommand): Promi
     biped: v.biped === true ? true : undefined,
     height: v.height === undefined ? undefined : numberOption(command, 'height', v.height, 1.7, 0.01, 1000),
   };
+  // The fit reads a body standing on the ground: along +y, the frame it works in.
+  if (request.biped && v.up !== undefined && v.up !== '+y') throw new UsageError(`${command}: --biped needs the model upright along +y (the humanoid fit reads a standing body); --up is ${String(v.up)}`);
   if (request.profile === 'vrm') {
     const name = typeof v['vrm-name'] === 'string' ? v['vrm-name'] : '';
     const author = typeof v['vrm-author'] === 'string' ? v['vrm-author'] : '';
