@@ -5,17 +5,20 @@
  * own rig with its own weights, both 1.7 m tall; the built-in walk and idle clips retargeted onto
  * each (by their humanoid labels); at 12 times across each clip, the distance between the two
  * surfaces' motions, vertex by vertex (the same source meshes; each vertex's displacement from its
- * own avatar's rest pose, since the two avatars place the character a little apart at rest: that
- * offset is reported beside). Per model the mean over the clip and the worst frame's mean, % of the height.
+ * own avatar's rest pose, relative to the hips, since the two avatars place the character a little apart at rest: that
+ * offset is reported beside). Clips: walk and idle, and a CMU motion capture (the data root's
+ * bvh/01_01.bvh) when it is there. Per model the mean over the clip and the worst frame's mean, % of the height.
  *   npx tsx scripts/humanoid-motion-check.ts [--data DIR] [--md FILE]
  */
-import { existsSync, writeFileSync } from 'node:fs';
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { AnimationClip, AnimationMixer, Vector3 } from 'three';
 import { avatarClip } from '../web/src/avatar/avatarExport.ts';
 import { buildAvatarObject } from '../web/src/avatar/avatarObject.ts';
 import { prepareAvatar, type AvatarRig } from '../web/src/avatar/avatarRig.ts';
 import { fittedAvatar } from '../web/src/avatar/fittedAvatar.ts';
+import { motionFromFile } from '../web/src/avatar/modelClip.ts';
 import type { BuiltInClip } from '../web/src/avatar/proceduralClips.ts';
+import type { SourceMotion } from '../web/src/avatar/sourceMotion.ts';
 import type { RiggedObject } from '../web/src/base/riggedObject.ts';
 import { datasetEntries } from '../web/src/cli/evalDataset.ts';
 import { openModelFiles } from '../web/src/cli/modelFiles.ts';
@@ -40,10 +43,18 @@ installNodePolyfills();
 const env = await nodeEnvironment();
 const HEIGHT = 1.7;
 const FRAMES = 12;
-const CLIPS: BuiltInClip[] = ['walk', 'idle'];
+// The built-in clips, and a CMU motion capture (subject 1, trial 1) as a BVH file from the data root.
+const CMU = dataPath('bvh', '01_01.bvh');
+const CLIPS: { name: string; clip: BuiltInClip | SourceMotion }[] = [
+  { name: 'walk', clip: 'walk' },
+  { name: 'idle', clip: 'idle' },
+  ...(existsSync(CMU) ? [{ name: 'CMU 01_01', clip: await motionFromFile({ name: '01_01.bvh', data: readFileSync(CMU).buffer as ArrayBuffer }) }] : []),
+];
 
-/** Every skinned vertex of `rigged` at time t of `clip`, world space, in mesh order. */
-function posed(rigged: RiggedObject, clip: AnimationClip, t: number): Float32Array {
+/** Every skinned vertex of `rigged` at time t of `clip`, world space, in mesh order, less the
+ * root's (the hips') world position: the clip's travel, which each avatar scales by its own hips
+ * height, is not the deformation. */
+function posed(rigged: RiggedObject, root: number, clip: AnimationClip, t: number): Float32Array {
   const mixer = new AnimationMixer(rigged.group);
   mixer.clipAction(clip).play();
   mixer.setTime(t);
@@ -51,13 +62,14 @@ function posed(rigged: RiggedObject, clip: AnimationClip, t: number): Float32Arr
   const count = rigged.meshes.reduce((n, m) => n + m.geometry.getAttribute('position').count, 0);
   const out = new Float32Array(3 * count);
   const p = new Vector3();
+  const hips = rigged.bones[root]!.getWorldPosition(new Vector3());
   let i = 0;
   for (const mesh of rigged.meshes) {
     mesh.skeleton.update();
     const n = mesh.geometry.getAttribute('position').count;
     for (let v = 0; v < n; v++, i++) {
       mesh.getVertexPosition(v, p);
-      p.applyMatrix4(mesh.matrixWorld);
+      p.applyMatrix4(mesh.matrixWorld).sub(hips);
       out[3 * i] = p.x; out[3 * i + 1] = p.y; out[3 * i + 2] = p.z;
     }
   }
@@ -77,8 +89,8 @@ const motionDistance = (a: Float32Array, restA: Float32Array, b: Float32Array, r
 };
 const pct = (x: number) => `${((100 * x) / HEIGHT).toFixed(1)}%`;
 
-const rows = [`| model | apart at rest | ${CLIPS.map((c) => `${c}: mean | ${c}: worst frame`).join(' | ')} |`, `|---|---|${CLIPS.map(() => '---|---|').join('')}`];
-const all: Record<string, number[]> = Object.fromEntries(CLIPS.map((c) => [c, []]));
+const rows = [`| model | apart at rest | ${CLIPS.map(({ name }) => `${name}: mean | ${name}: worst frame`).join(' | ')} |`, `|---|---|${CLIPS.map(() => '---|---|').join('')}`];
+const all: Record<string, number[]> = Object.fromEntries(CLIPS.map(({ name }) => [name, []]));
 let models = 0;
 for (const entry of datasetEntries(data)) {
   const opened = await openModelFiles([entry.path]);
@@ -96,17 +108,18 @@ for (const entry of datasetEntries(data)) {
     { avatar: own, rigged: buildAvatarObject(opened.model.object, ownRig, own, { extracted: opened.mesh }) },
     { avatar: fitted.avatar, rigged: buildAvatarObject(opened.model.object, fitted.rig, fitted.avatar, { extracted: opened.mesh }) },
   ];
-  const rest = pair.map(({ rigged }) => posed(rigged, new AnimationClip('rest', 1, []), 0));
+  const rest = pair.map(({ avatar, rigged }) => posed(rigged, avatar.result.skeleton.root, new AnimationClip('rest', 1, []), 0));
   const cells: string[] = [`${pct(motionDistance(rest[0]!, new Float32Array(rest[0]!.length), rest[1]!, new Float32Array(rest[1]!.length)))}`];
-  for (const kind of CLIPS) {
-    const clips = pair.map(({ avatar, rigged }) => avatarClip(kind, avatar, rigged));
+  for (const { name, clip } of CLIPS) {
+    const clips = pair.map(({ avatar, rigged }) => avatarClip(clip, avatar, rigged));
     const duration = Math.min(...clips.map((c) => c.duration));
     const frames = Array.from({ length: FRAMES }, (_, f) => {
       const t = (duration * f) / FRAMES;
-      return motionDistance(posed(pair[0]!.rigged, clips[0]!, t), rest[0]!, posed(pair[1]!.rigged, clips[1]!, t), rest[1]!);
+      const at = (k: number) => posed(pair[k]!.rigged, pair[k]!.avatar.result.skeleton.root, clips[k]!, t);
+      return motionDistance(at(0), rest[0]!, at(1), rest[1]!);
     });
     const mean = frames.reduce((s, x) => s + x, 0) / frames.length;
-    all[kind]!.push(mean);
+    all[name]!.push(mean);
     cells.push(pct(mean), pct(Math.max(...frames)));
   }
   const row = `| ${entry.name} | ${cells.join(' | ')} |`;
@@ -118,12 +131,12 @@ const median = (xs: number[]) => {
   const s = [...xs].sort((a, b) => a - b);
   return s.length % 2 ? s[(s.length - 1) / 2]! : (s[s.length / 2 - 1]! + s[s.length / 2]!) / 2;
 };
-const summary = `${models} CC0 humanoids (their own rigs read as humanoids); the median over them of the mean distance between the two surfaces over a clip: ${CLIPS.map((c) => `${c} ${pct(median(all[c]!))}, under 2% on ${all[c]!.filter((x) => (100 * x) / HEIGHT <= 2).length}`).join('; ')}`;
+const summary = `${models} CC0 humanoids (their own rigs read as humanoids); the median over them of the mean distance between the two surfaces over a clip: ${CLIPS.map(({ name }) => `${name} ${pct(median(all[name]!))}, under 2% on ${all[name]!.filter((x) => (100 * x) / HEIGHT <= 2).length}`).join('; ')}`;
 console.log(`\n${summary}`);
 if (md) {
   writeFileSync(md, [
     ...formatRunHeader('Avatars: a clip on the fitted body and on the character\'s own rig', { ...runInfo(), command: `npx tsx scripts/humanoid-motion-check.ts ${process.argv.slice(2).join(' ')}` }), '',
-    'For each CC0 humanoid: the avatar `rignet rig --profile avatar --biped` makes (the standard humanoid body fitted to the mesh, skinned by the network) and the avatar of the file\'s own rig with its own weights, both 1.7 m tall; the built-in clips retargeted onto each by their humanoid labels; at 12 times across each clip, the mean distance between the two surfaces\' motions, vertex by vertex (each vertex\'s displacement from its own avatar\'s rest pose: the two avatars, whose hips joints differ, place the character a little apart at rest, shown as "apart at rest"); per model the mean over the clip and the worst frame, % of the height.', '',
+    'For each CC0 humanoid: the avatar `rignet rig --profile avatar --biped` makes (the standard humanoid body fitted to the mesh, skinned by the network) and the avatar of the file\'s own rig with its own weights, both 1.7 m tall; the built-in walk and idle clips and the CMU capture 01_01 (BVH) retargeted onto each by their humanoid labels; at 12 times across each clip, the mean distance between the two surfaces\' motions, vertex by vertex (each vertex\'s displacement from its own avatar\'s rest pose, relative to the hips, since each avatar scales a clip\'s travel by its own hips height: the two avatars, whose hips joints differ, place the character a little apart at rest, shown as "apart at rest"); per model the mean over the clip and the worst frame, % of the height.', '',
     `**${summary}.**`, '',
     ...rows, '',
   ].join('\n'));
