@@ -89,7 +89,7 @@ const motionDistance = (a: Float32Array, restA: Float32Array, b: Float32Array, r
 };
 const pct = (x: number) => `${((100 * x) / HEIGHT).toFixed(1)}%`;
 
-const rows = [`| model | apart at rest | ${CLIPS.map(({ name }) => `${name}: mean | ${name}: worst frame`).join(' | ')} |`, `|---|---|${CLIPS.map(() => '---|---|').join('')}`];
+const rows = [`| model | hips apart (rest) | ${CLIPS.map(({ name }) => `${name}: mean | ${name}: worst frame`).join(' | ')} |`, `|---|---|${CLIPS.map(() => '---|---|').join('')}`];
 const all: Record<string, number[]> = Object.fromEntries(CLIPS.map(({ name }) => [name, []]));
 let models = 0;
 for (const entry of datasetEntries(data)) {
@@ -136,7 +136,7 @@ console.log(`\n${summary}`);
 if (md) {
   writeFileSync(md, [
     ...formatRunHeader('Avatars: a clip on the fitted body and on the character\'s own rig', { ...runInfo(), command: `npx tsx scripts/humanoid-motion-check.ts ${process.argv.slice(2).join(' ')}` }), '',
-    'For each CC0 humanoid: the avatar `rignet rig --profile avatar --biped` makes (the standard humanoid body fitted to the mesh, skinned by the network) and the avatar of the file\'s own rig with its own weights, both 1.7 m tall; the built-in walk and idle clips and the CMU capture 01_01 (BVH) retargeted onto each by their humanoid labels; at 12 times across each clip, the mean distance between the two surfaces\' motions, vertex by vertex (each vertex\'s displacement from its own avatar\'s rest pose, relative to the hips, since each avatar scales a clip\'s travel by its own hips height: the two avatars, whose hips joints differ, place the character a little apart at rest, shown as "apart at rest"); per model the mean over the clip and the worst frame, % of the height.', '',
+    'For each CC0 humanoid: the avatar `rignet rig --profile avatar --biped` makes (the standard humanoid body fitted to the mesh, skinned by the network) and the avatar of the file\'s own rig with its own weights, both 1.7 m tall; the built-in walk and idle clips and the CMU capture 01_01 (BVH) retargeted onto each by their humanoid labels; at 12 times across each clip, the mean distance between the two surfaces\' motions, vertex by vertex (each vertex\'s displacement from its own avatar\'s rest pose, relative to the hips, since each avatar scales a clip\'s travel by its own hips height: the two avatars, whose hips joints differ, place their hips joints apart, shown as "hips apart (rest)": the rest surfaces relative to each hips); per model the mean over the clip and the worst frame, % of the height.', '',
     `**${summary}.**`, '',
     ...rows, '',
   ].join('\n'));
