@@ -12,7 +12,6 @@
 import { mkdir, rename, writeFile } from 'node:fs/promises';
 import { basename, dirname } from 'node:path';
 import { parentPort, workerData } from 'node:worker_threads';
-import * as ort from 'onnxruntime-web';
 import { installNodeExportPolyfills } from '../export/nodeExportPolyfills.ts';
 import { networkRigger } from '../pipeline/rigger.ts';
 import { errorToLine, okLine, type BatchLine } from './batchLine.ts';
@@ -20,7 +19,7 @@ import type { BatchInput } from './batchInputs.ts';
 import { partialPath, type FromWorker, type ToWorker, type WorkerSetup } from './batchProtocol.ts';
 import { errorLine } from './exitCode.ts';
 import { readModelFiles } from './modelFiles.ts';
-import { nodeEnvironment } from '../pipeline/nodeEnvironment.ts';
+import { nodeEnvironment, setNodeRuntimeThreads } from '../pipeline/nodeEnvironment.ts';
 import { avatarRequest, rigOptions, rigToFile } from './rigCommand.ts';
 import { mentionedSideFiles } from './sideFiles.ts';
 
@@ -64,7 +63,7 @@ function injectedFault(file: string): void {
 
 installNodeExportPolyfills();
 // One thread per worker: --jobs is the batch's parallelism.
-ort.env.wasm.numThreads = 1;
+setNodeRuntimeThreads(1);
 try {
   if (faults.some(([kind]) => kind === 'start')) throw new Error('injected start failure');
   const rig = networkRigger(nodeEnvironment, rigOptions({ values: setup.values, positionals: [] }));

@@ -43,11 +43,21 @@ export function nodeRuntime(): Promise<{ name: NodeRuntime; ort: OrtModule }> {
 }
 
 let env: Promise<RigEnvironment> | undefined;
+let threads: number | undefined;
+
+/** Threads per network run, before nodeEnvironment() is first called: a batch worker takes one
+ * (its `--jobs` are the cores it uses); unset, the runtime's own choice (the native one: every core). */
+export function setNodeRuntimeThreads(n: number): void {
+  threads = n;
+}
 
 export function nodeEnvironment(): Promise<RigEnvironment> {
   env ??= nodeRuntime().then(async ({ name, ort }) => {
     ort.env.logLevel = 'error';
-    const sessionOptions = name === 'onnxruntime-node' ? { executionProviders: ['cpu'] } : {};
+    if (threads !== undefined) ort.env.wasm.numThreads = threads;
+    const sessionOptions = name === 'onnxruntime-node'
+      ? { executionProviders: ['cpu'], ...(threads !== undefined ? { intraOpNumThreads: threads, interOpNumThreads: 1 } : {}) }
+      : {};
     const [core, nets] = await Promise.all([loadCore(), loadNets(ort, sessionOptions)]);
     return { core, nets, memory: nodeMemoryBudget() };
   });
