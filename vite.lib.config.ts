@@ -53,6 +53,7 @@ function browserBuild(): UserConfig {
       // Unminified, as libraries ship (the site's bundler minifies): the minifier would write
       // new URL(`x`, import.meta.url) with a template literal, which bundlers do not take for an asset.
       minify: false,
+      // No modulepreload polyfill: the site's own build decides how it preloads.
       modulePreload: false,
       chunkSizeWarningLimit: 2048,
       rollupOptions: {
