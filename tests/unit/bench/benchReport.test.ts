@@ -15,7 +15,7 @@ describe('bench report', () => {
   const md = formatBenchMarkdown({
     header: ['# Benchmarks'],
     artefacts: [{ name: 'models/onnx/joint.onnx', bytes: 1619464 }],
-    node: { environmentMs: 812.3, baselineRssMiB: 150, sizes: [size(1000, 1000), size(5000, 4968)] },
+    node: { environmentMs: 812.3, baselineRssMiB: 150, sizes: [size(1000, 1000), size(5000, 4968)], runtime: 'onnxruntime-node' },
     core: {
       wasm: [{ step: 'repair_mesh', mesh: 'sphere', n: 4902, joints: 40, ms: 22.2 }],
       native: [{ step: 'repair_mesh', mesh: 'sphere', n: 4902, joints: 40, ms: 3.56 }],
@@ -25,7 +25,8 @@ describe('bench report', () => {
     notes: ['shared machine'],
   });
 
-  it('has a row per size with stage medians, total and peak memory', () => {
+  it('has a row per size with stage medians, total and peak memory, under a heading naming the runtime', () => {
+    expect(md).toContain('## Pipeline in Node (wasm core + onnxruntime-node)');
     expect(md).toContain('| 5,000 | 4,968 | 9,936 | 21 | 100 | 200 | 50.0 | 400 | 750 | 321 |');
     expect(md).toContain('| models/onnx/joint.onnx | 1,619,464 | 1.54 |');
   });

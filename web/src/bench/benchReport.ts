@@ -78,7 +78,8 @@ export interface FirstRigBench {
 export interface BenchReport {
   header: string[];
   artefacts: { name: string; bytes: number }[];
-  node?: { environmentMs: number; baselineRssMiB: number; sizes: SizedTimings[] };
+  /** runtime: the onnxruntime the networks ran on (pipeline/nodeEnvironment.ts). */
+  node?: { environmentMs: number; baselineRssMiB: number; sizes: SizedTimings[]; runtime: string };
   firstRig?: FirstRigBench;
   browser?: BrowserBench;
   core?: {
@@ -100,7 +101,7 @@ export function formatBenchMarkdown(r: BenchReport): string {
     out.push('');
   }
   if (r.node) {
-    out.push('## Pipeline in Node (wasm core + onnxruntime-web)', '');
+    out.push(`## Pipeline in Node (wasm core + ${r.node.runtime})`, '');
     out.push(`Core and networks loaded and compiled in ${ms(r.node.environmentMs)} ms by a process that does nothing else, which peaks at ${r.node.baselineRssMiB.toFixed(0)} MiB resident. Each size runs in a fresh process: its peak RSS includes that baseline.`, '');
     out.push(...stageTable(r.node.sizes, 'peak RSS MiB', (s) => s.peakRssMiB?.toFixed(0) ?? '–'), '');
     out.push('### Core calls inside each stage (ms, median)', '', ...coreCallTable(r.node.sizes), '');

@@ -31,7 +31,7 @@ import { benchFirstRig, runFirstRigBench } from './firstRigBench.ts';
 import { numberOption, UsageError, type ParsedCommand } from './cliArgs.ts';
 import { runCliWallClockBench } from './cliWallClockBench.ts';
 import { openModelFiles, parseQuietly, readModelFiles, writeOutput } from './modelFiles.ts';
-import { nodeEnvironment } from '../pipeline/nodeEnvironment.ts';
+import { nodeEnvironment, nodeRuntime } from '../pipeline/nodeEnvironment.ts';
 import { SAMPLE_PATH } from './rigCommand.ts';
 import { formatRunHeader, runInfo, runInfoLines } from './runHeader.ts';
 
@@ -147,7 +147,8 @@ async function nodePipeline(sizes: number[], runs: number): Promise<NonNullable<
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
-  return { environmentMs: baseline.environmentMs, baselineRssMiB: baseline.peakRssMiB, sizes: rows };
+  // The children resolve the runtime as this process does (the same environment).
+  return { environmentMs: baseline.environmentMs, baselineRssMiB: baseline.peakRssMiB, sizes: rows, runtime: (await nodeRuntime()).name };
 }
 
 async function coreSteps(runs: number): Promise<NonNullable<BenchReport['core']>> {
