@@ -12,13 +12,24 @@ import { sourceMotion, type SourceMotion } from './sourceMotion.ts';
 
 export function bvhMotion(text: string, name = 'motion.bvh'): SourceMotion {
   if (!/^\s*HIERARCHY/.test(text)) throw new RigError('load', 'NOT_BVH', `${name} is not a BVH file (no HIERARCHY at the start).`);
-  let parsed;
+  // A malformed file can get through BVHLoader and fail only when its skeleton is read (a
+  // joint without a name, say): either way it is a file that could not be read.
   try {
-    parsed = new BVHLoader().parse(text);
+    return readBvh(text, name);
   } catch (cause) {
+    if (cause instanceof RigError) throw cause;  // already says what is wrong
     throw new RigError('load', 'BAD_BVH', `${name} could not be read as BVH (${(cause as Error).message}).`);
   }
+}
+
+function readBvh(text: string, name: string): SourceMotion {
+  const parsed = new BVHLoader().parse(text);
   const bones = parsed.skeleton.bones;
+  // BVHLoader reads a number it cannot parse as NaN and goes on.
+  if (!bones.every((b) => [b.position.x, b.position.y, b.position.z].every(Number.isFinite))) throw new Error('a joint OFFSET is not a number');
+  for (const track of parsed.clip.tracks) {
+    if (!track.values.every(Number.isFinite) || !track.times.every(Number.isFinite)) throw new Error(`the motion of ${track.name.split('.')[0]} holds a value that is not a number`);
+  }
   const ends = new Uint8Array(bones.length);
   bones.forEach((bone, j) => {
     if (bone.name !== 'ENDSITE') return;
