@@ -101,6 +101,9 @@ function endsUnweightedInfluences(influences: SkinInfluences): SkinInfluences {
         out.weights[i] = 0;
       }
     }
+    // Keep each row largest weight first (SkinInfluences' order).
+    const slots = Array.from({ length: k }, (_, s) => [out.joints[row + s]!, out.weights[row + s]!] as const).sort((a, b) => b[1] - a[1]);
+    slots.forEach(([j, w], s) => { out.joints[row + s] = j; out.weights[row + s] = w; });
   }
   return out;
 }
