@@ -20,25 +20,13 @@ import { nodeEnvironment } from '../web/src/pipeline/nodeEnvironment.ts';
 import { formatRunHeader, runInfo } from '../web/src/cli/runHeader.ts';
 import { referenceRig } from '../web/src/eval/referenceRig.ts';
 import { installNodePolyfills } from '../web/src/load/nodePolyfills.ts';
-import { rig, skin, type RigEnvironment } from '../web/src/rig/rig.ts';
+import { rig, skin } from '../web/src/rig/rig.ts';
 import { VRMLoaderPlugin, type VRM } from '@pixiv/three-vrm';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
-import { avatarOptions, exportAvatar, type AvatarExportRequest } from '../web/src/avatar/avatarExport.ts';
-import { fittedAvatar } from '../web/src/avatar/fittedAvatar.ts';
+import { exportBipedAvatar } from '../web/src/avatar/fittedAvatar.ts';
 import { FIT_BODY_NAMES } from '../web/src/avatar/fitHumanoid.ts';
 import { readGlbJson } from '../web/src/avatar/glbJson.ts';
 import { VRM_REQUIRED } from '../web/src/avatar/humanoidLabels.ts';
-import type { RigResult } from '../web/src/base/types.ts';
-import type { OpenedModel } from '../web/src/pipeline/openModel.ts';
-
-/** The profile's file as `rignet rig --profile P --biped` writes it. */
-async function bipedExport(env: RigEnvironment, opened: OpenedModel, predicted: RigResult, request: AvatarExportRequest): Promise<ArrayBuffer> {
-  const fitted = await fittedAvatar(env, predicted, { biped: true, fit: 'always', ...avatarOptions(request) });
-  const made = fitted.fit
-    ? await exportAvatar(opened.model.object, fitted.rig, opened.mesh, request, fitted.avatar, fitted.notes)
-    : await exportAvatar(opened.model.object, predicted, opened.mesh, request);
-  return made.bytes;
-}
 
 const mdArg = process.argv.indexOf('--md');
 const mdFile = mdArg > 0 ? process.argv[mdArg + 1]! : null;
@@ -70,12 +58,12 @@ for (const entry of datasetEntries(data)) {
     const why = avatar.humanoid ? '' : avatar.notes.find((n) => n.startsWith('not read as a humanoid: '))?.slice(24) ?? '';
     let mixamo = '–', vrm = '–';
     if (refAvatar.humanoid) {
-      const mixamoFile = await bipedExport(env, opened, predicted, { profile: 'mixamo' });
+      const mixamoFile = (await exportBipedAvatar(env, opened.model.object, predicted, opened.mesh, { profile: 'mixamo' })).bytes;
       const nodes = new Set((readGlbJson(mixamoFile).nodes as { name?: string }[]).map((n) => n.name));
       const body = FIT_BODY_NAMES.filter((n) => nodes.has(`mixamorig:${n}`)).length;
       if (body === FIT_BODY_NAMES.length) counts.mixamo++;
       mixamo = `${body} / ${FIT_BODY_NAMES.length}`;
-      const vrmFile = await bipedExport(env, opened, predicted, { profile: 'vrm', meta: { name: entry.name, authors: ['humanoid-check'] } });
+      const vrmFile = (await exportBipedAvatar(env, opened.model.object, predicted, opened.mesh, { profile: 'vrm', meta: { name: entry.name, authors: ['humanoid-check'] } })).bytes;
       const loader = new GLTFLoader();
       loader.register((parser) => new VRMLoaderPlugin(parser));
       const loaded = (await loader.parseAsync(vrmFile, '')).userData.vrm as VRM | undefined;

@@ -7,11 +7,14 @@
  * the fitted one. The fitted skeleton is skinned by the skin network (or bone heat) and goes
  * through prepareAvatar like any rig, so the exports (Mixamo, VRM) and the clips take it as is.
  */
+import type { Object3D } from 'three';
 import { RigError } from '../base/rigError.ts';
 import type { RigResult, SkinInfluences } from '../base/types.ts';
 import type { RignetCore } from '../core/rignetCore.ts';
 import { rig as rigMesh, skin, type RigEnvironment, type RigSession } from '../rig/rig.ts';
+import type { ExtractedMesh } from '../load/extractMesh.ts';
 import type { SkinMethod } from '../rig/boneHeatSkinning.ts';
+import { avatarOptions, exportAvatar, type AvatarExport, type AvatarExportRequest } from './avatarExport.ts';
 import { inputFrameRig, prepareAvatar, type AvatarOptions, type AvatarRig } from './avatarRig.ts';
 import { FIT_JOINTS, fitHumanoid, type HumanoidFit } from './fitHumanoid.ts';
 import type { HumanBoneName } from './humanoidLabels.ts';
@@ -57,6 +60,16 @@ export async function fittedAvatar(env: RigEnvironment, input: RigResult, option
   const avatar = prepareAvatar(rig, options);
   const notes = [...fit.notes, predicted.humanoid ? 'fitted the humanoid body to the mesh' : 'declared a biped: fitted the humanoid body to the mesh'];
   return { avatar, rig, predicted, fit, comparison: back ? compare(fit, back.joints, predicted.labels) : {}, notes };
+}
+
+/** A declared biped's avatar file (`rignet rig --profile P --biped`): the standard humanoid body
+ * fitted to the mesh (pulled towards the predicted joints that agree with it) and exported. */
+export async function exportBipedAvatar(env: RigEnvironment, source: Object3D, input: RigResult, extracted: ExtractedMesh,
+  request: AvatarExportRequest): Promise<AvatarExport> {
+  const fitted = await fittedAvatar(env, input, { biped: true, fit: 'always', ...avatarOptions(request) });
+  return fitted.fit
+    ? exportAvatar(source, fitted.rig, extracted, request, fitted.avatar, fitted.notes)
+    : exportAvatar(source, input, extracted, request);
 }
 
 /** The networks' rig of a mesh, then fittedAvatar: the whole path for a bare mesh. */

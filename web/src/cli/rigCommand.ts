@@ -8,8 +8,8 @@
 import { readFile } from 'node:fs/promises';
 import { basename } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { AVATAR_PROFILES, avatarOptions, exportAvatar, type AvatarExport, type AvatarExportRequest, type AvatarProfile } from '../avatar/avatarExport.ts';
-import { fittedAvatar } from '../avatar/fittedAvatar.ts';
+import { AVATAR_PROFILES, exportAvatar, type AvatarExport, type AvatarExportRequest, type AvatarProfile } from '../avatar/avatarExport.ts';
+import { exportBipedAvatar } from '../avatar/fittedAvatar.ts';
 import { motionFromFile } from '../avatar/modelClip.ts';
 import { BUILT_IN_CLIPS, type BuiltInClip } from '../avatar/proceduralClips.ts';
 import { RigError } from '../base/rigError.ts';
@@ -130,11 +130,8 @@ export async function rigToFile(out: string, files: ModelFile[], rigger: Rigger,
   let made: AvatarExport | undefined;
   const writer: RigWriter = avatar
     ? async (opened, result) => {
-      // A declared biped: the standard humanoid body fitted to the mesh (pulled towards the predicted
-      // joints that agree with it, where the skeleton is read as a humanoid).
-      const fitted = avatar.biped ? await fittedAvatar(await nodeEnvironment(), result, { biped: true, fit: 'always', ...avatarOptions(avatar) }) : null;
-      made = fitted?.fit
-        ? await exportAvatar(opened.model.object, fitted.rig, opened.mesh, avatar, fitted.avatar, fitted.notes)
+      made = avatar.biped
+        ? await exportBipedAvatar(await nodeEnvironment(), opened.model.object, result, opened.mesh, avatar)
         : await exportAvatar(opened.model.object, result, opened.mesh, avatar);
       return { rigged: made.rigged, bytes: made.bytes, warnings: made.notes };
     }
