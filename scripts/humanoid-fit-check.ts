@@ -2,7 +2,9 @@
  * How close the humanoid body fit (web/src/avatar/fitHumanoid.ts) comes to each CC0 humanoid's own
  * rig, beside today's path (the predicted skeleton read as a humanoid by prepareAvatar): per model
  * the median error of the body joints the reference has (of the 22 Mixamo body joints, mapped by
- * name: tests/fixtures/mixamoReference.ts), as % of the character's height (its mesh's).
+ * name: tests/fixtures/mixamoReference.ts), as % of the character's height (its mesh's); beside it
+ * the same for the finger joints the reference has (of the 40 Mixamo finger joints, tips included)
+ * and how many separate fingers the fit found on each hand.
  *   npx tsx scripts/humanoid-fit-check.ts [--data DIR] [--md FILE] [--no-predicted] [--joints] [--only NAME,...]
  * --no-predicted skips the networks (the fit from the geometry alone, fast); --joints prints each
  * joint's error; --md writes the report section (docs/AVATAR-FIT.md).
@@ -10,7 +12,7 @@
  */
 import { existsSync, writeFileSync } from 'node:fs';
 import { dataPath } from '../tests/fixtures/sharedData.ts';
-import { mixamoBodyJoints } from '../tests/fixtures/mixamoReference.ts';
+import { mixamoBodyJoints, mixamoFingerJoints } from '../tests/fixtures/mixamoReference.ts';
 import { inputFrameRig, prepareAvatar } from '../web/src/avatar/avatarRig.ts';
 import { FIT_BODY_NAMES, FIT_JOINTS, fitHumanoid } from '../web/src/avatar/fitHumanoid.ts';
 import { mixamoName, MIXAMO_PREFIX } from '../web/src/avatar/mixamoNames.ts';
@@ -50,9 +52,9 @@ const errors = (ref: Points, points: Points, height: number) =>
   Object.fromEntries(Object.keys(ref).filter((k) => points[k]).map((k) => [k, (100 * Math.hypot(...ref[k]!.map((v, i) => v - points[k]![i]!))) / height]));
 const pct = (v: number) => (Number.isFinite(v) ? `${v.toFixed(1)}%` : '–');
 
-const rows: string[] = ['| model | reference body joints | fit facing | fit median | fit worst joint | predicted read as humanoid | predicted median | predicted, sides swapped when closer | fit + predicted median |', '|---|---|---|---|---|---|---|---|---|'];
-const all = { fit: [] as number[], predicted: [] as number[], fitBoth: [] as number[], fitWithPredicted: [] as number[], mirrored: [] as string[], models: 0, fitted: 0, humanoid: 0 };
-const perModel: { fit: number[]; predicted: number[]; mirrorBlind: number[]; combined: number[] } = { fit: [], predicted: [], mirrorBlind: [], combined: [] };
+const rows: string[] = ['| model | reference body joints | fit facing | fit median | fit worst joint | reference finger joints | fingers found (left, right) | fit finger median | fit worst finger joint | predicted read as humanoid | predicted median | predicted, sides swapped when closer | fit + predicted median |', '|---|---|---|---|---|---|---|---|---|---|---|---|---|'];
+const all = { fit: [] as number[], fingers: [] as number[], fingerModels: 0, predicted: [] as number[], fitBoth: [] as number[], fitWithPredicted: [] as number[], mirrored: [] as string[], models: 0, fitted: 0, humanoid: 0 };
+const perModel: { fit: number[]; fingers: number[]; predicted: number[]; mirrorBlind: number[]; combined: number[] } = { fit: [], fingers: [], predicted: [], mirrorBlind: [], combined: [] };
 for (const entry of datasetEntries(data)) {
   if (only && !only.includes(entry.name)) continue;
   const ref = referenceRig(await openModelFiles([entry.path]), 'deforming');
@@ -60,16 +62,23 @@ for (const entry of datasetEntries(data)) {
   if (Object.keys(map).length < 16) continue;
   all.models++;
   const refPoints: Points = Object.fromEntries(Object.entries(map).map(([k, j]) => [k, at(ref.skeleton, j)]));
+  const fingerMap = mixamoFingerJoints(ref.skeleton);
+  const refFingers: Points = Object.fromEntries(Object.entries(fingerMap).map(([k, j]) => [k, at(ref.skeleton, j)]));
   let minY = Infinity, maxY = -Infinity;
   for (let v = 1; v < ref.mesh.positions.length; v += 3) [minY, maxY] = [Math.min(minY, ref.mesh.positions[v]!), Math.max(maxY, ref.mesh.positions[v]!)];
   const height = maxY - minY;
 
   let fitErr: Record<string, number> = {};
+  let fingerErr: Record<string, number> = {};
+  let found = '–';
   let fitNote = '';
   let facing = '–';
   try {
     const fit = fitHumanoid(env.core, ref.mesh);
-    fitErr = errors(refPoints, Object.fromEntries(FIT_JOINTS.map((j, i) => [j.name, at(fit.skeleton, i)])), height);
+    const fitted: Points = Object.fromEntries(FIT_JOINTS.map((j, i) => [j.name, at(fit.skeleton, i)]));
+    fitErr = errors(refPoints, fitted, height);
+    fingerErr = errors(refFingers, fitted, height);
+    found = `${fit.fingersFound.left}, ${fit.fingersFound.right}`;
     all.fitted++;
     fitNote = fit.notes.join('; ');
     facing = fit.notes.some((n) => n.startsWith('the feet do not show')) ? `${fit.facing} (guessed)` : fit.facing;
@@ -103,8 +112,13 @@ for (const entry of datasetEntries(data)) {
       combinedErr = errors(refPoints, Object.fromEntries(FIT_JOINTS.map((j, i) => [j.name, at(combined.skeleton, i)])), height);
     }
   }
-  const m = { fit: median(Object.values(fitErr)), predicted: median(Object.values(predErr)), combined: median(Object.values(combinedErr)) };
+  const m = { fit: median(Object.values(fitErr)), fingers: median(Object.values(fingerErr)), predicted: median(Object.values(predErr)), combined: median(Object.values(combinedErr)) };
   perModel.fit.push(m.fit);
+  if (Object.keys(fingerErr).length) {
+    perModel.fingers.push(m.fingers);
+    all.fingerModels++;
+  }
+  all.fingers.push(...Object.values(fingerErr));
   if (humanoid) {
     perModel.predicted.push(m.predicted);
     perModel.combined.push(m.combined);
@@ -115,14 +129,16 @@ for (const entry of datasetEntries(data)) {
   all.predicted.push(...Object.values(predErr));
   all.fitWithPredicted.push(...Object.values(combinedErr));
   const worst = Object.entries(fitErr).sort((a, b) => b[1] - a[1])[0];
-  const line = `| ${entry.name} | ${Object.keys(map).length} | ${facing} | ${pct(m.fit)} | ${worst ? `${worst[0]} ${pct(worst[1])}` : '–'} | ${withPredicted ? (humanoid ? 'yes' : 'no') : 'not run'} | ${pct(m.predicted)} | ${pct(mirrorBlind)} | ${pct(m.combined)} |`;
+  const worstFinger = Object.entries(fingerErr).sort((a, b) => b[1] - a[1])[0];
+  const line = `| ${entry.name} | ${Object.keys(map).length} | ${facing} | ${pct(m.fit)} | ${worst ? `${worst[0]} ${pct(worst[1])}` : '–'} | ${Object.keys(fingerMap).length} | ${found} | ${pct(m.fingers)} | ${worstFinger ? `${worstFinger[0]} ${pct(worstFinger[1])}` : '–'} | ${withPredicted ? (humanoid ? 'yes' : 'no') : 'not run'} | ${pct(m.predicted)} | ${pct(mirrorBlind)} | ${pct(m.combined)} |`;
   rows.push(line);
   console.log(line, fitNote ? `  (${fitNote})` : '');
-  if (perJoint) console.log('   ', Object.entries(fitErr).map(([k, v]) => `${k} ${v.toFixed(1)}`).join(', '));
+  if (perJoint) console.log('   ', Object.entries({ ...fitErr, ...fingerErr }).map(([k, v]) => `${k} ${v.toFixed(1)}`).join(', '));
 }
 const summary = [
   `${all.models} CC0 humanoids, ${all.fitted} fitted`,
   `fit: median of the per-model medians ${pct(median(perModel.fit))}, median over all joints ${pct(median(all.fit))}`,
+  `fit's fingers, on the ${all.fingerModels} whose rig has finger joints: median of the per-model medians ${pct(median(perModel.fingers))}, median over all ${all.fingers.length} finger joints ${pct(median(all.fingers))}`,
   withPredicted ? `predicted skeleton read as a humanoid on ${all.humanoid}: median of its per-model medians ${pct(median(perModel.predicted))} (the fit on those same models ${pct(median(all.fitBoth))}), over all joints ${pct(median(all.predicted))}; with left and right swapped where that is closer ${pct(median(perModel.mirrorBlind))} (closer swapped on ${all.mirrored.length}: ${all.mirrored.join(', ') || 'none'})` : 'predicted path not run (--no-predicted)',
   withPredicted ? `fit pulled towards the agreeing predicted joints, on those models: ${pct(median(perModel.combined))}, over all joints ${pct(median(all.fitWithPredicted))}` : '',
 ].filter(Boolean);

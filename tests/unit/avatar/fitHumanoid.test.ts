@@ -29,7 +29,7 @@ beforeAll(async () => {
 
 const at = (s: Skeleton, j: number): P => [s.joints[3 * j]!, s.joints[3 * j + 1]!, s.joints[3 * j + 2]!];
 const joint = (fit: HumanoidFit, name: string): P => at(fit.skeleton, FIT_JOINTS.findIndex((j) => j.name === name));
-const bodyIndices = () => FIT_JOINTS.flatMap((j, i) => (j.bone ? [i] : []));
+const bodyIndices = () => FIT_JOINTS.flatMap((j, i) => (FIT_BODY_NAMES.includes(j.name) ? [i] : []));
 
 /** Per reference body joint the fit's distance from it, fraction of the height. */
 function errorsAgainst(fit: HumanoidFit, reference: Skeleton): Record<string, number> {
@@ -46,9 +46,9 @@ function turned(positions: Float32Array): Float32Array {
 }
 
 describe('fitHumanoid on the built-in humanoid sample', () => {
-  it('gives the 22 body joints and the ends in Mixamo\'s hierarchy and names', () => {
+  it('gives the 22 body joints, the 30 finger joints and the ends in Mixamo\'s hierarchy and names', () => {
     const fit = fitHumanoid(core, sample.mesh);
-    expect(fit.skeleton.parents.length).toBe(25);
+    expect(fit.skeleton.parents.length).toBe(65);
     expect(FIT_BODY_NAMES.length).toBe(22);
     expect(fit.skeleton.names[0]).toBe(`${MIXAMO_PREFIX}Hips`);
     expect(fit.skeleton.names).toContain('mixamorig:LeftForeArm');

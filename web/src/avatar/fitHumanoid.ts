@@ -1,7 +1,7 @@
 /**
- * fitHumanoid: a mesh read (or declared) as a biped -> the standard humanoid body skeleton, the 22
- * Mixamo body joints and two kinds of ends (HeadTop_End, Left/RightToe_End), fitted to the mesh's
- * geometry so the rig never depends on the networks having found every joint. The predicted
+ * fitHumanoid: a mesh read (or declared) as a biped -> the standard humanoid skeleton, the 22
+ * Mixamo body joints, the 30 finger joints and the ends (HeadTop_End, Left/RightToe_End, each
+ * finger's 4), fitted to the mesh's geometry so the rig never depends on the networks having found every joint. The predicted
  * skeleton, when given and read as a humanoid, only pulls a fitted joint towards its own where the
  * two agree (agreeWithPredicted).
  *
@@ -25,18 +25,22 @@
  *                 centred front to back in the torso's section.
  *  7. neck, head: about the narrowest section just above the shoulders (NECK_WINDOW); the head
  *                 top is the highest point.
- * Fingers are not fitted (the hand joint ends the arm).
+ *  8. fingers:    five chains per hand from the hand's geometry past the wrist (fitHand.ts); the
+ *                 predicted skeleton does not move them.
  */
 import type { Point3 } from '../base/skeletonTopology.ts';
 import type { Skeleton, TriangleMesh } from '../base/types.ts';
 import type { RignetCore } from '../core/rignetCore.ts';
+import { FINGERS, fitHand, type FingerName } from './fitHand.ts';
 import type { HumanBoneName, JointLabels } from './humanoidLabels.ts';
 import { MIXAMO_PREFIX } from './mixamoNames.ts';
+import { add, along, dist, distanceToLine, lerp, neg, scale } from './point3.ts';
 
 export type Facing = '+z' | '+x' | '-z' | '-x';
 
-/** The fitted joints: Mixamo base name, its VRM bone (null for an end), its parent's index. */
-export const FIT_JOINTS: readonly { name: string; bone: HumanBoneName | null; parent: number }[] = [
+type FitJoint = { name: string; bone: HumanBoneName | null; parent: number };
+
+const BODY_JOINTS: readonly FitJoint[] = [
   { name: 'Hips', bone: 'hips', parent: -1 },
   { name: 'Spine', bone: 'spine', parent: 0 },
   { name: 'Spine1', bone: 'chest', parent: 1 },
@@ -64,6 +68,27 @@ export const FIT_JOINTS: readonly { name: string; bone: HumanBoneName | null; pa
   { name: 'RightToe_End', bone: null, parent: 23 },
 ];
 
+/** VRM's name of a finger (Mixamo's Pinky is its Little) and of each of Mixamo's 1 to 3 (4 is the tip, no bone). */
+const VRM_FINGER: Record<FingerName, string> = { Thumb: 'Thumb', Index: 'Index', Middle: 'Middle', Ring: 'Ring', Pinky: 'Little' };
+const VRM_PARTS = { thumb: ['Metacarpal', 'Proximal', 'Distal'], finger: ['Proximal', 'Intermediate', 'Distal'] } as const;
+
+/** Per hand five chains of four joints ("LeftHandIndex1" .. "LeftHandIndex4"), the first hanging from the hand. */
+function fingerJoints(side: 'Left' | 'Right', hand: number, first: number): FitJoint[] {
+  return FINGERS.flatMap((finger, f) => [1, 2, 3, 4].map((n) => ({
+    name: `${side}Hand${finger}${n}`,
+    bone: n === 4 ? null : (`${side.toLowerCase()}${VRM_FINGER[finger]}${VRM_PARTS[finger === 'Thumb' ? 'thumb' : 'finger'][n - 1]}` as HumanBoneName),
+    parent: n === 1 ? hand : first + 4 * f + n - 2,
+  })));
+}
+
+/** The fitted joints: Mixamo base name, its VRM bone (null for an end), its parent's index. The
+ * body first (in this order), then the left hand's fingers, then the right's. */
+export const FIT_JOINTS: readonly FitJoint[] = [
+  ...BODY_JOINTS,
+  ...fingerJoints('Left', 10, BODY_JOINTS.length),
+  ...fingerJoints('Right', 14, BODY_JOINTS.length + 20),
+];
+
 const FIT_BONES = new Map(FIT_JOINTS.map((j) => [MIXAMO_PREFIX + j.name, j.bone]));
 
 /** A skeleton whose every joint is named as a fitted one ("mixamorig:LeftArm", ...: a fitted body,
@@ -74,7 +99,10 @@ export function fittedBodyBones(names: readonly string[]): ((name: string) => Hu
 }
 
 /** The 22 body joints (the ends left out), Mixamo base names. */
-export const FIT_BODY_NAMES: readonly string[] = FIT_JOINTS.filter((j) => j.bone).map((j) => j.name);
+export const FIT_BODY_NAMES: readonly string[] = BODY_JOINTS.filter((j) => j.bone).map((j) => j.name);
+
+/** The 40 finger joints, the tips (Mixamo's 4) included, Mixamo base names. */
+export const FIT_FINGER_NAMES: readonly string[] = FIT_JOINTS.slice(BODY_JOINTS.length).map((j) => j.name);
 
 export interface HumanoidFitOptions {
   /** Where the character faces in the input frame; default: found from the feet and the arms. */
@@ -93,6 +121,8 @@ export interface HumanoidFit {
   facing: Facing;
   /** The mesh's height (input units), the unit the fit's tolerances are fractions of. */
   height: number;
+  /** Per hand: how many separate fingers its geometry showed (the five chains are there whatever it is). */
+  fingersFound: { left: number; right: number };
   /** What the fit guessed or could not find, for the user. */
   notes: string[];
 }
@@ -241,11 +271,20 @@ export function fitHumanoid(core: RignetCore, mesh: TriangleMesh, options: Human
       [`${side}UpLeg`]: leg.hip, [`${side}Leg`]: leg.knee, [`${side}Foot`]: leg.ankle, [`${side}ToeBase`]: leg.toeBase, [`${side}Toe_End`]: leg.toeTip,
     });
   });
-  let points = FIT_JOINTS.map((j) => at[j.name]!);
+  let bodyPoints = BODY_JOINTS.map((j) => at[j.name]!);
   if (options.predicted) {
     const predicted = turn(options.predicted.skeleton.joints, facing, 'in');
-    points = agreeWithPredicted(points, predicted, options.predicted.labels, (options.agreement ?? 0.04) * H, notes);
+    bodyPoints = agreeWithPredicted(bodyPoints, predicted, options.predicted.labels, (options.agreement ?? 0.04) * H, notes);
   }
+  const fingersFound = { left: 0, right: 0 };
+  const fingers = (['Left', 'Right'] as const).flatMap((side, i) => {
+    const [hand, forearm] = [bodyPoints[side === 'Left' ? 10 : 14]!, bodyPoints[side === 'Left' ? 9 : 13]!];
+    const fit = fitHand({ positions: body.positions, faces: body.faces, elbow: forearm, wrist: hand, tip: arms[i]!.tip, cx: body.cx, side: i === 0 ? 1 : -1 });
+    fingersFound[side === 'Left' ? 'left' : 'right'] = fit.found;
+    if (fit.found < 5) notes.push(`the ${side.toLowerCase()} hand shows ${fit.found === 0 ? 'no hand past the wrist' : `${fit.found} separate finger${fit.found === 1 ? '' : 's'}`}: the finger chains not found are spread across the hand`);
+    return FINGERS.flatMap((f) => fit.chains[f]);
+  });
+  const points = [...bodyPoints, ...fingers];
   const joints = turn(new Float32Array(points.flat()), facing, 'out');
   return {
     skeleton: {
@@ -257,6 +296,7 @@ export function fitHumanoid(core: RignetCore, mesh: TriangleMesh, options: Human
     labels: FIT_JOINTS.map((j) => j.bone),
     facing,
     height: H,
+    fingersFound,
     notes,
   };
 }
@@ -626,36 +666,6 @@ function agreeWithPredicted(points: Point3[], predicted: Float32Array, labels: J
 
 // ------------------------------------------------------------------ helpers
 
-function add(a: Point3, b: Point3): Point3 {
-  return [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
-}
-function sub(a: Point3, b: Point3): Point3 {
-  return [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-}
-function scale(a: Point3, k: number): Point3 {
-  return [a[0] * k, a[1] * k, a[2] * k];
-}
-function neg(a: Point3): Point3 {
-  return scale(a, -1);
-}
-function dot(a: Point3, b: Point3): number {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-function dist(a: Point3, b: Point3): number {
-  return Math.hypot(...sub(a, b));
-}
-function lerp(a: Point3, b: Point3, t: number): Point3 {
-  return add(a, scale(sub(b, a), t));
-}
-/** Position of x along a -> b: 0 at a, 1 at b. */
-function along(x: Point3, a: Point3, b: Point3): number {
-  const d = sub(b, a);
-  const l2 = dot(d, d);
-  return l2 > 0 ? dot(sub(x, a), d) / l2 : 0;
-}
-function distanceToLine(x: Point3, a: Point3, b: Point3): number {
-  return dist(x, lerp(a, b, along(x, a, b)));
-}
 /** The point at fraction t of a polyline's length. */
 function pointAlong(line: Point3[], t: number): Point3 {
   const lengths = line.slice(1).map((p, i) => dist(p, line[i]!));

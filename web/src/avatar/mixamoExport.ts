@@ -13,12 +13,13 @@ import { exportGlb } from '../export/exportGlb.ts';
 import type { InfluenceSlots } from '../export/skinAttributes.ts';
 import type { AvatarRig } from './avatarRig.ts';
 import { nodeIndex, readGlbJson, writeGlbJson } from './glbJson.ts';
-import { missingBones } from './humanoidLabels.ts';
+import { HUMAN_BONES, missingBones } from './humanoidLabels.ts';
 import { MIXAMO_PREFIX, mixamoName } from './mixamoNames.ts';
 
-/** The tips Mixamo names, by the bone they end. */
+/** The tips Mixamo names, by the bone they end: the head's, the toes' and each finger's 4 ("LeftHandIndex4" after its 3). */
 const MIXAMO_ENDS: Record<string, string> = {
   head: `${MIXAMO_PREFIX}HeadTop_End`, leftToes: `${MIXAMO_PREFIX}LeftToe_End`, rightToes: `${MIXAMO_PREFIX}RightToe_End`,
+  ...Object.fromEntries(HUMAN_BONES.filter((b) => b.endsWith('Distal')).map((b) => [b, mixamoName(b)!.replace(/3$/, '4')])),
 };
 
 /** Per joint of the avatar: its Mixamo node name. */
