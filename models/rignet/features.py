@@ -62,6 +62,10 @@ class FeatureConfig:
     skin_k: int = 5
     outside_samples: int = 10
     surface_max_thickness: float = 1.0  # JointNet "surface" input: thickness cap (longest side 1)
+    # SkinNet: a leaf bone reaches this share of the way to the surface along its parent's
+    # direction, at most leaf_tail_length x its parent bone (rn_leaf_tails); 0: leaves are points.
+    leaf_tail_surface: float = 0.0
+    leaf_tail_length: float = 0.0
 
 
 def carry_weights(W, vertex_map, n_out):
@@ -71,6 +75,12 @@ def carry_weights(W, vertex_map, n_out):
     np.add.at(out, vertex_map[keep], W[keep])
     s = out.sum(1, keepdims=True)
     return np.where(s > 0, out / np.maximum(s, 1e-12), 0.0).astype(np.float32)
+
+
+def _padded(W, bones):
+    """W with zero columns for the virtual tail joints skin_inputs may add."""
+    extra = int(bones.max(initial=-1)) + 1 - W.shape[1]
+    return np.pad(W, ((0, 0), (0, extra))) if extra > 0 else W
 
 
 def skin_target(W, bones):
@@ -85,6 +95,27 @@ def skin_target(W, bones):
     w = np.where(s > 1e-8, w / np.maximum(s, 1e-12), 0.0)
     w[s[:, 0] <= 1e-8, 0] = 1.0
     return w.astype(np.float32)
+
+
+# Distance given to the tails' own columns so they are never among a vertex's k nearest bones (a
+# skeleton of fewer than k bones aside): a tail only lengthens its leaf's bone.
+FAR = 1e6
+
+
+def skin_inputs(V, F, J, parents, k: int, cfg: FeatureConfig = FeatureConfig()):
+    """SkinNet's input on a skeleton: (bones #V x k, features #V x (3 + 8k)). With leaf tails
+    (cfg.leaf_tail_length > 0) each inside leaf gets a virtual child at its tail, so its bone is
+    the segment to it; bone indices >= #J are those virtual joints (weight 0 in the targets)."""
+    core = load_core()
+    nJ = len(J)
+    if cfg.leaf_tail_length > 0:
+        tails = core.leaf_tails(V, F, J, parents, cfg.leaf_tail_surface, cfg.leaf_tail_length)
+        tailed = np.flatnonzero((tails != J).any(1))
+        J = np.concatenate([J, tails[tailed]]).astype(np.float32)
+        parents = np.concatenate([parents, tailed]).astype(np.int32)
+    D = core.volumetric_geodesic(V, F, J, parents)
+    D[:, nJ:] = FAR
+    return core.skin_features(V, J, parents, D, k)
 
 
 def surface(V, F, cfg: FeatureConfig = FeatureConfig()) -> np.ndarray:
@@ -124,15 +155,14 @@ def derive(prep: dict, cfg: FeatureConfig = FeatureConfig()) -> dict:
     one_ring = core.one_ring(F, nV, cfg.ring_k)
     geo = core.geodesic_neighbors(V, F, cfg.geo_radius, cfg.geo_k, cfg.seed)
     mask = core.attention_mask(V, F, J, parents, cfg.attn_rays, cfg.attn_radius)
-    D = core.volumetric_geodesic(V, F, J, parents)
-    bones, skin_x = core.skin_features(V, J, parents, D, cfg.skin_k)
+    bones, skin_x = skin_inputs(V, F, J, parents, cfg.skin_k, cfg)
     ii, jj = np.triu_indices(nJ, 1)
     frac = core.segment_outside_fraction(V, F, J[ii], J[jj], cfg.outside_samples)
     outside = np.zeros((nJ, nJ), np.float32)
     outside[ii, jj] = outside[jj, ii] = frac
     return dict(V=V, F=F, one_ring=one_ring, geo=geo, J=J, parents=parents,
                 attn_mask=mask.astype(np.uint8), skin_bones=bones, skin_x=skin_x,
-                skin_w=skin_target(prep["W"], bones), outside=outside, transform=prep["transform"],
+                skin_w=skin_target(_padded(prep["W"], bones), bones), outside=outside, transform=prep["transform"],
                 n_source_vertices=prep["n_source_vertices"], simplified=prep["simplified"],
                 config=np.array(json.dumps(asdict(cfg))))
 

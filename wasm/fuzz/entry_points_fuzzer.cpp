@@ -38,6 +38,10 @@ static void exercise(const float* V, int nV, const int* F, int nF, const FuzzMes
   std::vector<float> frac(nJ);
   std::vector<float> J2(J.rbegin(), J.rend());  // a second point set of the same size
   rn_segment_outside_fraction(V, nV, F, nF, J.data(), J2.data(), nJ, 5, frac.data());
+  {
+    std::vector<float> tails(3 * size_t(nJ));
+    rn_leaf_tails(V, nV, F, nF, J.data(), parents.data(), nJ, std::fabs(std::sin(m.param)), 1.0f, tails.data());
+  }
   if (count > 0) {
     std::vector<uint8_t> bones_in(size_t(count) * nJ), joints_in(bones_in.size());
     rn_bones_in_pieces(V, nV, F, nF, comp.data(), count, J.data(), parents.data(), nJ, 2 + static_cast<int>(m.choice % 16), bones_in.data(), joints_in.data());

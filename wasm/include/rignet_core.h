@@ -328,6 +328,15 @@ int rn_skin_features(const float* V, int nV, const float* J, const int* parents,
 int rn_skin_postprocess(const int* F, int nF, int nV, const float* W, int nJ,
                         float relative_threshold, int smooth_iterations, float* W_out);
 
+/* Leaf bone tails: tails_out: #J x 3. For a leaf (a joint with a parent and no child) that lies
+ * inside the surface (the rn_inside vote), the point past it along its parent's direction at
+ * min(surface_fraction x the distance to the first surface hit that way, max_length x its parent
+ * bone's length); every other joint (the root, a joint with children, a leaf at its parent's place
+ * or outside the surface) gets its own position. 0 <= surface_fraction <= 1, max_length >= 0
+ * finite. Errors: as rn_volumetric_geodesic, INVALID_ARGUMENT. */
+int rn_leaf_tails(const float* V, int nV, const int* F, int nF, const float* J, const int* parents,
+                  int nJ, float surface_fraction, float max_length, float* tails_out);
+
 /* Bone heat skinning weights (Baran and Popovic 2007, Blender's "automatic weights"): per bone,
  * the surface heat equilibrium (-Laplacian + H) w = H p with the cotangent Laplacian, H = 1 / d^2
  * at the vertices that see their nearest bone (d its distance) and p = 1 on the bone's such

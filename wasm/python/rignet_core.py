@@ -61,6 +61,7 @@ _SIGNATURES = {
     "rn_skin_postprocess": [_i32p, _int, _int, _f32p, _int, _float, _int, _f32p],
     "rn_top_influences": [_f32p, _int, _int, _int, _i32p, _f32p],
     "rn_bone_heat": [_f32p, _int, _i32p, _int, _f32p, _i32p, _int, _f32p],
+    "rn_leaf_tails": [_f32p, _int, _i32p, _int, _f32p, _i32p, _int, _float, _float, _f32p],
 }
 
 
@@ -395,6 +396,14 @@ def bone_heat(V, F, J, parents) -> np.ndarray:
     out = np.zeros((max(len(V), 1), max(len(J), 1)), np.float32)
     _call("rn_bone_heat", V, len(V), F, len(F), J, parents, len(J), out)
     return out[: len(V), : len(J)]
+
+
+def leaf_tails(V, F, J, parents, surface_fraction: float, max_length: float) -> np.ndarray:
+    """-> #J x 3: each inside leaf's bone tail (rn_leaf_tails), every other joint's own position."""
+    V, F, J, parents = _points(V), _faces(F), _points(J), _ints(parents)
+    out = np.zeros((max(len(J), 1), 3), np.float32)
+    _call("rn_leaf_tails", V, len(V), F, len(F), J, parents, len(J), surface_fraction, max_length, out)
+    return out[: len(J)]
 
 
 def top_influences(W, k: int = 4):

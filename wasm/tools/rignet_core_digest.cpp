@@ -380,5 +380,11 @@ int main() {
     mix(heat);
   }
   print("rn_bone_heat");
+  {
+    std::vector<float> tails(3 * size_t(nJ));
+    mix(rn_leaf_tails(V, nV, F, nF, J.data(), parents.data(), nJ, 0.8f, 1.0f, tails.data()));
+    mix(tails);
+  }
+  print("rn_leaf_tails");
   return 0;
 }

@@ -313,6 +313,19 @@ export class RignetCore {
     return this.vertexByJoint('rn_bone_heat', positions, faces, joints, parents);
   }
 
+  /** #J x 3: each leaf's bone tail (a leaf inside the surface, along its parent's direction, at
+   * min(surfaceFraction x the way to the surface, maxLength x its parent bone)); every other
+   * joint's own position. */
+  leafTails(positions: ArrayLike<number>, faces: ArrayLike<number>, joints: ArrayLike<number>, parents: ArrayLike<number>,
+    surfaceFraction: number, maxLength: number): Float32Array {
+    const nJ = parents.length;
+    return this.meshCall('rn_leaf_tails', positions, faces, (h, call, mesh) => {
+      const out = h.alloc(nJ * 12);
+      call('rn_leaf_tails', ...mesh, h.input(f32(joints)), h.input(i32(parents)), nJ, surfaceFraction, maxLength, out);
+      return h.read(Float32Array, out, 3 * nJ);
+    });
+  }
+
   /** A core function of (mesh, skeleton) -> #V x #J floats. */
   private vertexByJoint(name: 'rn_volumetric_geodesic' | 'rn_bone_heat', positions: ArrayLike<number>, faces: ArrayLike<number>,
     joints: ArrayLike<number>, parents: ArrayLike<number>): Float32Array {

@@ -24,6 +24,9 @@ export interface FeatureConfig {
   skin_k: number;
   outside_samples: number;
   surface_max_thickness: number;
+  /** SkinNet's leaf bones (rn_leaf_tails): absent or 0 length, leaves are points. */
+  leaf_tail_surface?: number;
+  leaf_tail_length?: number;
 }
 
 export const DEFAULT_FEATURES: FeatureConfig = {
@@ -44,7 +47,7 @@ export async function createNets(
   sessionOptions: Ort.InferenceSession.SessionOptions = {},
 ): Promise<Nets> {
   const sessions = {} as Record<NetName, Ort.InferenceSession>;
-  let features: FeatureConfig | undefined;
+  let features: FeatureConfig | undefined, tails: FeatureConfig | undefined;
   // All four asked for at once: each session is made as its bytes arrive, while the others still
   // download (the first one also starts onnxruntime's own wasm).
   const allBytes = NET_NAMES.map((net) => modelBytes(net).catch((e: unknown) => {
@@ -55,8 +58,10 @@ export async function createNets(
     const bytes = await allBytes[i]!;
     sessions[net] = await ort.InferenceSession.create(bytes, { executionProviders: ['wasm'], ...sessionOptions });
     features ??= featureConfigOf(bytes);
+    // The leaf tails are the skin network's own input convention.
+    if (net === 'skin') tails = featureConfigOf(bytes);
   }
-  return { ort, sessions, features: features ?? DEFAULT_FEATURES };
+  return { ort, sessions, features: { ...(features ?? DEFAULT_FEATURES), leaf_tail_surface: tails?.leaf_tail_surface, leaf_tail_length: tails?.leaf_tail_length } };
 }
 
 /** Read metadata_props["feature_config"] from the ONNX protobuf without a protobuf library:

@@ -12,7 +12,8 @@
  */
 import type { SkinInfluences } from '../base/types';
 import type { RignetCore } from '../core/rignetCore';
-import type { Nets } from '../nets/netSession';
+import { withTails } from '../base/leafTails';
+import type { FeatureConfig, Nets } from '../nets/netSession';
 import { runSkinNet } from '../nets/skinNet';
 import type { Prepared } from './preprocess';
 import { SKIN_RELATIVE_THRESHOLD, SKIN_SMOOTHING_ITERATIONS } from './skinningDefaults';
@@ -25,17 +26,36 @@ export interface SkinField {
   jointCount: number;
 }
 
+/** Distance given to the tails' own columns so they are never among a vertex's k nearest bones (a
+ * skeleton of fewer than k bones aside): a tail only lengthens its leaf's bone. */
+const FAR = 1e6;
+
+/** The skin network's input on a skeleton (models/rignet/features.py skin_inputs, the same steps):
+ * with the network's leaf tails each inside leaf gets a virtual child at its tail, so its bone is
+ * the segment to it; bone indices of virtual joints map to their leaf through `owner`. */
+export function skinInputs(core: RignetCore, features: FeatureConfig, positions: Float32Array, faces: Int32Array,
+  joints: Float32Array, parents: Int32Array): { bones: Int32Array; features: Float32Array; owner: Int32Array } {
+  const c = core.forStage('skinning');
+  const nJ = parents.length;
+  const tailed = (features.leaf_tail_length ?? 0) > 0
+    ? withTails(joints, parents, c.leafTails(positions, faces, joints, parents, features.leaf_tail_surface ?? 0, features.leaf_tail_length!))
+    : { joints, parents, owner: Int32Array.from(parents, (_, j) => j) };
+  const nT = tailed.parents.length;
+  const distances = c.volumetricGeodesic(positions, faces, tailed.joints, tailed.parents);
+  if (nT > nJ) for (let v = 0; v < distances.length / nT; v++) distances.fill(FAR, v * nT + nJ, (v + 1) * nT);
+  const { bones, features: x } = c.skinFeatures(positions, tailed.joints, tailed.parents, distances, features.skin_k);
+  return { bones, features: x, owner: tailed.owner };
+}
+
 /** joints: #J x 3 normalised, parents #J. -> the network's weights on p.net. */
 export async function skinField(core: RignetCore, nets: Nets, p: Prepared, joints: Float32Array, parents: Int32Array): Promise<SkinField> {
-  const c = core.forStage('skinning');
   const k = nets.features.skin_k, nJ = parents.length;
   const net = p.net, nNet = net.positions.length / 3;
-  const distances = c.volumetricGeodesic(net.positions, net.faces, joints, parents);
-  const { bones, features } = c.skinFeatures(net.positions, joints, parents, distances, k);
+  const { bones, features, owner } = skinInputs(core, nets.features, net.positions, net.faces, joints, parents);
   const probs = await runSkinNet(nets, features, net.oneRing, net.geoNeighbors, k, net.surface);
-  // The k slots -> a dense #V x #J row (a bone repeated when #J < k adds up).
+  // The k slots -> a dense #V x #J row (a bone repeated when #J < k adds up; a tail's to its leaf).
   const dense = new Float32Array(nNet * nJ);
-  for (let v = 0; v < nNet; v++) for (let s = 0; s < k; s++) dense[v * nJ + bones[v * k + s]] += probs[v * k + s];
+  for (let v = 0; v < nNet; v++) for (let s = 0; s < k; s++) dense[v * nJ + owner[bones[v * k + s]!]!] += probs[v * k + s]!;
   return { weights: dense, jointCount: nJ };
 }
 
