@@ -4,8 +4,9 @@
  * caller declares it a biped (the user's "this is a biped"); one it does read gets the fit when
  * asked (`fit: 'always'`), pulled towards the predicted joints that agree with it, and the
  * comparison of the two per body bone either way, so the app can show how far today's rig is from
- * the fitted one. The fitted skeleton is skinned by the skin network (or bone heat) and goes
- * through prepareAvatar like any rig, so the exports (Mixamo, VRM) and the clips take it as is.
+ * the fitted one. The fitted skeleton is skinned by the skin network (or bone heat), its hand
+ * weights shared out among the finger bones (fingerWeights.ts), its ends left without weight, and
+ * goes through prepareAvatar like any rig, so the exports (Mixamo, VRM) and the clips take it as is.
  */
 import type { Object3D } from 'three';
 import { RigError } from '../base/rigError.ts';
@@ -16,6 +17,7 @@ import type { ExtractedMesh } from '../load/extractMesh.ts';
 import type { SkinMethod } from '../rig/boneHeatSkinning.ts';
 import { avatarOptions, exportAvatar, type AvatarExport, type AvatarExportRequest } from './avatarExport.ts';
 import { inputFrameRig, prepareAvatar, type AvatarOptions, type AvatarRig } from './avatarRig.ts';
+import { fingerWeights } from './fingerWeights.ts';
 import { FIT_JOINTS, fitHumanoid, type HumanoidFit } from './fitHumanoid.ts';
 import type { HumanBoneName } from './humanoidLabels.ts';
 
@@ -53,7 +55,7 @@ export async function fittedAvatar(env: RigEnvironment, input: RigResult, option
 
   const back = predicted.humanoid ? inputFrameRig(predicted, input).skeleton : null;
   const fit = fitHumanoid(env.core, input.mesh, back ? { predicted: { skeleton: back, labels: predicted.labels } } : {});
-  const skinned = endsUnweighted(await skin(env, input.mesh, fit.skeleton, undefined, '+y', options.weights ?? 'network'));
+  const skinned = fittedWeights(await skin(env, input.mesh, fit.skeleton, undefined, '+y', options.weights ?? 'network'));
   // skin() saw input.mesh as its input: compose its vertex map with the input's.
   const vertexMap = input.vertexMap.map((v) => (v >= 0 ? skinned.vertexMap[v]! : -1));
   const rig = { ...skinned, vertexMap, warnings: [...input.warnings, ...skinned.warnings] };
@@ -79,25 +81,28 @@ export async function rigFittedAvatar(env: RigEnvironment, input: RigResult['mes
 
 /**
  * The page's path (its rigging worker holds the session): the humanoid body fitted to a rig
- * session's mesh (input units, Y up) and skinned by the session, its ends without weight.
+ * session's mesh (input units, Y up) and skinned by the session, its fingers weighted and its
+ * ends without weight.
  */
 export async function fittedHumanoidRig(core: RignetCore, session: RigSession): Promise<RigResult> {
   if (session.prepared.up !== '+y') {
     throw new RigError('skinning', 'FIT_NEEDS_Y_UP', `the humanoid fit needs the model upright in +y; its up axis is set to ${session.prepared.up}`);
   }
   const fit = fitHumanoid(core, session.prepared.mesh);
-  const influences = endsUnweightedInfluences(await session.skin(fit.skeleton));
+  const influences = fingerWeights(fit.skeleton, session.prepared.mesh.positions, endsUnweightedInfluences(await session.skin(fit.skeleton)));
   const result = session.result(fit.skeleton, influences);
   result.warnings.push(...fit.notes, 'declared a biped: fitted the humanoid body to the mesh');
   return result;
 }
 
-/** The fit's ends (HeadTop_End, the toe ends) are tips, not body parts: their weight goes to the
- * joint above, so prepareAvatar reads them as ends (the head is then the Head joint, not its top). */
-function endsUnweighted(rig: RigResult): RigResult {
-  return { ...rig, influences: endsUnweightedInfluences(rig.influences) };
+/** The fitted skeleton's weights made the avatar's: the hand's shared out among the fingers, the ends' moved up. */
+function fittedWeights(rig: RigResult): RigResult {
+  return { ...rig, influences: fingerWeights(rig.skeleton, rig.mesh.positions, endsUnweightedInfluences(rig.influences)) };
 }
 
+/** The fit's ends (HeadTop_End, the toe ends, each finger's 4) are tips, not body parts: their
+ * weight goes to the joint above, so prepareAvatar reads them as ends (the head is then the Head
+ * joint, not its top). */
 function endsUnweightedInfluences(influences: SkinInfluences): SkinInfluences {
   const { k, joints, weights } = influences;
   const out = { k, joints: joints.slice(), weights: weights.slice() };

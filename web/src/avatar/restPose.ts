@@ -17,6 +17,7 @@ import { Box3, Matrix4, Vector3 } from 'three';
 import { position, treePath, weightedFlags } from '../base/skeletonTopology.ts';
 import type { RigResult, Skeleton } from '../base/types.ts';
 import { findHumanoidFrame, type HumanoidFrame } from './detectHumanoid.ts';
+import { fittedBodyBones } from './fitHumanoid.ts';
 import { planCleanup } from './rigCleanup.ts';
 
 export type UpAxis = '+x' | '-x' | '+y' | '-y' | '+z' | '-z';
@@ -146,7 +147,9 @@ export function restPoseTransform(rig: RigResult, options: RestPoseOptions = {})
   // Candidates: each up axis, with the arms along x or along z (the feet settle the facing below).
   const ups = options.up ? [options.up] : AXES;
   const quarterTurn = new Matrix4().makeRotationY(Math.PI / 2);
-  const weighted = weightedFlags(rig.influences, rig.skeleton.parents.length);
+  // A fitted body (fitHumanoid.ts) is read whole: its cleanup would drop an unweighted toe and
+  // the ends, and with them the ground a short-legged body's feet stand on.
+  const weighted = fittedBodyBones(rig.skeleton.names) ? new Uint8Array(rig.skeleton.parents.length).fill(1) : weightedFlags(rig.influences, rig.skeleton.parents.length);
   let found: ReturnType<typeof frameWithUp> = null;
   let up: UpAxis = options.up ?? '+y';
   let upRot = upRotation(up);
