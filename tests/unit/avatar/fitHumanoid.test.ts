@@ -1,5 +1,6 @@
 // The humanoid body fit (web/src/avatar/fitHumanoid.ts): on the built-in humanoid sample, the 22
-// Mixamo body joints in Mixamo's hierarchy, in the order of height a standing body has, left at
+// Mixamo body joints and the five finger chains per hand in Mixamo's hierarchy and names (the
+// finger bones weighted, their tips not, and exported under Mixamo's names), in the order of height a standing body has, left at
 // +x, inside the mesh and near the sample's own rig, also when the sample is turned to face +x;
 // with ../shared, on a few CC0 humanoids against their own rigs; and the declared-biped path
 // (fittedAvatar.ts) when the networks are present.
@@ -8,8 +9,11 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import type { Skeleton, TriangleMesh } from '../../../web/src/base/types.ts';
 import { loadCore } from '../../../web/src/core/loadCore.ts';
 import type { RignetCore } from '../../../web/src/core/rignetCore.ts';
-import { FIT_BODY_NAMES, FIT_JOINTS, facingFromLabels, fitHumanoid, type HumanoidFit } from '../../../web/src/avatar/fitHumanoid.ts';
+import { prepareAvatar } from '../../../web/src/avatar/avatarRig.ts';
+import { fingerWeights } from '../../../web/src/avatar/fingerWeights.ts';
+import { FIT_BODY_NAMES, FIT_FINGER_NAMES, FIT_JOINTS, facingFromLabels, fitHumanoid, type HumanoidFit } from '../../../web/src/avatar/fitHumanoid.ts';
 import { fittedAvatar } from '../../../web/src/avatar/fittedAvatar.ts';
+import { mixamoJointNames } from '../../../web/src/avatar/mixamoExport.ts';
 import { VRM_REQUIRED } from '../../../web/src/avatar/humanoidLabels.ts';
 import { MIXAMO_PREFIX } from '../../../web/src/avatar/mixamoNames.ts';
 import { nodeEnvironment } from '../../../web/src/pipeline/nodeEnvironment.ts';
@@ -95,6 +99,77 @@ describe('fitHumanoid on the built-in humanoid sample', () => {
     expect(fit.facing).toBe('+x');
     const back = turned(turned(turned(fit.skeleton.joints)));
     for (let i = 0; i < back.length; i++) expect(Math.abs(back[i]! - straight.skeleton.joints[i]!)).toBeLessThan(0.01 * straight.height);
+  });
+
+  it('gives each hand five finger chains by Mixamo\'s names (1 to 3 VRM finger bones, 4 an end), and toes', () => {
+    const fit = fitHumanoid(core, sample.mesh);
+    const names = (['Left', 'Right'] as const).flatMap((side) => ['Thumb', 'Index', 'Middle', 'Ring', 'Pinky'].flatMap((f) => [1, 2, 3, 4].map((n) => `${side}Hand${f}${n}`)));
+    expect(FIT_FINGER_NAMES).toEqual(names);
+    expect(fit.skeleton.names.slice(25)).toEqual(names.map((n) => MIXAMO_PREFIX + n));
+    const index = (n: string) => fit.skeleton.names.indexOf(MIXAMO_PREFIX + n);
+    expect(fit.skeleton.parents[index('LeftHandThumb1')]).toBe(index('LeftHand'));
+    expect(fit.skeleton.parents[index('RightHandPinky1')]).toBe(index('RightHand'));
+    expect(fit.skeleton.parents[index('LeftHandIndex4')]).toBe(index('LeftHandIndex3'));
+    expect(fit.skeleton.parents[index('RightHandMiddle2')]).toBe(index('RightHandMiddle1'));
+    const label = (n: string) => fit.labels[index(n)];
+    expect(label('LeftHandThumb1')).toBe('leftThumbMetacarpal');
+    expect(label('LeftHandThumb2')).toBe('leftThumbProximal');
+    expect(label('LeftHandIndex2')).toBe('leftIndexIntermediate');
+    expect(label('RightHandPinky3')).toBe('rightLittleDistal');
+    expect(label('LeftHandRing4')).toBeNull();
+    // The sample's hands are mittens: one part each, the five chains spread across it.
+    expect(fit.fingersFound).toEqual({ left: 1, right: 1 });
+    expect(fit.notes.join('; ')).toMatch(/the left hand shows 1 separate finger/);
+    // Every finger bone (1 to 3) inside the hand, beyond the wrist; the thumb at the front (+z).
+    const bones = FIT_FINGER_NAMES.filter((n) => !n.endsWith('4'));
+    const inside = core.inside(sample.mesh.positions, sample.mesh.faces, bones.flatMap((n) => joint(fit, n)));
+    bones.forEach((n, k) => expect(inside[k], n).toBe(1));
+    for (const n of bones) expect(Math.abs(joint(fit, n)[0]), n).toBeGreaterThan(Math.abs(joint(fit, n.startsWith('Left') ? 'LeftHand' : 'RightHand')[0]));
+    expect(joint(fit, 'LeftHandThumb2')[2]).toBeGreaterThan(joint(fit, 'LeftHandPinky2')[2]);
+    // Toes: the toe base on the foot's front, its end at the toe tip on the ground.
+    expect(fit.skeleton.parents[index('LeftToeBase')]).toBe(index('LeftFoot'));
+    expect(fit.skeleton.parents[index('RightToe_End')]).toBe(index('RightToeBase'));
+    expect(joint(fit, 'LeftToe_End')[2]).toBeGreaterThan(joint(fit, 'LeftToeBase')[2]);
+    expect(joint(fit, 'LeftToe_End')[1]).toBeLessThan(joint(fit, 'LeftToeBase')[1]);
+  });
+
+  it('fingerWeights shares a hand\'s weight out among its finger bones, none on the tips; the export names them as Mixamo does', () => {
+    const fit = fitHumanoid(core, sample.mesh);
+    const positions = sample.mesh.positions;
+    const n = positions.length / 3;
+    const [hand, hips] = [FIT_JOINTS.findIndex((j) => j.name === 'LeftHand'), 0];
+    const wristX = joint(fit, 'LeftHand')[0];
+    // Every vertex past the left wrist on the left hand, the rest on the hips (one slot each, k = 4).
+    const k = 4;
+    const joints = new Uint16Array(n * k), weights = new Float32Array(n * k);
+    for (let v = 0; v < n; v++) [joints[v * k], weights[v * k]] = [positions[3 * v]! > wristX ? hand : hips, 1];
+    const out = fingerWeights(fit.skeleton, positions, { k, joints, weights });
+    const vertices = new Int32Array(FIT_JOINTS.length);
+    for (let v = 0; v < n; v++) {
+      let sum = 0;
+      for (let s = 0; s < k; s++) {
+        const w = out.weights[v * k + s]!;
+        sum += w;
+        if (w > 0) vertices[out.joints[v * k + s]!]++;
+        if (s > 0) expect(w).toBeLessThanOrEqual(out.weights[v * k + s - 1]!);
+      }
+      expect(sum).toBeCloseTo(1, 5);
+      if (positions[3 * v]! <= wristX) expect([out.joints[v * k], out.weights[v * k]]).toEqual([hips, 1]);
+    }
+    FIT_JOINTS.forEach((j, i) => {
+      if (!j.name.startsWith('LeftHand') || j.name === 'LeftHand') return;
+      if (j.bone) expect(vertices[i], j.name).toBeGreaterThan(0);
+      else expect(vertices[i], j.name).toBe(0);
+    });
+    expect(vertices[hand]).toBeGreaterThan(0);
+    expect(vertices[FIT_JOINTS.findIndex((j) => j.name === 'RightHandIndex1')]).toBe(0);
+
+    const rig = { mesh: sample.mesh, vertexMap: Int32Array.from({ length: n }, (_, v) => v), skeleton: fit.skeleton, influences: out,
+      seconds: { preprocess: 0, joints: 0, connectivity: 0, skinning: 0 }, warnings: [], findings: [] };
+    const avatar = prepareAvatar(rig);
+    expect(avatar.humanoid).toBe(true);
+    expect(avatar.labels).toContain('leftIndexProximal');
+    expect(new Set(mixamoJointNames(avatar))).toEqual(new Set(FIT_JOINTS.map((j) => MIXAMO_PREFIX + j.name)));
   });
 
   it('facingFromLabels reads the left side of a labelled skeleton', () => {
