@@ -73,9 +73,10 @@ class Exported(nn.Module):
         return torch.softmax(self.net(*x), dim=1)
 
 
-def feature_config() -> dict:
-    """The feature settings the app reads from a net's metadata."""
-    return asdict(FeatureConfig())
+def feature_config(state: dict | None = None) -> dict:
+    """The feature settings the app reads from a net's metadata: those of the cache the checkpoint
+    was trained on (recorded by train.py), else the defaults."""
+    return {**asdict(FeatureConfig()), **((state or {}).get("features") or {})}
 
 
 def example_inputs(net: str, mcfg: ModelConfig, nV=64, nJ=6, fcfg=FeatureConfig()):
@@ -147,7 +148,7 @@ def export(net: str, ckpt: Path, out_dir: Path = OUT) -> Path:
         "steps": str(state.get("step", 0)),
         "epochs": str(state.get("epoch", 0)),
         "val_loss": str(state.get("val_loss")),
-        "feature_config": json.dumps(feature_config()),
+        "feature_config": json.dumps(feature_config(state)),
         "description": DESCRIPTION[net],
     }
     del m.metadata_props[:]

@@ -376,6 +376,8 @@ class Run:
         self.step, self.epoch, self.pos, self.order, self.best = 0, 0, 0, None, float("inf")
         # The code that trains the run: the commit it started at (a resumed run keeps its own).
         self.commit = (state or {}).get("commit") or git_commit()
+        # The feature settings of the cache it trains on: export writes them for the app.
+        self.features = (state or {}).get("features")
         if state is not None:
             self.model.load_state_dict(state["model"])
             self.opt.load_state_dict(state["opt"])
@@ -405,7 +407,8 @@ class Run:
     def checkpoint(self, path, val=None):
         save(path, model=self.model.state_dict(), opt=self.opt.state_dict(), step=self.step,
              epoch=self.epoch, pos=self.pos, order=self.order, best=self.best,
-             config=config_dict(self.cfg, self.mcfg), val_loss=val, commit=self.commit)
+             config=config_dict(self.cfg, self.mcfg), val_loss=val, commit=self.commit,
+             features=self.features)
 
     def adam_step(self, batch, samples, rng, total, acc):
         """One Adam step over the meshes `batch` (ids into samples); adds the losses to acc."""
@@ -446,6 +449,8 @@ class Run:
         val_split = Split(cfg.cache, read_ids(cfg.val_list), cfg.net, cfg.val_limit)
         if not train_split.samples:
             raise SystemExit(f"train: no cached samples of {cfg.train_list} in {cfg.cache}")
+        first = Path(cfg.cache) / f"{min(train_split.samples)}.npz"
+        self.features = self.features or json.loads(str(np.load(first)["config"]))
         rng = random.Random(cfg.seed * 1000003 + self.step)
         total = cfg.max_steps or cfg.epochs * math.ceil(len(train_split.ids) / cfg.batch)
         self.model.train()

@@ -2,6 +2,7 @@
 the geometry core), and each network's loss going down over a few steps of a tiny configuration."""
 from __future__ import annotations
 
+import json
 import math
 import os
 import sys
@@ -236,3 +237,24 @@ def test_differentiable_mean_shift_collapses_clusters():
     assert spread(x) < 0.2 * spread(q.detach())
     x.sum().backward()
     assert torch.isfinite(q.grad).all()
+
+
+def test_a_run_records_its_cache_feature_settings_and_export_writes_them(tmp_path_factory, tmp_path):
+    # A cache built with leaf tails: the checkpoint and the exported network say so, so the app
+    # computes the same input (web/src/nets/netSession.ts reads the skin network's feature_config).
+    if not all((SAMPLES / f"{n}.glb").exists() for n in NAMES) or not CORE.exists():
+        pytest.skip("samples or geometry core absent")
+    import onnx
+    from models.rignet import export
+
+    cfg = features.FeatureConfig(leaf_tail_surface=0.8, leaf_tail_length=1.0)
+    out = tmp_path_factory.mktemp("tails")
+    for n in NAMES:
+        np.savez_compressed(out / f"{n}.npz", **features.compute(SAMPLES / f"{n}.glb", cfg))
+    (out / "ids.txt").write_text("\n".join(NAMES) + "\n")
+    train.train("skin", tiny(out, tmp_path, "skin", 1), log=lambda s: None)
+    state = torch.load(tmp_path / "skin" / "latest.pt", weights_only=False)
+    assert state["features"]["leaf_tail_length"] == 1.0
+    path = export.export("skin", tmp_path / "skin" / "latest.pt", tmp_path / "onnx")
+    meta = {p.key: p.value for p in onnx.load(str(path)).metadata_props}
+    assert json.loads(meta["feature_config"])["leaf_tail_surface"] == pytest.approx(0.8)
