@@ -3,16 +3,17 @@
  * (progress bars, Cancel, errors, re-clustering, updates) can be tested without trained networks.
  * Each speaks the real protocol (rig/workerProtocol.ts).
  *
- * - 'chain': answers every request with a chain of joints up the middle of the mesh, as many as
+ * - 'chain': keeps the mesh a 'prepare' sends (answered at once) for the rig that sends none, and
+ *   answers every other request with a chain of joints up the middle of the mesh, as many as
  *   0.2 / bandwidth (so the level-of-detail slider visibly changes the count), each vertex bound
  *   to its nearest joint; reskin / reconnect keep the joints they are given.
  * - 'flagged': as 'chain', and the structural check "finds" known problems in every skeleton it
  *   answers with (flaggedFindings below), so the page's findings list and fixes can be tested.
  * - 'hang': reports the first two stages, then never answers (for Cancel).
  * - 'fail': fails in the joints stage with a RigError-shaped error.
- * - 'crash', 'oom', 'die': as 'chain' for a fresh rig ('Rig the model': no bandwidth given) and for
- *   every request on a mesh prepared with a vertex budget under the networks' 3,000 (a retry with
- *   less detail); any other request reports its first stage, then throws an error nothing catches
+ * - 'crash', 'oom', 'die': as 'chain' for a 'prepare', a fresh rig ('Rig the model': no bandwidth
+ *   given) and every request on a mesh prepared with a vertex budget under the networks' 3,000 (a
+ *   retry with less detail); any other request reports its first stage, then throws an error nothing catches
  *   ('crash'), replies with an allocation failure as the real worker would relay a RangeError
  *   ('oom'), or closes the worker without a word, as a browser stopping it for memory ('die').
  *   A rig on a lowered budget warns "the networks saw at most N vertices", so tests see it arrived.
@@ -75,6 +76,7 @@ function skin(skeleton) {
 self.onmessage = (e) => {
   const r = e.data;
   if (r.mesh) { mesh = r.mesh; budget = r.options.vertexBudget; }
+  if (r.type === 'prepare') return self.postMessage({ type: 'prepare', id: r.id });  // kept for the rig that sends no mesh
   for (const stage of ['preprocess', 'joints', 'connectivity', 'skinning']) self.postMessage({ type: 'progress', id: r.id, stage, fraction: 0 });
   let skeleton;
   if (r.type === 'reskin' || r.type === 'skin') skeleton = r.skeleton;
@@ -123,7 +125,7 @@ let prepared;
 self.onmessage = (e) => {
   const r = e.data;
   if (r.mesh) prepared = r.options.vertexBudget;
-  if ((r.type === 'rig' && r.options.bandwidth === undefined) || prepared < 3000) return answer(e);
+  if (r.type === 'prepare' || (r.type === 'rig' && r.options.bandwidth === undefined) || prepared < 3000) return answer(e);
   self.postMessage({ type: 'progress', id: r.id, stage: FIRST_STAGE[r.type], fraction: 0.1 });
   setTimeout(() => { ${failure} }, 50);
 };

@@ -1,7 +1,8 @@
 // RigClient with a stand-in Worker: a worker that crashes (error event, unreadable reply, a crash it
 // reports), runs out of memory (however the allocation failure reads) or does not finish in time is
 // replaced; its requests fail with a RigError saying which, in the stage they had reached; the
-// caller hears of the loss; and the next request goes to a fresh worker and succeeds.
+// caller hears of the loss; and the next request goes to a fresh worker and succeeds. A model
+// prepared ahead of its rig is sent to the worker once.
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { RigError } from '../../../web/src/base/rigError';
 import type { TriangleMesh } from '../../../web/src/base/types';
@@ -242,5 +243,66 @@ describe('RigClient: time limit and cancel', () => {
     vi.advanceTimersByTime(5000);
     expect(lost).toEqual([]);
     expect(w.terminated).toBe(false);
+  });
+});
+
+describe('RigClient: a model prepared ahead of its rig', () => {
+  const SKELETON = { joints: new Float32Array(3), parents: new Int32Array([-1]), names: ['a'], root: 0 };
+  /** A request left unanswered (the worker is cancelled or dropped with the test). */
+  const unsettled = (p: Promise<unknown>) => { p.catch(() => {}); };
+
+  it('sends the mesh once: a rig of it, prepared the same way, sends none', async () => {
+    const { c, workers } = client();
+    const prepared = c.prepare(MESH, { up: '+z' });
+    const w = workers[0]!;
+    expect(w.last()).toEqual({ type: 'prepare', id: 1, mesh: MESH, options: { up: '+z' } });
+    const rig = c.rig(MESH, { up: '+z', threshold: 0.1 });  // before the prepare is answered: the worker orders them
+    expect(w.last()).toEqual({ type: 'rig', id: 2, options: { up: '+z', threshold: 0.1 } });
+    w.send({ type: 'prepare', id: 1 });
+    await expect(prepared).resolves.toBeUndefined();
+    expect(c.ready).toBe(false);  // a mesh is prepared before the networks are in
+    w.send({ type: 'rig', id: 2, result: RESULT });
+    await expect(rig).resolves.toBe(RESULT);
+    expect(c.ready).toBe(true);
+    // Taken: the next rig sends its mesh again.
+    unsettled(c.rig(MESH, { up: '+z' }));
+    expect(w.last()).toMatchObject({ type: 'rig', mesh: MESH });
+  });
+
+  it('a rig of another mesh, or of it prepared otherwise, sends its mesh', () => {
+    const { c, workers } = client();
+    const other: TriangleMesh = { positions: new Float32Array(9), faces: new Int32Array([0, 2, 1]) };
+    const w = () => workers[0]!;
+    unsettled(c.prepare(MESH));
+    unsettled(c.rig(other));
+    expect(w().last()).toMatchObject({ type: 'rig', mesh: other });
+    for (const options of [{ up: '-y' as const }, { vertexBudget: 1500 }, { memoryBudget: { coreHeapBytes: 1, totalBytes: 2 } }]) {
+      unsettled(c.prepare(MESH));
+      unsettled(c.rig(MESH, options));
+      expect(w().last()).toMatchObject({ type: 'rig', mesh: MESH, options });
+    }
+    unsettled(c.prepare(MESH, { up: '+y' }));
+    unsettled(c.rig(MESH));  // +y is the default
+    expect(w().last()).not.toHaveProperty('mesh');
+    // Other requests leave the preparation for the rig.
+    unsettled(c.prepare(MESH));
+    unsettled(c.skin(MESH, SKELETON));
+    unsettled(c.rig(MESH));
+    expect(w().last()).not.toHaveProperty('mesh');
+  });
+
+  it('a failed prepare, or a lost worker, is forgotten: the rig sends the mesh again', async () => {
+    const { c, workers } = client();
+    const prepared = c.prepare(MESH);
+    workers[0]!.send({ type: 'prepare', id: 1, error: { stage: 'preprocess', code: 'TOO_LARGE', message: 'decimate it' } });
+    expect((await failure(prepared)).code).toBe('TOO_LARGE');
+    unsettled(c.rig(MESH));
+    expect(workers[0]!.last()).toMatchObject({ type: 'rig', mesh: MESH });
+
+    const again = c.prepare(MESH);
+    c.cancel();
+    expect((await failure(again)).code).toBe('CANCELLED');
+    unsettled(c.rig(MESH));
+    expect(workers[1]!.last()).toMatchObject({ type: 'rig', mesh: MESH });
   });
 });

@@ -11,10 +11,10 @@
  * crashed or did not finish, it offers to run the request again with less detail (lessDetail.ts);
  * the budget lowered then holds for the model's later requests, which say so.
  *
- * warm() starts the worker loading the core and the networks when the page opens, so the first rig
- * does not pay for it after the click; document.body.dataset.networks is 'loading', then 'ready'
- * (removed when the worker is lost, with its networks). A request that still waits for them shows
- * "Loading networks" first. A fresh rig's status gives its time as the page's clock saw it, from
+ * warm() starts the worker loading the core and the networks when the page opens, and prepare()
+ * has it preprocess each model as it opens, so the first rig pays for neither after the click;
+ * document.body.dataset.networks is 'loading', then 'ready' (removed when the worker is lost, with
+ * its networks). A request that still waits for them shows "Loading networks" first. A fresh rig's status gives its time as the page's clock saw it, from
  * the click to the rig shown (rigTimes.ts).
  */
 import { RigError } from '../base/rigError.ts';
@@ -73,6 +73,12 @@ export class RigRequests {
       () => { delete document.body.dataset.networks; });
   }
 
+  /** The worker preprocesses the model just opened while its networks load, so that a rig of it
+   * (as "Rig the model" asks for it) starts at the joint network. A failure is the rig's to report. */
+  prepare(opened: OpenedModel): void {
+    this.rigClient().prepare(opened.mesh, this.preparation()).catch(() => {});
+  }
+
   /** A new model (or none): a running request is stopped, and the worker's session is stale. */
   reset(): void {
     if (this.running) this.client?.cancel('a new model was opened');
@@ -101,7 +107,7 @@ export class RigRequests {
   recluster(options: ClusterOptions): void {
     const kept = this.session === 'network';
     void this.request('Finding joints', kept ? ['joints', 'connectivity', 'skinning'] : ALL_STAGES, () => this.recluster(options),
-      (c) => (opened, p) => (kept ? c.recluster(options, p) : c.rig(opened.mesh, { ...options, ...this.prepare() }, p)), (r) => {
+      (c) => (opened, p) => (kept ? c.recluster(options, p) : c.rig(opened.mesh, { ...options, ...this.preparation() }, p)), (r) => {
         this.session = 'network';
         this.host.show(r, 'network', 're-detect joints');
         this.status.show(`Joints found again: ${r.skeleton.parents.length} joints.`);
@@ -113,7 +119,7 @@ export class RigRequests {
     const skeleton = cloneSkeleton(edited);
     const fresh = this.session === 'none';
     void this.request('Computing weights', fresh ? ['preprocess', 'skinning'] : ['skinning'], () => this.updateWeights(skeleton, source),
-      (c) => (opened, p) => (fresh ? c.skin(opened.mesh, skeleton, this.prepare(), p) : c.reskin(skeleton, p)), (r) => {
+      (c) => (opened, p) => (fresh ? c.skin(opened.mesh, skeleton, this.preparation(), p) : c.reskin(skeleton, p)), (r) => {
         if (this.session === 'none') this.session = 'skin';
         this.host.show(r, source, 'update weights');
         this.status.show(`Weights updated for ${r.skeleton.parents.length} joints.`);
@@ -129,7 +135,7 @@ export class RigRequests {
       (c) => async (opened, p) => {
         // A reconnect needs a worker session on this mesh; a skin request makes one (and waits for
         // the networks, when the worker has yet to load them).
-        const load = fresh ? (await c.skin(opened.mesh, skeleton, this.prepare(), p)).seconds.load : undefined;
+        const load = fresh ? (await c.skin(opened.mesh, skeleton, this.preparation(), p)).seconds.load : undefined;
         const reconnected = await c.reconnect(skeleton.joints.slice(), { symmetry, root: skeleton.root }, p);
         if (load !== undefined) reconnected.seconds.load = load;
         return reconnected;
@@ -150,7 +156,7 @@ export class RigRequests {
     const fresh = this.session === 'none';
     void this.request('Fitting a humanoid body', fresh ? ['preprocess', 'skinning'] : ['skinning'], () => this.fitHumanoid(skeleton, source, done),
       (c) => async (opened, p) => {
-        if (fresh) await c.skin(opened.mesh, skeleton, this.prepare(), p);
+        if (fresh) await c.skin(opened.mesh, skeleton, this.preparation(), p);
         return c.fitHumanoid(p);
       }, (r) => {
         if (this.session === 'none') this.session = 'skin';
@@ -160,8 +166,8 @@ export class RigRequests {
       });
   }
 
-  /** How a fresh session (one not started by a fresh rig) prepares the mesh: as the rig shown was. */
-  private prepare(): PrepareOptions {
+  /** How a fresh session prepares the mesh: as the rig shown was (a fresh rig's options say the same). */
+  private preparation(): PrepareOptions {
     return { up: this.panel.upAxis, vertexBudget: this.vertexBudget };
   }
 

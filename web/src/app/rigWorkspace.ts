@@ -173,6 +173,7 @@ export class RigWorkspace {
     this.rigPanel.setBusy(false);
     document.body.dataset.rig = 'none';
     this.refresh();
+    if (opened) this.requests.prepare(opened);
   }
 
   /** For tests and tools: the rotate gizmo's handle a press at page pixel (x, y) would take ('X', 'Y', 'Z', 'E', 'XYZE'), or null. */

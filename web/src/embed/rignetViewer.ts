@@ -138,6 +138,8 @@ export class RignetViewerElement extends ElementBase {
     this.opened = opened;
     viewer.setObject(opened.model.object);
     viewer.renderNow();
+    // Preprocessed in the worker now, for a rig with the attributes' up axis; rig() reports a failure.
+    this.rigClient().prepare(opened.mesh, { up: this.attributeOptions().up }).catch(() => {});
     if (this.hasAttribute('auto-rig')) this.rig().catch(() => {});
     return opened.model;
   }

@@ -66,7 +66,7 @@ export async function createNets(
 
 /** Read metadata_props["feature_config"] from the ONNX protobuf without a protobuf library:
  * the JSON value is stored verbatim, so find it after its key. */
-function featureConfigOf(bytes: Uint8Array): FeatureConfig | undefined {
+export function featureConfigOf(bytes: Uint8Array): FeatureConfig | undefined {
   const text = new TextDecoder('latin1').decode(bytes.subarray(Math.max(0, bytes.length - 65536)));
   const at = text.lastIndexOf('feature_config');
   if (at < 0) return undefined;

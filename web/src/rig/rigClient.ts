@@ -8,6 +8,8 @@
  * which, in the stage each had reached, and the next request starts a fresh worker (which holds no
  * session: the caller hears of it through onLost). A worker the browser stopped without an event
  * (for memory) shows only as silence, which the time limit ends. The page stays usable.
+ * prepare() has the worker preprocess a model ahead of its rig; a rig of that mesh with the same
+ * preparation then sends no mesh and starts at the joint network.
  */
 import { RigError } from '../base/rigError';
 import type { Skeleton, StageName, TriangleMesh } from '../base/types';
@@ -33,6 +35,8 @@ export class RigClient {
   private readonly pending = new Map<number, Pending>();
   /** The live worker has answered a request: its core and networks are loaded. */
   private loaded = false;
+  /** The mesh the live worker holds prepared, and how (prepare()); taken by the next rig. */
+  private prepared: { mesh: TriangleMesh; options: PrepareOptions } | null = null;
 
   /**
    * timeLimitMs: a request still running after this stops the worker with a TIMEOUT error.
@@ -74,7 +78,8 @@ export class RigClient {
     clearTimeout(p.timer);
     const reply = msg as RigReply;
     if (!reply.error) {
-      this.loaded = true;
+      // A mesh is prepared before the networks are in: only the other replies say they are.
+      if (reply.type !== 'prepare') this.loaded = true;
       return p.resolve(reply);
     }
     const error = workerFailure(reply.error.stage, reply.error.code, reply.error.message);
@@ -88,6 +93,7 @@ export class RigClient {
     this.worker?.terminate();
     this.worker = null;
     this.loaded = false;
+    this.prepared = null;
     for (const p of this.pending.values()) {
       clearTimeout(p.timer);
       p.reject(new RigError(p.stage ?? reason.stage, reason.code, reason.message));
@@ -102,7 +108,7 @@ export class RigClient {
   }
 
   /** Whether the worker has its core and networks loaded: it answered a request (a warm-up's or
-   * any other) since it started. A request made while not is likely to wait for them. */
+   * any other but a prepare) since it started. A request made while not is likely to wait for them. */
   get ready(): boolean {
     return this.loaded;
   }
@@ -127,8 +133,22 @@ export class RigClient {
   warm(): Promise<void> {
     return this.send({ type: 'warm' }).then(() => {});
   }
+  /** Has the worker preprocess `mesh` now, as rig(mesh) with these options would (a model just
+   * opened, before its rig is asked for); resolves once prepared, rejects as that rig would fail
+   * (a rig sent after the failure sends the mesh again). */
+  prepare(mesh: TriangleMesh, options: PrepareOptions = {}): Promise<void> {
+    const preparation = { mesh, options };
+    this.prepared = preparation;
+    return this.send({ type: 'prepare', mesh: wireMesh(mesh), options }).then(() => {}, (error: unknown) => {
+      if (this.prepared === preparation) this.prepared = null;
+      throw error;
+    });
+  }
+  /** Without sending the mesh when it is the one prepared, in the same way. */
   rig(mesh: TriangleMesh, options: RigOptions = {}, onProgress?: Pending['onProgress']) {
-    return this.rigRequest({ type: 'rig', mesh: wireMesh(mesh), options }, onProgress);
+    const reuse = this.prepared?.mesh === mesh && samePreparation(this.prepared.options, options);
+    this.prepared = null;  // the worker's prepared session becomes its session, or is dropped
+    return this.rigRequest(reuse ? { type: 'rig', options } : { type: 'rig', mesh: wireMesh(mesh), options }, onProgress);
   }
   recluster(options: RigOptions, onProgress?: Pending['onProgress']) {
     return this.rigRequest({ type: 'recluster', options }, onProgress);
@@ -157,6 +177,12 @@ export class RigClient {
 function silence(ms: number): string {
   const limit = ms >= 120_000 ? `${Math.round(ms / 60_000)} minutes` : `${Math.round(ms / 1000)} s`;
   return `the rigging worker did not finish in ${limit}; it may have run out of memory (the browser then stops it without a word), or the model is too large for this device`;
+}
+
+/** Whether a mesh prepared with `a` is the one a rig with `b` would prepare. */
+function samePreparation(a: PrepareOptions, b: PrepareOptions): boolean {
+  return (a.up ?? '+y') === (b.up ?? '+y') && a.vertexBudget === b.vertexBudget
+    && JSON.stringify(a.memoryBudget) === JSON.stringify(b.memoryBudget);
 }
 
 /** The mesh alone: a caller's richer object (extractMesh's, with its three.js parts) cannot be cloned

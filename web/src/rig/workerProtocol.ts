@@ -14,8 +14,15 @@ export type RigRequest =
    * opens): answered, with no result, once they are ready. A request sent meanwhile waits for the
    * same load. */
   | { type: 'warm'; id: number }
-  /** Full rig of a new mesh; the worker keeps the session for the requests below. */
-  | { type: 'rig'; id: number; mesh: TriangleMesh; options: RigOptions }
+  /** Preprocess a mesh before its rig is asked for (the page sends it when a model opens), as soon
+   * as the core and the networks' feature settings are in, while the sessions are still being made;
+   * the worker keeps it, in place of its session, for the next 'rig' without a mesh. Answered, with
+   * no result, once prepared; a failure is the rig's too (its reply says so again). */
+  | { type: 'prepare'; id: number; mesh: TriangleMesh; options: PrepareOptions }
+  /** Full rig of a new mesh, or without one of the mesh the last 'prepare' sent (prepared with the
+   * same up axis, vertex and memory budgets as these options'); the worker keeps the session for
+   * the requests below. */
+  | { type: 'rig'; id: number; mesh?: TriangleMesh; options: RigOptions }
   /** Re-cluster the current session's joint field (new bandwidth / threshold / symmetry), then connect and skin. */
   | { type: 'recluster'; id: number; options: RigOptions }
   /** Connect edited joints (input units) and skin them. */
@@ -47,7 +54,7 @@ export type WorkerRigResult = RigResult & {
 export interface RigReply {
   type: RigRequest['type'];
   id: number;
-  /** Every successful reply but a warm-up's. */
+  /** Every successful reply but a warm-up's and a prepare's. */
   result?: WorkerRigResult;
   error?: WireError;
 }
