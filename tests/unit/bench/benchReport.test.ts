@@ -1,8 +1,8 @@
 // The benchmark report: one row per size with the stage medians, core calls grouped by stage with
 // the rest of each stage ("not core"), wasm beside native for the core steps, and the first rig
-// after navigation.
+// after navigation; the browser section on its own, put in place of a report's.
 import { describe, expect, it } from 'vitest';
-import { formatBenchMarkdown, formatFirstRigSection } from '../../../web/src/bench/benchReport';
+import { BROWSER_HEADING, formatBenchMarkdown, formatBrowserSection, formatFirstRigSection, spliceSection } from '../../../web/src/bench/benchReport';
 
 const size = (target: number, vertices: number) => ({
   target, vertices, faces: 2 * vertices, runs: 3, joints: 21,
@@ -85,5 +85,17 @@ describe('bench report', () => {
     expect(out.indexOf('## First rig after navigation')).toBeLessThan(out.indexOf('## Pipeline in headless Chromium'));
     // On its own (`rignet bench first-rig`), with the run's facts under the heading.
     expect(formatFirstRigSection(firstRig, ['- command: `rignet bench first-rig`']).slice(0, 3)).toEqual(['## First rig after navigation', '', '- command: `rignet bench first-rig`']);
+  });
+
+  it('gives the browser section on its own (`rignet bench browser`), which replaces only that section of a report', () => {
+    const browser = { userAgent: 'HeadlessChrome', crossOriginIsolated: true, ortThreads: 1, sizes: [{ ...size(5000, 4968), memoryMiB: 300 }], notes: [] };
+    const section = formatBrowserSection(browser, ['- command: `rignet bench browser`']);
+    expect(section.slice(0, 5)).toEqual([BROWSER_HEADING, '', '- command: `rignet bench browser`', '', 'HeadlessChrome; cross-origin isolated: true; onnxruntime threads: 1.']);
+    const report = formatBenchMarkdown({ header: ['# Benchmarks'], artefacts: [], browser: { ...browser, ortThreads: 2 }, notes: ['kept'] });
+    const spliced = spliceSection(report, BROWSER_HEADING, section);
+    expect(spliced).toContain('| 5,000 | 4,968 |');
+    expect(spliced).toContain('onnxruntime threads: 1.');
+    expect(spliced).not.toContain('onnxruntime threads: 2.');
+    expect(spliced).toContain('## Notes\n\n- kept');
   });
 });

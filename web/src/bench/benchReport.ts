@@ -107,15 +107,7 @@ export function formatBenchMarkdown(r: BenchReport): string {
     out.push('### Core calls inside each stage (ms, median)', '', ...coreCallTable(r.node.sizes), '');
   }
   if (r.firstRig) out.push(...formatFirstRigSection(r.firstRig), '');
-  if (r.browser) {
-    const b = r.browser;
-    out.push('## Pipeline in headless Chromium', '');
-    out.push(`${b.userAgent}; cross-origin isolated: ${b.crossOriginIsolated}; onnxruntime threads: ${b.ortThreads}.`, '');
-    for (const n of b.notes) out.push(`- ${n}`);
-    out.push('', ...stageTable(b.sizes, 'memory MiB', (s) => (s.memoryMiB === undefined ? '–' : `${s.memoryMiB.toFixed(0)}${s.memoryNote ? ` (${s.memoryNote})` : ''}`)), '');
-    if (b.app) out.push(...appSection(b.app), '');
-    out.push('### Core calls inside each stage (ms, median)', '', ...coreCallTable(b.sizes), '');
-  }
+  if (r.browser) out.push(...formatBrowserSection(r.browser), '');
   if (r.core) {
     out.push('## Core steps one by one (ms, median)', '');
     out.push(`The synthetic scenes of wasm/tools/rignet_core_bench.cpp (a sphere and 13 limbs, 40 joints), rebuilt identically for wasm. ${r.core.nativeNote}`, '');
@@ -168,6 +160,21 @@ export function formatCliWallClockSection(b: CliWallClockBench, info: string[] =
   ];
   for (const c of b.cases) lines.push(`| ${c.input} | ${c.vertices.toLocaleString('en')} | ${c.cli} | ${c.runtime} | ${c.joints} | **${c.wallS.toFixed(2)}** | ${c.totalS.toFixed(2)} |`);
   return lines;
+}
+
+/** The heading of the browser section, which `rignet bench browser --md` replaces on its own. */
+export const BROWSER_HEADING = '## Pipeline in headless Chromium';
+
+/** The pipeline in headless Chromium (cli/browserBenchRunner.ts); `info`: the run's facts, when the
+ * section stands in a report made by another run. */
+export function formatBrowserSection(b: BrowserBench, info: string[] = []): string[] {
+  const out = [BROWSER_HEADING, '', ...(info.length ? [...info, ''] : [])];
+  out.push(`${b.userAgent}; cross-origin isolated: ${b.crossOriginIsolated}; onnxruntime threads: ${b.ortThreads}.`, '');
+  for (const n of b.notes) out.push(`- ${n}`);
+  out.push('', ...stageTable(b.sizes, 'memory MiB', (s) => (s.memoryMiB === undefined ? '–' : `${s.memoryMiB.toFixed(0)}${s.memoryNote ? ` (${s.memoryNote})` : ''}`)), '');
+  if (b.app) out.push(...appSection(b.app), '');
+  out.push('### Core calls inside each stage (ms, median)', '', ...coreCallTable(b.sizes));
+  return out;
 }
 
 export const FIRST_RIG_HEADING = '## First rig after navigation';

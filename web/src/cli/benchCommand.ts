@@ -6,6 +6,7 @@
  * the memory estimate (rig/memoryEstimate.ts) beside the real peak per stage, on ~1K to 1M-vertex
  * inputs, written into its own section of the markdown file (the rest of the file is kept).
  * `rignet bench first-rig`: the first rig after navigation in the built app (firstRigBench.ts),
+ * likewise; `rignet bench browser`: the pipeline in headless Chromium (browserBenchRunner.ts),
  * likewise.
  *
  * Each size runs in its own child process (`rignet bench --size N`), so its peak resident memory is
@@ -15,12 +16,12 @@
  */
 import { execFileSync, spawnSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { loadavg, tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { TriangleMesh } from '../base/types.ts';
 import { BENCH_SIZES, decodeMesh, encodeMesh, meshGlb, meshOfSize } from '../bench/benchMeshes.ts';
-import { formatBenchMarkdown, formatMemorySection, MEMORY_HEADING, sectionOf, spliceSection, type BenchReport, type SizedTimings } from '../bench/benchReport.ts';
+import { BROWSER_HEADING, formatBenchMarkdown, formatBrowserSection, formatMemorySection, MEMORY_HEADING, sectionOf, spliceSection, type BenchReport, type SizedTimings } from '../bench/benchReport.ts';
 import { benchScenes } from '../bench/benchScenes.ts';
 import { benchCoreSteps, type CoreStepTiming } from '../bench/coreStepsBench.ts';
 import { installWasmMemoryProbe, measureMemory, type MemoryRun } from '../bench/memoryBench.ts';
@@ -51,6 +52,8 @@ export const BENCH_DETAILS = [
   '                     with --md, replaces its section of the file and keeps the rest',
   '  first-rig          only the first rig after navigation: the production build served statically, --runs visits in fresh',
   '                     headless Chromium profiles; with --md, replaces its section of the file and keeps the rest',
+  '  browser            only the pipeline in headless Chromium (--sizes, then the app on the largest as a dropped .glb);',
+  '                     with --md, replaces its section of the file and keeps the rest',
   '  cli                only the CLI\'s wall clock from outside the process: a fresh `rignet rig` per run, built and',
   '                     unbuilt, on 1.2K and 80K vertices and the sample; with --md, replaces its section of the file',
   '  --runs N           runs per measurement; the median is reported (default 3)',
@@ -73,13 +76,14 @@ export async function runBench(args: ParsedCommand): Promise<number> {
   const v = args.values;
   const sub = args.positionals[0];
   if (!existsSync(join(REPO, 'vite.config.ts'))) throw new UsageError('bench measures a checkout of the rignet-web repository (it builds the app, drives Chromium and runs the native bench): run it there');
-  if (args.positionals.length > 1 || (sub !== undefined && !['core', 'memory', 'first-rig', 'cli'].includes(sub))) throw new UsageError(`bench: unexpected argument ${args.positionals.at(-1)} (only "core", "memory", "first-rig" or "cli")`);
+  if (args.positionals.length > 1 || (sub !== undefined && !['core', 'memory', 'first-rig', 'browser', 'cli'].includes(sub))) throw new UsageError(`bench: unexpected argument ${args.positionals.at(-1)} (only "core", "memory", "first-rig", "browser" or "cli")`);
   if (sub === 'memory') return runMemoryBench(v);
   const runs = Math.floor(numberOption('bench', 'runs', v.runs, 3, 1, 1000));
   if (sub === 'cli') return runCliWallClockBench(runs, typeof v.md === 'string' ? v.md : undefined);
   if (sub === 'first-rig') return runFirstRigBench(runs, typeof v.md === 'string' ? v.md : undefined, typeof v.json === 'string' ? v.json : undefined);
   if (v.size !== undefined) return childSize(Math.floor(numberOption('bench', 'size', v.size, 0, 0, 2_000_000)), runs, typeof v.mesh === 'string' ? v.mesh : undefined);
   const sizes = typeof v.sizes === 'string' ? v.sizes.split(',').map((s) => Math.floor(numberOption('bench', 'sizes', s.trim(), 0, 100, 2_000_000))) : BENCH_SIZES;
+  if (sub === 'browser') return runBrowserSection(sizes, runs, typeof v.md === 'string' ? v.md : undefined, typeof v.json === 'string' ? v.json : undefined);
 
   const info = runInfo();
   const report: BenchReport = { header: formatRunHeader(sub === 'core' ? 'Benchmarks: core steps' : 'Benchmarks', info), artefacts: artefacts(), notes: [] };
@@ -103,6 +107,19 @@ export async function runBench(args: ParsedCommand): Promise<number> {
   if (kept) md = spliceSection(md, MEMORY_HEADING, kept);
   if (typeof v.md === 'string') await writeOutput(v.md, md);
   else process.stdout.write(md);
+  return 0;
+}
+
+/** `rignet bench browser`: the browser section alone; with `md`, put in place of that file's own
+ * (the rest of the file is kept). */
+async function runBrowserSection(sizes: number[], runs: number, md?: string, json?: string): Promise<number> {
+  const info = runInfo();
+  const loadAverage = loadavg();
+  const browser = await runBrowserBenchmark(sizes, runs);
+  if (json !== undefined) await writeOutput(json, JSON.stringify({ info, loadAverage, browser }, null, 1) + '\n');
+  const section = formatBrowserSection(browser, [...runInfoLines(info), `- medians of ${runs} runs; load average ${loadAverage.map((l) => l.toFixed(2)).join(' / ')} (1 / 5 / 15 min) as they began`]);
+  if (md === undefined) process.stdout.write(section.join('\n') + '\n');
+  else await writeOutput(md, spliceSection(existsSync(md) ? readFileSync(md, 'utf8') : '# Benchmarks\n', BROWSER_HEADING, section));
   return 0;
 }
 
