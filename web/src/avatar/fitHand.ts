@@ -27,8 +27,9 @@ import { add, centroid, cross, dist, dot, lerp, neg, normalize, principalAxis, s
 
 export const FINGERS = ['Thumb', 'Index', 'Middle', 'Ring', 'Pinky'] as const;
 export type FingerName = (typeof FINGERS)[number];
-/** Per finger its four joints from the hand out (Mixamo's 1 to 4). */
-export type FingerChains = Record<FingerName, [Point3, Point3, Point3, Point3]>;
+/** A finger's four joints from the hand out (Mixamo's 1 to 4). */
+type Chain = [Point3, Point3, Point3, Point3];
+export type FingerChains = Record<FingerName, Chain>;
 
 export interface HandFit {
   chains: FingerChains;
@@ -93,21 +94,21 @@ interface HandFrame {
 
 export function fitHand(input: HandInput): HandFit {
   const { hand, frame } = handRegion(input);
-  if (hand.length < 4) return { chains: spreadChains(placeholder(frame), frame, 5), found: 0 };
+  if (hand.length < 4) return { chains: assemble(spreadChains(placeholder(frame), frame, 5)), found: 0 };
   const fingers = findFingers(hand, frame);
   const chosen = [...fingers].sort((a, b) => b.persistence - a.persistence).slice(0, 5).sort((a, b) => b.across - a.across);
   const [first, ...rest] = chosen;
   const thumb = first && (chosen.length === 5 || (rest.length > 0 && first.reach < THUMB_REACH * Math.max(...rest.map((f) => f.reach)))) ? first : null;
   const points = hand.map((v) => v.p);
-  let chains: FingerChains;
-  if (!thumb) chains = spreadChains(points, frame, 5);
-  else {
-    const own = new Set(thumb.own);
-    const spread = rest.length === 4 ? null : spreadChains(points.filter((p) => !own.has(p)), frame, 4);
-    const [index, middle, ring, pinky] = rest.length === 4 ? rest.map((f) => fingerLine(f)) : [spread!.Index, spread!.Middle, spread!.Ring, spread!.Pinky];
-    chains = { Thumb: thumbLine(thumb, frame), Index: index!, Middle: middle!, Ring: ring!, Pinky: pinky! };
-  }
-  return { chains, found: fingers.length };
+  if (!thumb) return { chains: assemble(spreadChains(points, frame, 5)), found: fingers.length };
+  const own = new Set(thumb.own);
+  const four = rest.length === 4 ? rest.map(fingerLine) : spreadChains(points.filter((p) => !own.has(p)), frame, 4);
+  return { chains: assemble([thumbLine(thumb, frame), ...four]), found: fingers.length };
+}
+
+/** Thumb, index, middle, ring, pinky in that order -> the chains by name. */
+function assemble(chains: Chain[]): FingerChains {
+  return Object.fromEntries(FINGERS.map((f, i) => [f, chains[i]!])) as FingerChains;
 }
 
 // ------------------------------------------------------------------ 1. region
@@ -120,7 +121,7 @@ interface HandVertex {
 function handRegion(input: HandInput): { hand: HandVertex[]; frame: HandFrame } {
   const { positions, faces, elbow, wrist, tip, cx, side } = input;
   let axis = normalize(sub(wrist, elbow));
-  let reach = Math.max(dist(tip, wrist), 0.3 * dist(wrist, elbow));
+  const reach = Math.max(dist(tip, wrist), 0.3 * dist(wrist, elbow));
   const pick = () => {
     const picked: number[] = [];
     for (let v = 0; v < positions.length / 3; v++) {
@@ -192,7 +193,11 @@ function connectedNearAxis(positions: Float32Array, faces: Int32Array, picked: n
       const v = stack.pop()!;
       const d = sub(hand[v]!.p, wrist);
       if (dist(d, scale(axis, dot(d, axis))) < 0.5 * reach) close = true;
-      for (const n of hand[v]!.neighbours) if (part[n] < 0) [part[n], stack[stack.length]] = [id, n];
+      for (const n of hand[v]!.neighbours) {
+        if (part[n]! >= 0) continue;
+        part[n] = id;
+        stack.push(n);
+      }
     }
     near.push(close);
   });
@@ -261,16 +266,16 @@ function findFingers(hand: HandVertex[], frame: HandFrame): Finger[] {
 // ------------------------------------------------------------------ 3. chains
 
 /** A found finger's centre line, from its part's principal axis: the knuckle back from its free part. */
-function fingerLine(finger: Finger): [Point3, Point3, Point3, Point3] {
+function fingerLine(finger: Finger): Chain {
   const { base, end } = centreLine(finger);
   const length = dist(base, end) / FREE_PART;
   const d = normalize(sub(end, base));
   const knuckle = sub(end, scale(d, length));
-  return FINGER_JOINTS.map((t) => add(knuckle, scale(d, t * length))) as [Point3, Point3, Point3, Point3];
+  return FINGER_JOINTS.map((t) => add(knuckle, scale(d, t * length))) as Chain;
 }
 
 /** A found thumb: its joint 2 at the web, 3 along its free part, its base between the wrist and the web. */
-function thumbLine(thumb: Finger, frame: HandFrame): [Point3, Point3, Point3, Point3] {
+function thumbLine(thumb: Finger, frame: HandFrame): Chain {
   const { base, end } = centreLine(thumb);
   return [lerp(frame.wrist, base, THUMB_BASE), base, lerp(base, end, THUMB_PROXIMAL), end];
 }
@@ -285,13 +290,13 @@ function centreLine(finger: Finger): { base: Point3; end: Point3 } {
 }
 
 /**
- * `count` chains (5: the thumb and four fingers; 4: the fingers) along the hand's axis, spread
+ * `count` chains (5: the thumb and four fingers; 4: the fingers), front to back, along the hand's axis, spread
  * evenly across the hand's width (the front one the thumb), each out to the farthest point of its
  * strip of the fingers' width (the points past DISTAL). Each joint keeps its strip's place in the
  * section of the hand where it stands and the middle of that strip's thickness, so the chains
  * follow a hand that narrows to the wrist or tapers to the tips.
  */
-function spreadChains(points: Point3[], frame: HandFrame, count: 4 | 5): FingerChains {
+function spreadChains(points: Point3[], frame: HandFrame, count: 4 | 5): Chain[] {
   const local = points.map((p) => {
     const d = sub(p, frame.wrist);
     return { s: dot(d, frame.axis), across: dot(d, frame.forward), through: dot(d, frame.normal) };
@@ -316,17 +321,16 @@ function spreadChains(points: Point3[], frame: HandFrame, count: 4 | 5): FingerC
     const [t0, t1] = range(strip.length ? strip : qs, 'through');
     return add(frame.wrist, add(scale(frame.axis, s), add(scale(frame.forward, across), scale(frame.normal, (t0 + t1) / 2))));
   };
-  const chains: [Point3, Point3, Point3, Point3][] = [];
+  const chains: Chain[] = [];
   for (let j = 0; j < count; j++) {
     const [a, b] = [hi - (j + 1) * width, hi - j * width];
     const strip = local.filter((q) => q.across >= a - 1e-9 && q.across <= b + 1e-9);
     const tipS = Math.max(...(strip.length ? strip : local).map((q) => q.s));
     const thumb = count === 5 && j === 0;
     const start = thumb ? THUMB_BASE_ALONG * frame.length : Math.min(KNUCKLE * frame.length, 0.75 * tipS);
-    chains.push((thumb ? THUMB_JOINTS : FINGER_JOINTS).map((t) => place(start + t * (tipS - start), j)) as [Point3, Point3, Point3, Point3]);
+    chains.push((thumb ? THUMB_JOINTS : FINGER_JOINTS).map((t) => place(start + t * (tipS - start), j)) as Chain);
   }
-  const fingers = count === 5 ? chains : [null, ...chains];
-  return { Thumb: fingers[0]!, Index: fingers[1]!, Middle: fingers[2]!, Ring: fingers[3]!, Pinky: fingers[4]! };
+  return chains;
 }
 
 /** Where nothing lies past the wrist: a hand-sized patch along the axis, for chains by proportion. */
