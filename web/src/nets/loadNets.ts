@@ -26,7 +26,8 @@ async function fetchCached(url: URL): Promise<Uint8Array> {
   if (!response) {
     response = await fetch(url.href);
     if (!response.ok) throw new Error(`${url.pathname}: HTTP ${response.status}`);
-    await cache?.put(url.href, response.clone()).catch(() => undefined);
+    // Stored meanwhile, not waited for: the sessions need the bytes, not the cache.
+    cache?.put(url.href, response.clone()).catch(() => undefined);
   }
   return new Uint8Array(await response.arrayBuffer());
 }
