@@ -3,8 +3,9 @@
  * build, as `npm run build`) served statically (vite preview: the built files with the isolation
  * headers, no server logic), each visit in a fresh headless Chromium profile (empty HTTP, Cache API
  * and compiled-wasm caches). The app opens the built-in sample and, from its first frame on, its
- * rigging worker loads the core and the networks; "Rig the model" is clicked as soon as the sample
- * is shown, and the visit ends when the rig has been drawn. Times are the page's own clock from its
+ * rigging worker loads the core and the networks, and preprocesses the sample once it is shown;
+ * "Rig the model" is clicked as soon as the sample is shown, and the visit ends when the rig has
+ * been drawn. Times are the page's own clock from its
  * navigation start, marked by an observer of the app's data- attributes (main.ts, rigRequests.ts).
  * `rignet bench first-rig` measures only this (and can replace only its section of the report);
  * `rignet bench --browser` measures it with the rest.
