@@ -1,8 +1,8 @@
 /**
  * fitHumanoid: a mesh read (or declared) as a biped -> the standard humanoid skeleton, the 22
  * Mixamo body joints, the 30 finger joints and the ends (HeadTop_End, Left/RightToe_End, each
- * finger's 4), fitted to the mesh's geometry so the rig never depends on the networks having found every joint. The predicted
- * skeleton, when given and read as a humanoid, only pulls a fitted joint towards its own where the
+ * finger's 4), fitted to the mesh's geometry so the rig never depends on the networks having found
+ * every joint. The predicted skeleton, when given and read as a humanoid, only pulls a fitted joint towards its own where the
  * two agree (agreeWithPredicted).
  *
  * Frames: the mesh comes in its input frame with Y up; its facing (+Z, +X, -Z or -X) is found from
@@ -68,12 +68,15 @@ const BODY_JOINTS: readonly FitJoint[] = [
   { name: 'RightToe_End', bone: null, parent: 23 },
 ];
 
+const bodyIndex = (name: string) => BODY_JOINTS.findIndex((j) => j.name === name);
+
 /** VRM's name of a finger (Mixamo's Pinky is its Little) and of each of Mixamo's 1 to 3 (4 is the tip, no bone). */
 const VRM_FINGER: Record<FingerName, string> = { Thumb: 'Thumb', Index: 'Index', Middle: 'Middle', Ring: 'Ring', Pinky: 'Little' };
 const VRM_PARTS = { thumb: ['Metacarpal', 'Proximal', 'Distal'], finger: ['Proximal', 'Intermediate', 'Distal'] } as const;
 
 /** Per hand five chains of four joints ("LeftHandIndex1" .. "LeftHandIndex4"), the first hanging from the hand. */
-function fingerJoints(side: 'Left' | 'Right', hand: number, first: number): FitJoint[] {
+function fingerJoints(side: 'Left' | 'Right', first: number): FitJoint[] {
+  const hand = bodyIndex(`${side}Hand`);
   return FINGERS.flatMap((finger, f) => [1, 2, 3, 4].map((n) => ({
     name: `${side}Hand${finger}${n}`,
     bone: n === 4 ? null : (`${side.toLowerCase()}${VRM_FINGER[finger]}${VRM_PARTS[finger === 'Thumb' ? 'thumb' : 'finger'][n - 1]}` as HumanBoneName),
@@ -85,8 +88,8 @@ function fingerJoints(side: 'Left' | 'Right', hand: number, first: number): FitJ
  * body first (in this order), then the left hand's fingers, then the right's. */
 export const FIT_JOINTS: readonly FitJoint[] = [
   ...BODY_JOINTS,
-  ...fingerJoints('Left', 10, BODY_JOINTS.length),
-  ...fingerJoints('Right', 14, BODY_JOINTS.length + 20),
+  ...fingerJoints('Left', BODY_JOINTS.length),
+  ...fingerJoints('Right', BODY_JOINTS.length + 20),
 ];
 
 const FIT_BONES = new Map(FIT_JOINTS.map((j) => [MIXAMO_PREFIX + j.name, j.bone]));
@@ -278,10 +281,11 @@ export function fitHumanoid(core: RignetCore, mesh: TriangleMesh, options: Human
   }
   const fingersFound = { left: 0, right: 0 };
   const fingers = (['Left', 'Right'] as const).flatMap((side, i) => {
-    const [hand, forearm] = [bodyPoints[side === 'Left' ? 10 : 14]!, bodyPoints[side === 'Left' ? 9 : 13]!];
-    const fit = fitHand({ positions: body.positions, faces: body.faces, elbow: forearm, wrist: hand, tip: arms[i]!.tip, cx: body.cx, side: i === 0 ? 1 : -1 });
-    fingersFound[side === 'Left' ? 'left' : 'right'] = fit.found;
-    if (fit.found < 5) notes.push(`the ${side.toLowerCase()} hand shows ${fit.found === 0 ? 'no hand past the wrist' : `${fit.found} separate finger${fit.found === 1 ? '' : 's'}`}: the finger chains not found are spread across the hand`);
+    const [wrist, elbow] = [bodyPoints[bodyIndex(`${side}Hand`)]!, bodyPoints[bodyIndex(`${side}ForeArm`)]!];
+    const fit = fitHand({ positions: body.positions, faces: body.faces, elbow, wrist, tip: arms[i]!.tip, cx: body.cx, side: i === 0 ? 1 : -1 });
+    const lower = side === 'Left' ? 'left' : 'right';
+    fingersFound[lower] = fit.found;
+    if (fit.found < 5) notes.push(`the ${lower} hand shows ${fit.found === 0 ? 'no hand past the wrist' : `${fit.found} separate finger${fit.found === 1 ? '' : 's'}`}: the finger chains not found are spread across the hand`);
     return FINGERS.flatMap((f) => fit.chains[f]);
   });
   const points = [...bodyPoints, ...fingers];
