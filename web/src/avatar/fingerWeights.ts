@@ -49,16 +49,18 @@ export function fingerWeights(s: Skeleton, positions: Float32Array, influences: 
         else kept.push([joints[i]!, weights[i]!]);
       }
       if (share === 0) continue;
-      const p: Point3 = [positions[row / k * 3]!, positions[row / k * 3 + 1]!, positions[row / k * 3 + 2]!];
+      const v = row / k;
+      const p: Point3 = [positions[3 * v]!, positions[3 * v + 1]!, positions[3 * v + 2]!];
       const inverse = hand.bones.map((b) => 1 / Math.max(distanceToSegment(p, b.from, b.to), 1e-9) ** 4);
       const total = inverse.reduce((a, v) => a + v, 0);
       const split = hand.bones.map((b, i) => [b.joint, (share * inverse[i]!) / total] as [number, number]).filter(([, w]) => w >= MIN_SHARE * share);
-      const row2 = [...kept, ...split].sort((a, b) => b[1] - a[1]).slice(0, k);
-      const sum = row2.reduce((a, [, w]) => a + w, 0);
-      for (let s2 = 0; s2 < k; s2++) {
-        const [j, w] = row2[s2] ?? [0, 0];
-        joints[row + s2] = j;
-        weights[row + s2] = row2[s2] ? w / sum : 0;
+      // Largest weight first (SkinInfluences' order), at most k, summing to 1 again.
+      const slots = [...kept, ...split].sort((a, b) => b[1] - a[1]).slice(0, k);
+      const sum = slots.reduce((a, [, w]) => a + w, 0);
+      for (let slot = 0; slot < k; slot++) {
+        const [j, w] = slots[slot] ?? [0, 0];
+        joints[row + slot] = j;
+        weights[row + slot] = w / sum;
       }
     }
   }
