@@ -46,7 +46,7 @@ describe.skipIf(!HAVE_NETWORKS || !existsSync(dataPath(DRESS)))(`the app fits a 
 
     await page.click('#avatar-fit');
     await page.waitForFunction(() => /humanoid · \d+ bones/.test(document.getElementById('avatar-title')?.textContent ?? ''), undefined, { timeout: 170_000 });
-    expect(Number(await dataset(page, 'joints'))).toBe(25);  // the 22 body joints and three ends
+    expect(Number(await dataset(page, 'joints'))).toBe(65);  // the 22 body joints, 30 finger joints and 13 ends
     expect(await page.isVisible('#avatar-fit')).toBe(false);
     expect(await page.isDisabled(`${avatar} >> text="Mixamo GLB"`)).toBe(false);
     await page.click(`${avatar} >> text="Mixamo GLB"`);
