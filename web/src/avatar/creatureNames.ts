@@ -16,6 +16,7 @@
  */
 import { distance, jointBounds, neighbourLists, position, treeLeaves, treePath } from '../base/skeletonTopology.ts';
 import type { Skeleton } from '../base/types.ts';
+import { extraChainKind } from './extraChainNames.ts';
 import type { JointLabels } from './humanoidLabels.ts';
 
 export function creatureNames(s: Skeleton, ends: Uint8Array): string[] {
@@ -93,7 +94,8 @@ export function creatureNames(s: Skeleton, ends: Uint8Array): string[] {
 
 /**
  * Names for the joints labels leave out (tips, twist and helper bones): after the nearest labelled
- * joint above, "<bone>_end" for a tip, "<bone>_<n>" otherwise. Labelled joints get their label.
+ * joint above, "<bone>_end" for a tip, "<bone>_<n>" otherwise; an extra chain's joint keeps its
+ * name ("Tail1", extraChainNames.ts). Labelled joints get their label.
  */
 export function humanoidNames(s: Skeleton, labels: JointLabels, ends: Uint8Array): string[] {
   const names: string[] = labels.map((l) => l ?? '');
@@ -101,6 +103,10 @@ export function humanoidNames(s: Skeleton, labels: JointLabels, ends: Uint8Array
   const depthOrder = [...s.parents.keys()].sort((x, y) => depth(s, x) - depth(s, y));
   for (const j of depthOrder) {
     if (labels[j]) continue;
+    if (extraChainKind(s.names[j] ?? '')) {
+      names[j] = s.names[j]!.replace(/^mixamorig:/, '');
+      continue;
+    }
     let above = '';
     for (let a = s.parents[j]!; a >= 0 && !above; a = s.parents[a]!) above = labels[a] ?? '';
     const base = above || 'root';

@@ -31,6 +31,7 @@
 import type { Point3 } from '../base/skeletonTopology.ts';
 import type { Skeleton, TriangleMesh } from '../base/types.ts';
 import type { RignetCore } from '../core/rignetCore.ts';
+import { extraChainKind } from './extraChainNames.ts';
 import { FINGERS, fitHand, type FingerName } from './fitHand.ts';
 import type { HumanBoneName, JointLabels } from './humanoidLabels.ts';
 import { MIXAMO_PREFIX } from './mixamoNames.ts';
@@ -95,9 +96,9 @@ export const FIT_JOINTS: readonly FitJoint[] = [
 const FIT_BONES = new Map(FIT_JOINTS.map((j) => [MIXAMO_PREFIX + j.name, j.bone]));
 
 /** A skeleton whose every joint is named as a fitted one ("mixamorig:LeftArm", ...: a fitted body,
- * perhaps edited) -> each joint's bone by its name; else null (its bones are to be detected). */
+ * perhaps edited, perhaps with extra chains, extraChains.ts) -> each joint's bone by its name; else null (its bones are to be detected). */
 export function fittedBodyBones(names: readonly string[]): ((name: string) => HumanBoneName | null) | null {
-  if (names.length === 0 || !names.every((n) => FIT_BONES.has(n)) || !names.includes(MIXAMO_PREFIX + 'Hips')) return null;
+  if (names.length === 0 || !names.every((n) => FIT_BONES.has(n) || extraChainKind(n)) || !names.includes(MIXAMO_PREFIX + 'Hips')) return null;
   return (name) => FIT_BONES.get(name) ?? null;
 }
 
@@ -411,7 +412,7 @@ export function facingFromLabels(s: Skeleton, labels: JointLabels): Facing | nul
 }
 
 /** Rotation about +Y taking `facing` to +Z ('in'), or back ('out'). */
-function turn(points: ArrayLike<number>, facing: Facing, way: 'in' | 'out'): Float32Array {
+export function turn(points: ArrayLike<number>, facing: Facing, way: 'in' | 'out'): Float32Array {
   const angle = { '+z': 0, '+x': -Math.PI / 2, '-z': Math.PI, '-x': Math.PI / 2 }[facing] * (way === 'in' ? 1 : -1);
   const [c, s] = [Math.round(Math.cos(angle)), Math.round(Math.sin(angle))];
   const out = new Float32Array(points.length);

@@ -17,6 +17,7 @@ import type { ExtractedMesh } from '../load/extractMesh.ts';
 import type { SkinMethod } from '../rig/boneHeatSkinning.ts';
 import { avatarOptions, exportAvatar, type AvatarExport, type AvatarExportRequest } from './avatarExport.ts';
 import { inputFrameRig, prepareAvatar, type AvatarOptions, type AvatarRig } from './avatarRig.ts';
+import { findExtraChains, withExtraChains, type ExtraChain } from './extraChains.ts';
 import { fingerWeights } from './fingerWeights.ts';
 import { FIT_JOINTS, fitHumanoid, type HumanoidFit } from './fitHumanoid.ts';
 import type { HumanBoneName } from './humanoidLabels.ts';
@@ -39,8 +40,10 @@ export interface FittedAvatar {
   rig: RigResult;
   /** Today's path: the input rig through prepareAvatar. */
   predicted: AvatarRig;
-  /** The fit, input frame; null when none was made. */
+  /** The fit, input frame, its extra chains appended; null when none was made. */
   fit: HumanoidFit | null;
+  /** The predicted chains the body does not have (a tail, hair), kept under the fitted body. */
+  extraChains: ExtraChain[];
   /** Per body bone both have: the distance between the fitted and the predicted joint, fraction of the height. */
   comparison: Partial<Record<HumanBoneName, number>>;
   notes: string[];
@@ -51,17 +54,20 @@ export async function fittedAvatar(env: RigEnvironment, input: RigResult, option
   const predicted = prepareAvatar(input, options);
   const mode = options.fit ?? 'biped';
   const wanted = mode === 'always' ? predicted.humanoid || options.biped === true : mode === 'biped' && !predicted.humanoid && options.biped === true;
-  if (!wanted) return { avatar: predicted, rig: input, predicted, fit: null, comparison: {}, notes: [] };
+  if (!wanted) return { avatar: predicted, rig: input, predicted, fit: null, extraChains: [], comparison: {}, notes: [] };
 
   const back = predicted.humanoid ? inputFrameRig(predicted, input).skeleton : null;
-  const fit = fitHumanoid(env.core, input.mesh, back ? { predicted: { skeleton: back, labels: predicted.labels } } : {});
+  const body = fitHumanoid(env.core, input.mesh, back ? { predicted: { skeleton: back, labels: predicted.labels } } : {});
+  const extraChains = findExtraChains(body, input.mesh.positions, input.skeleton);
+  const fit = withExtraChains(body, extraChains);
   const skinned = fittedWeights(await skin(env, input.mesh, fit.skeleton, undefined, '+y', options.weights ?? 'network'));
   // skin() saw input.mesh as its input: compose its vertex map with the input's.
   const vertexMap = input.vertexMap.map((v) => (v >= 0 ? skinned.vertexMap[v]! : -1));
   const rig = { ...skinned, vertexMap, warnings: [...input.warnings, ...skinned.warnings] };
   const avatar = prepareAvatar(rig, options);
   const notes = [...fit.notes, predicted.humanoid ? 'fitted the humanoid body to the mesh' : 'declared a biped: fitted the humanoid body to the mesh'];
-  return { avatar, rig, predicted, fit, comparison: back ? compare(fit, back.joints, predicted.labels) : {}, notes };
+  if (extraChains.length) notes.push(`kept ${extraChains.length} extra chain${extraChains.length === 1 ? '' : 's'} of the predicted skeleton: ${extraChains.map((c) => `${c.names[0]!.replace(/1$/, '')} (${c.names.length} joints)`).join(', ')}`);
+  return { avatar, rig, predicted, fit, extraChains, comparison: back ? compare(fit, back.joints, predicted.labels) : {}, notes };
 }
 
 /** A declared biped's avatar file (`rignet rig --profile P --biped`): the standard humanoid body
