@@ -7,7 +7,8 @@
  * VRM 1.0 fixes meta.licenseUrl to the VRM Public License document (https://vrm.dev/licenses/1.0/;
  * readers refuse any other), so a licence the user names goes in meta.otherLicenseUrl, which the
  * VPL points to for anything it does not settle. The avatar frame is VRM 1.0's own: Y up, facing
- * +Z, metres, and VRM asks for a T-pose rest (prepareAvatar's tPose option).
+ * +Z, metres, and VRM asks for a T-pose rest (prepareAvatar's tPose option). An avatar with extra
+ * chains (a tail, hair: extraChains.ts) also gets VRMC_springBone, so they swing (vrmSprings.ts).
  */
 import type { AnimationClip } from 'three';
 import { RigError } from '../base/rigError.ts';
@@ -17,6 +18,7 @@ import type { InfluenceSlots } from '../export/skinAttributes.ts';
 import type { AvatarRig } from './avatarRig.ts';
 import { nodeIndex, readGlbJson, writeGlbJson, type GltfJson } from './glbJson.ts';
 import { missingBones, type HumanBoneName } from './humanoidLabels.ts';
+import { springBoneExtension } from './vrmSprings.ts';
 
 export const VRM_PUBLIC_LICENSE_URL = 'https://vrm.dev/licenses/1.0/';
 
@@ -99,5 +101,11 @@ export async function exportVrm(rigged: RiggedObject, avatar: AvatarRig, meta: V
     if (bone) boneNodes[bone] = rigged.bones[j]!.name;
   });
   const glb = await exportGlb(rigged.group, { influences: options.influences ?? 4, animation: options.animation, warnings: options.warnings });
-  return addVrmExtension(glb, boneNodes, meta);
+  const vrm = addVrmExtension(glb, boneNodes, meta);
+  const json = readGlbJson(vrm);
+  const springs = springBoneExtension(avatar, (j) => nodeIndex(json, rigged.bones[j]!.name));
+  if (!springs) return vrm;
+  json.extensionsUsed = [...new Set([...(json.extensionsUsed ?? []), 'VRMC_springBone'])];
+  json.extensions = { ...(json.extensions ?? {}), VRMC_springBone: springs };
+  return writeGlbJson(vrm, json);
 }
