@@ -115,7 +115,10 @@ def skin_inputs(V, F, J, parents, k: int, cfg: FeatureConfig = FeatureConfig()):
         parents = np.concatenate([parents, tailed]).astype(np.int32)
     D = core.volumetric_geodesic(V, F, J, parents)
     D[:, nJ:] = FAR
-    return core.skin_features(V, J, parents, D, k)
+    bones, x = core.skin_features(V, J, parents, D, k)
+    # A tailed leaf is still a leaf: its flag stays, only its bone's end moved.
+    x[:, 3 + 7::8][np.isin(bones, parents[nJ:])] = 1
+    return bones, x
 
 
 def surface(V, F, cfg: FeatureConfig = FeatureConfig()) -> np.ndarray:

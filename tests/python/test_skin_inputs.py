@@ -34,12 +34,13 @@ def test_leaves_get_tails_that_are_never_candidates(prep):
     leaves = np.setdiff1d(np.arange(nJ), parents)
     bones, x = features.skin_inputs(V, F, J, parents, k, TAILS)
     assert bones.max() < nJ  # FAR keeps every virtual joint out of a 24-joint rig's 5 nearest
-    # Rows that name a leaf: its end is no longer its own point and it is no longer marked a leaf.
+    # Rows that name a leaf: its end is no longer its own point, and it is still marked a leaf.
     row = x[:, 3:].reshape(len(V), k, 8)
     at_leaf = np.isin(bones, leaves)
     assert at_leaf.any()
     moved = np.linalg.norm(row[..., 3:6] - row[..., 0:3], axis=-1)[at_leaf]
-    assert (moved > 0).mean() > 0.5 and (row[..., 7][at_leaf] == 0).mean() > 0.5
+    assert (moved > 0).mean() > 0.5 and np.all(row[..., 7][at_leaf] == 1)
+    assert np.all(row[..., 7][~at_leaf] == 0)
     plain_bones, plain_x = features.skin_inputs(V, F, J, parents, k, features.FeatureConfig())
     plain_row = plain_x[:, 3:].reshape(len(V), k, 8)
     assert np.all(plain_row[..., 7][np.isin(plain_bones, leaves)] == 1)

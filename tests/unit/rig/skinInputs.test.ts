@@ -46,7 +46,7 @@ describe('skinInputs', () => {
     expect(plain.bones).toEqual(direct.bones);
   });
 
-  it('with them, the wrist bone ends at its tail and hand vertices see it nearer', () => {
+  it('with them, the wrist bone ends at its tail, stays marked a leaf, and hand vertices see it nearer', () => {
     const features = { ...DEFAULT_FEATURES, leaf_tail_surface: 0.8, leaf_tail_length: 1 };
     const plain = skinInputs(core, DEFAULT_FEATURES, arm.positions, arm.faces, joints, parents);
     const tailed = skinInputs(core, features, arm.positions, arm.faces, joints, parents);
@@ -58,7 +58,7 @@ describe('skinInputs', () => {
     expect(s).toBeGreaterThanOrEqual(0);
     const f = tailed.features.subarray((tip / 3) * rowSize + 3 + 8 * s);
     expect(f[4]).toBeCloseTo(0.9, 5);      // end y: the tail
-    expect(f[7]).toBe(0);                   // no longer a leaf
+    expect(f[7]).toBe(1);                   // still a leaf: only its end moved
     const p = plain.features.subarray((tip / 3) * rowSize + 3 + 8 * slot(plain, tip / 3, 2));
     expect(p[4]).toBeCloseTo(0.6, 5);       // a point at the wrist
     expect(f[6]).toBeGreaterThan(p[6]! * 2);  // 1 / distance: 0.1 away instead of 0.4

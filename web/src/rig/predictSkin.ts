@@ -43,7 +43,12 @@ export function skinInputs(core: RignetCore, features: FeatureConfig, positions:
   const nT = tailed.parents.length;
   const distances = c.volumetricGeodesic(positions, faces, tailed.joints, tailed.parents);
   if (nT > nJ) for (let v = 0; v < distances.length / nT; v++) distances.fill(FAR, v * nT + nJ, (v + 1) * nT);
-  const { bones, features: x } = c.skinFeatures(positions, tailed.joints, tailed.parents, distances, features.skin_k);
+  const k = features.skin_k;
+  const { bones, features: x } = c.skinFeatures(positions, tailed.joints, tailed.parents, distances, k);
+  // A tailed leaf is still a leaf: its flag stays, only its bone's end moved.
+  const tailedLeaf = new Uint8Array(nT);
+  for (let j = nJ; j < nT; j++) tailedLeaf[tailed.parents[j]!] = 1;
+  for (let i = 0; i < bones.length; i++) if (tailedLeaf[bones[i]!]) x[Math.floor(i / k) * (3 + 8 * k) + 3 + 8 * (i % k) + 7] = 1;
   return { bones, features: x, owner: tailed.owner };
 }
 
