@@ -7,7 +7,8 @@
  * than the body is thick there (the largest empty sphere about the nearest bone point: its
  * distance to the nearest mesh vertex) and than an absolute margin (so a finger or toe joint a
  * little off the fitted one is not taken). Each connected group of unexplained joints that
- * reaches a leaf of the predicted tree (an extremity) becomes a chain: from an anchor half way
+ * reaches a leaf of the predicted tree (an extremity) and sticks out of the body (MIN_REACH)
+ * becomes a chain: from an anchor half way
  * between its first joint and the predicted joint it hangs from (near the body's surface) out to
  * its farthest leaf, side branches chains of their own. Where the predicted skeleton has no joint
  * outside the body nothing is added: the chains are only ever the network's joints.
@@ -28,6 +29,9 @@ import { add, along, dist, lerp, scale } from './point3.ts';
 const THICKNESS_RATIO = 1.5;
 /** ...and beyond this fraction of the height from every fitted bone. */
 const MIN_OFFSET = 0.05;
+/** A chain sticks out: its farthest joint is at least this fraction of the height from every
+ * fitted bone (a predicted hand or shoulder a little off the fitted one is not a chain). */
+const MIN_REACH = 0.08;
 /** A tail reaches back (behind the hips) at least this fraction of the height. */
 const TAIL_REACH = 0.08;
 /** A chain whose mean is this far (fraction of the height) off the middle is on one side. */
@@ -80,10 +84,8 @@ export function findExtraChains(fit: HumanoidFit, positions: Float32Array, predi
   const n = predicted.parents.length;
   const children: number[][] = Array.from({ length: n }, () => []);
   predicted.parents.forEach((p, j) => { if (p >= 0) children[p]!.push(j); });
-  const unexplained = Array.from({ length: n }, (_, j) => {
-    const { q, d } = nearest(at(predicted, j));
-    return d > MIN_OFFSET * H && d > THICKNESS_RATIO * thickness(q);
-  });
+  const offset = Array.from({ length: n }, (_, j) => nearest(at(predicted, j)));
+  const unexplained = offset.map(({ q, d }) => d > MIN_OFFSET * H && d > THICKNESS_RATIO * thickness(q));
 
   const canonical = (p: Point3): Point3 => Array.from(turn(p, fit.facing, 'in')) as Point3;
   const centreX = canonical(at(body, fitIndex('Hips')))[0];
@@ -94,6 +96,7 @@ export function findExtraChains(fit: HumanoidFit, positions: Float32Array, predi
     if (!unexplained[root] || (hangsFrom >= 0 && unexplained[hangsFrom])) continue;
     const group = reachable(root, children, unexplained);
     if (!group.some((j) => children[j]!.length === 0)) continue; // ends inside the body: no extremity
+    if (Math.max(...group.map((j) => offset[j]!.d)) < MIN_REACH * H) continue;
     const from = hangsFrom >= 0 ? at(predicted, hangsFrom) : at(predicted, root);
     const owner = FIT_JOINTS[nearest(from).owner]!.name;
     const parent = fitIndex(REGION[owner] ?? owner);
