@@ -28,6 +28,7 @@ import { installEditShortcuts } from './editShortcuts.ts';
 import { ExportPanel } from './exportPanel.ts';
 import { findingsOnSkeleton, flaggedParts, type ShownFinding } from './findingsOnSkeleton.ts';
 import { FindingsPanel } from './findingsPanel.ts';
+import { JointsOutside } from './jointsOutside.ts';
 import { PosePanel } from './posePanel.ts';
 import { warningText } from './rigMessages.ts';
 import { RigPanel } from './rigPanel.ts';
@@ -43,6 +44,8 @@ export class RigWorkspace {
   private readonly pose: PosePreview;
   private readonly editor: JointEditor;
   private readonly editing: SkeletonEditing;
+  /** The joints the user moved out of the body, marked while they are. */
+  private readonly outside = new JointsOutside(() => this.showOutside());
   private readonly requests: RigRequests;
   private readonly rigPanel: RigPanel;
   private readonly skeletonPanel: SkeletonPanel;
@@ -81,7 +84,10 @@ export class RigWorkspace {
     this.editor = new JointEditor(viewer.renderer.domElement.parentElement!, viewer.camera, viewer.controls, this.overlay, {
       select: (j) => editing.pick(j),
       dragStart: () => editing.startDrag(),
-      dragMove: (j, to) => editing.drag(j, to),
+      dragMove: (j, to) => {
+        editing.drag(j, to);
+        if (editing.skeleton) this.outside.testSoon(editing.skeleton);
+      },
       dragEnd: () => this.refresh(),
       addAt: (at) => editing.addJointAt(at),
     });
@@ -118,7 +124,7 @@ export class RigWorkspace {
         if (this.rig && editing.skeleton) this.requests.updateWeights(editing.skeleton, this.rig.source);
       },
       reconnect: () => {
-        if (this.rig && editing.skeleton) this.requests.reconnect(editing.skeleton, this.rig.source);
+        if (this.rig && editing.skeleton && this.outside.allowReconnect(editing.skeleton)) this.requests.reconnect(editing.skeleton, this.rig.source);
       },
     });
     this.findingsPanel = new FindingsPanel({
@@ -249,6 +255,7 @@ export class RigWorkspace {
     this.rig = rig;
     this.pose.setRig(rig.rigged);
     this.editor.setSurface(record.result.mesh);
+    this.outside.setRig(record.result.mesh, record.result.skeleton);
     this.rigPanel.setDetail(record.source === 'network' ? record.result.learntBandwidth : undefined, record.controls);
   }
 
@@ -262,6 +269,7 @@ export class RigWorkspace {
   private clearRig(): void {
     this.pose.setRig(null);
     this.editor.setSurface(null);
+    this.outside.setRig(null, null);
     this.rig?.dispose();
     this.rig = null;
   }
@@ -294,6 +302,8 @@ export class RigWorkspace {
     }
     this.overlay.visible = !this.avatarPreview;
     this.overlay.setSelected(selected);
+    this.outside.test(skeleton);
+    this.showOutside();
     this.posePanel.show(rig.result.skeleton, selected, !edited && !busy);
     this.overlay.setPositions(edited ? skeleton.joints : this.pose.jointPositions());
     this.legendAndLook(rig, edited);
@@ -326,6 +336,14 @@ export class RigWorkspace {
     this.viewer.requestRender();
   }
 
+  /** The joints moved out of the body in the warning colour, and the note saying which. */
+  private showOutside(): void {
+    const skeleton = this.editing.skeleton;
+    this.overlay.setOutside(this.outside.joints);
+    this.skeletonPanel.setOutsideNote(skeleton ? this.outside.note(skeleton) : null);
+    this.viewer.requestRender();
+  }
+
   /** In the Problems look, the joints and bones of the findings (or of the one hovered or picked) in their own colour. */
   private showFlagged(): void {
     const on = this.rig !== null && this.skeletonPanel.look === 'problems';
@@ -340,7 +358,9 @@ export class RigWorkspace {
     if (!rig || !skeleton || this.fixUnavailable(fix) !== null) return;
     if (fix.action === 'set-parent') this.editing.setParentOf(fix.joint, fix.parent);
     else if (fix.action === 'set-root') this.editing.makeRoot(fix.joint);
-    else if (fix.action === 'reconnect') this.requests.reconnect(skeleton, rig.source);
+    else if (fix.action === 'reconnect') {
+      if (this.outside.allowReconnect(skeleton)) this.requests.reconnect(skeleton, rig.source);
+    }
     else this.rigPanel.redetect(fix.detail, fix.symmetry ?? false);  // re-clusters through the panel's recluster event
   }
 

@@ -45,6 +45,7 @@ export class SkeletonPanel {
   private readonly summary = byId<HTMLElement>('skeleton-summary');
   private readonly jointSelect = byId<HTMLSelectElement>('joint-select');
   private readonly lookNote = byId<HTMLParagraphElement>('look-note');
+  private readonly outsideNote = byId<HTMLParagraphElement>('joint-outside');
   private readonly split = byId<HTMLButtonElement>('joint-split');
   private readonly remove = byId<HTMLButtonElement>('joint-delete');
   private readonly parent = byId<HTMLButtonElement>('joint-parent');
@@ -111,6 +112,12 @@ export class SkeletonPanel {
 
   setLook(mode: HeatmapMode): void {
     for (const input of this.lookInputs) input.checked = input.value === mode;
+  }
+
+  /** A warning beside the editor: which moved joints are outside the body (jointsOutside.ts), or null. */
+  setOutsideNote(text: string | null): void {
+    this.outsideNote.hidden = !text;
+    this.outsideNote.textContent = text ?? '';
   }
 
   /** A line under the colour choice: the problem count, or why no weights are shown. */

@@ -3,7 +3,9 @@
  * from each parent to its child, the root larger and in its own colour, the selected joint and its
  * bones highlighted. Drawn on top of the mesh (no depth test, late render order), so joints inside
  * the body stay visible and pickable. Joints and bones a structural finding is about can be flagged
- * in a colour of their own (the Problems look), which the selection still overrides.
+ * in a colour of their own (the Problems look), which the selection still overrides. A joint moved
+ * out of the body is drawn, with its bones, in a warning colour that overrides even the selection
+ * (it is the dragged joint, and so the selected one, while the warning matters most).
  *
  * Picking is done in screen space, with a tolerance in pixels, rather than by ray-casting the
  * small spheres: a joint is easy to hit whatever the zoom, and a bone (parent -> child) picks its
@@ -22,6 +24,8 @@ export const ROOT_COLOR = 0xff5c8a;
 export const SELECTED_COLOR = 0x6dffa8;
 /** Cyan: apart from the joints' orange, the root's pink, the selection's green and the problem heat map's reds. */
 export const FLAGGED_COLOR = 0x2ee6ff;
+/** Red: a joint outside the body, apart from the joints' orange, the root's pink, the selection's green and the flag's cyan. */
+export const OUTSIDE_COLOR = 0xff2a2a;
 const BONE_COLOR = 0xf0c27a;
 /** The darker faces of a bone, as a share of its colour. */
 const BONE_SHADE = 0.55;
@@ -60,6 +64,8 @@ export class SkeletonOverlay extends Group {
     selectedBone: overlayMaterial(SELECTED_COLOR, 0.9, true),
     flagged: overlayMaterial(FLAGGED_COLOR),
     flaggedBone: overlayMaterial(FLAGGED_COLOR, 0.95, true),
+    outside: overlayMaterial(OUTSIDE_COLOR),
+    outsideBone: overlayMaterial(OUTSIDE_COLOR, 0.95, true),
   };
   private jointMeshes: Mesh[] = [];
   /** boneMeshes[j]: the bone from parents[j] to j, or null at the root. */
@@ -72,6 +78,7 @@ export class SkeletonOverlay extends Group {
   private flaggedJoints: ReadonlySet<number> = new Set();
   /** By child joint, as bones are named. */
   private flaggedBones: ReadonlySet<number> = new Set();
+  private outsideJoints: ReadonlySet<number> = new Set();
 
   constructor() {
     super();
@@ -147,6 +154,12 @@ export class SkeletonOverlay extends Group {
     this.restyle();
   }
 
+  /** Joints outside the body: drawn, with the bones to and from them, in the warning colour. */
+  setOutside(joints: ReadonlySet<number>): void {
+    this.outsideJoints = joints;
+    this.restyle();
+  }
+
   /** Joint j's centre in CSS pixels from the top-left of a canvas of `width` x `height`. */
   jointOnScreen(j: number, camera: Camera, width: number, height: number, target = new Vector2()): Vector2 {
     return toScreen(this.jointPosition(j, _a), camera, width, height, target);
@@ -193,10 +206,11 @@ export class SkeletonOverlay extends Group {
     const s = this.selected;
     const m = this.materials;
     this.jointMeshes.forEach((mesh, j) => {
-      mesh.material = j === s ? m.selected : this.flaggedJoints.has(j) ? m.flagged : j === this.root ? m.root : m.joint;
+      mesh.material = this.outsideJoints.has(j) ? m.outside : j === s ? m.selected : this.flaggedJoints.has(j) ? m.flagged : j === this.root ? m.root : m.joint;
     });
     this.boneMeshes.forEach((mesh, j) => {
-      if (mesh) mesh.material = s !== null && this.parents[j] === s ? m.selectedBone : this.flaggedBones.has(j) ? m.flaggedBone : m.bone;
+      const outside = this.outsideJoints.has(j) || this.outsideJoints.has(this.parents[j]!);
+      if (mesh) mesh.material = outside ? m.outsideBone : s !== null && this.parents[j] === s ? m.selectedBone : this.flaggedBones.has(j) ? m.flaggedBone : m.bone;
     });
   }
 
