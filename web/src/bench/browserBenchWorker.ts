@@ -16,7 +16,6 @@ import * as ort from 'onnxruntime-web/wasm';
 import { loadCore } from '../core/loadCore';
 import { loadNets } from '../nets/loadNets';
 import { ortRuntimeFiles } from '../nets/ortRuntimeFiles';
-import { ortThreads } from '../nets/ortThreads';
 import { openModel } from '../pipeline/openModel';
 import { rig, type RigEnvironment } from '../rig/rig';
 import { decodeMesh, meshOfSize } from './benchMeshes';
@@ -32,7 +31,7 @@ const post = (m: unknown) => scope.postMessage(m);
 let measured: ((m: { bytes: number; note?: string }) => void) | undefined;
 
 async function bench(sizes: number[], runs: number, sampleUrl: string, given: Record<number, ArrayBuffer> = {}): Promise<BrowserBench> {
-  const threads = ortThreads(self.crossOriginIsolated, navigator.hardwareConcurrency);  // as the app's worker
+  const threads = self.crossOriginIsolated ? Math.min(4, navigator.hardwareConcurrency || 1) : 1;
   ort.env.wasm.numThreads = threads;
   ort.env.wasm.wasmPaths = ortRuntimeFiles(self.location.href);
   post({ type: 'progress', text: `loading the core and the networks (${threads} onnxruntime threads)` });

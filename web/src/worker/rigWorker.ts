@@ -16,15 +16,14 @@ import { loadCore } from '../core/loadCore';
 import { loadFeatures, loadNets } from '../nets/loadNets';
 import type { Nets } from '../nets/netSession';
 import { ortRuntimeFiles } from '../nets/ortRuntimeFiles';
-import { ortThreads } from '../nets/ortThreads';
 import { chooseSkeleton } from '../rig/chooseSkeleton';
 import { RigSession, type RigEnvironment } from '../rig/rig';
 import { resultBuffers, type RigReply, type RigRequest, type WireError, type WorkerMessage, type WorkerRigResult } from '../rig/workerProtocol';
 import { withStageTotals } from './stageTotals';
 
-// Threads only when the page is cross-origin isolated (COOP/COEP), a core left to the page; the
-// runtime's files come from the site itself, never from a CDN.
-ort.env.wasm.numThreads = ortThreads(self.crossOriginIsolated, navigator.hardwareConcurrency);
+// Threads only when the page is cross-origin isolated (COOP/COEP); the runtime's files come from the
+// site itself, never from a CDN.
+ort.env.wasm.numThreads = self.crossOriginIsolated ? Math.min(4, navigator.hardwareConcurrency || 1) : 1;
 ort.env.wasm.wasmPaths = ortRuntimeFiles(self.location.href);
 
 let env: Promise<RigEnvironment> | undefined;
