@@ -100,7 +100,7 @@ export const COMMANDS: Command[] = [
   {
     name: 'bench',
     summary: 'time each pipeline stage and core step on 1K-100K-vertex inputs (Node, headless Chromium)',
-    usage: '[core | memory | first-rig | cli] [--browser] [--json FILE] [--md FILE] [--runs N]',
+    usage: '[core | memory | first-rig | browser | cli] [--browser] [--json FILE] [--md FILE] [--runs N]',
     details: BENCH_DETAILS,
     options: { ...common, ...BENCH_OPTIONS },
     run: runBench,
