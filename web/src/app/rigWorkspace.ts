@@ -27,6 +27,7 @@ import { AvatarPanel } from './avatarPanel.ts';
 import { installEditShortcuts } from './editShortcuts.ts';
 import { ExportPanel } from './exportPanel.ts';
 import { findingsOnSkeleton, flaggedParts, type ShownFinding } from './findingsOnSkeleton.ts';
+import { FileWeightsComparison } from './fileWeightsComparison.ts';
 import { FindingsPanel } from './findingsPanel.ts';
 import { JointsOutside } from './jointsOutside.ts';
 import { PosePanel } from './posePanel.ts';
@@ -52,6 +53,7 @@ export class RigWorkspace {
   private readonly findingsPanel: FindingsPanel;
   private readonly posePanel: PosePanel;
   private readonly exportPanel: ExportPanel;
+  private readonly comparison: FileWeightsComparison;
   private readonly avatarPanel: AvatarPanel;
   private readonly history: RigHistory;
   /** The avatar panel is playing a clip on its own object: the rig and its overlay step aside. */
@@ -136,6 +138,9 @@ export class RigWorkspace {
       fix: (fix) => this.applyFix(fix),
     });
     this.posePanel = new PosePanel(this.pose, () => this.refresh(), (before, label) => editing.posed(before, label));
+    this.comparison = new FileWeightsComparison(viewer, () => {
+      if (this.rig) this.requests.updateWeights(this.rig.result.skeleton, this.rig.source);
+    });
     this.exportPanel = new ExportPanel(() => this.exportSource(), (message) => this.status.show(message, 'error'));
     this.avatarPanel = new AvatarPanel(viewer, {
       source: () => (this.rig && this.opened
@@ -289,6 +294,7 @@ export class RigWorkspace {
       this.exportPanel.hide();
       this.avatarPanel.hide();
       this.findingsPanel.hide();
+      this.comparison.update({ opened: this.opened, rig: null, edited: false, busy });
       this.findings = [];
       delete document.body.dataset.joints;
       delete document.body.dataset.findings;
@@ -328,6 +334,7 @@ export class RigWorkspace {
     this.showFlagged();
     document.body.dataset.findings = String(rig.result.findings.length);
     this.exportPanel.show(!busy, edited);
+    this.comparison.update({ opened: this.opened, rig, edited, busy });
     this.avatarPanel.show(rig.result, !busy && !edited);
     this.editor.enabled = !busy;
     this.editor.mode = this.posePanel.dragRotates ? 'pose' : 'edit';
@@ -384,6 +391,7 @@ export class RigWorkspace {
     if (!this.rig || !skeleton || !sameSkeleton(skeleton, this.rig.result.skeleton)) return;
     this.overlay.setPositions(this.pose.jointPositions());
     this.posePanel.refresh();
+    this.comparison.poseChanged();
   }
 
   /** Files are named after the model: "humanoid" for humanoid.glb. */
