@@ -2,7 +2,7 @@
 // beside the estimate with their ratio, spliced into the file in place of its old section (or
 // before the notes), the rest of the file kept.
 import { describe, expect, it } from 'vitest';
-import { formatMemorySection, MEMORY_HEADING, sectionOf, spliceSection } from '../../../web/src/bench/benchReport';
+import { formatMemorySection, keepOtherSections, MEMORY_HEADING, sectionOf, spliceSection } from '../../../web/src/bench/benchReport';
 import type { MemoryRun } from '../../../web/src/bench/memoryBench';
 import { estimateMemory, MEMORY_STAGES } from '../../../web/src/rig/memoryEstimate';
 
@@ -44,5 +44,23 @@ describe('memory section', () => {
     expect(again).toContain('## Pipeline\nrows');
     expect(again).toContain('## Notes\n\n- shared');
     expect(sectionOf(doc, MEMORY_HEADING)).toBeNull();
+  });
+});
+
+describe('keepOtherSections', () => {
+  const doc = ['# Benchmarks', '', '## Pipeline', 'old', '', '## Command line, wall clock', 'cli rows', '',
+    '## First rig after navigation', 'first rig rows', '', MEMORY_HEADING, 'memory rows', '', '## Notes', ''].join('\n');
+  it('keeps the sections a full run does not write, and replaces the ones it does', () => {
+    const md = ['# Benchmarks', '', '## Pipeline', 'new', '', '## Notes', ''].join('\n');
+    const out = keepOtherSections(md, doc, {});
+    expect(out).toContain('new');
+    expect(out).not.toContain('old');
+    for (const kept of ['cli rows', 'first rig rows', 'memory rows']) expect(out).toContain(kept);
+  });
+  it('a first-rig section measured by this run wins over the file\'s', () => {
+    const md = ['# Benchmarks', '', '## First rig after navigation', 'fresh', '', '## Notes', ''].join('\n');
+    const out = keepOtherSections(md, doc, { firstRig: {} as never });
+    expect(out).toContain('fresh');
+    expect(out).not.toContain('first rig rows');
   });
 });

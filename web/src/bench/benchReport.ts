@@ -328,3 +328,15 @@ export function sectionOf(doc: string, heading: string): string[] | null {
   if (end < 0) end = lines.length;
   return lines.slice(start, end);
 }
+
+/** The full report `md` with the sections of `doc` (the file it replaces) that other commands write,
+ * or that this run did not measure, kept: memory, the CLI's wall clock, and first rig / browser
+ * when `report` has none. */
+export function keepOtherSections(md: string, doc: string, report: Pick<BenchReport, 'firstRig' | 'browser'>): string {
+  const others = [MEMORY_HEADING, CLI_WALL_CLOCK_HEADING, ...(report.firstRig ? [] : [FIRST_RIG_HEADING]), ...(report.browser ? [] : [BROWSER_HEADING])];
+  for (const heading of others) {
+    const kept = sectionOf(doc, heading);
+    if (kept) md = spliceSection(md, heading, kept);
+  }
+  return md;
+}

@@ -21,7 +21,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { TriangleMesh } from '../base/types.ts';
 import { BENCH_SIZES, decodeMesh, encodeMesh, meshGlb, meshOfSize } from '../bench/benchMeshes.ts';
-import { BROWSER_HEADING, formatBenchMarkdown, formatBrowserSection, formatMemorySection, MEMORY_HEADING, sectionOf, spliceSection, type BenchReport, type SizedTimings } from '../bench/benchReport.ts';
+import { BROWSER_HEADING, formatBenchMarkdown, formatBrowserSection, formatMemorySection, keepOtherSections, MEMORY_HEADING, spliceSection, type BenchReport, type SizedTimings } from '../bench/benchReport.ts';
 import { benchScenes } from '../bench/benchScenes.ts';
 import { benchCoreSteps, type CoreStepTiming } from '../bench/coreStepsBench.ts';
 import { installWasmMemoryProbe, measureMemory, type MemoryRun } from '../bench/memoryBench.ts';
@@ -102,9 +102,8 @@ export async function runBench(args: ParsedCommand): Promise<number> {
 
   if (typeof v.json === 'string') await writeOutput(v.json, JSON.stringify({ info, ...report }, null, 1) + '\n');
   let md = formatBenchMarkdown(report);
-  // `rignet bench memory`'s section is its own: kept from the file being replaced.
-  const kept = typeof v.md === 'string' && existsSync(v.md) ? sectionOf(readFileSync(v.md, 'utf8'), MEMORY_HEADING) : null;
-  if (kept) md = spliceSection(md, MEMORY_HEADING, kept);
+  const doc = typeof v.md === 'string' && existsSync(v.md) ? readFileSync(v.md, 'utf8') : '';
+  md = keepOtherSections(md, doc, report);
   if (typeof v.md === 'string') await writeOutput(v.md, md);
   else process.stdout.write(md);
   return 0;
