@@ -59,7 +59,7 @@ export const COMMANDS: Command[] = [
     details: [
       '  -o, --out FILE        the rigged GLB to write',
       `  --bandwidth H         mean-shift bandwidth (level of detail; default ${DEFAULT_BANDWIDTH ?? 'the learnt one'}, chosen on val)`,
-      `  --threshold T         joint density threshold, for 1,000 clustered points (default ${DEFAULT_THRESHOLD}; higher: fewer joints)`,
+      `  --threshold T         joint density threshold, for 1,000 clustered points (default ${DEFAULT_THRESHOLD}, chosen on val)`,
       '  --no-symmetry         do not mirror joints and bones across x = 0',
       `  --up AXIS             which axis of the model is up: ${UP_AXES.join(' ')} (default +y)`,
       '  --json FILE           write a summary: vertex and joint counts, seconds per stage',
