@@ -1,10 +1,9 @@
 /**
  * Stage 2b: joints from the joint network's field by attention-weighted mean-shift (RigNet):
  * keep displaced points with attention > 1e-3 that lie inside the mesh, cluster with bandwidth h,
- * each point's vote its attention x the square root of the surface area its vertex stands for
- * (vertexVoteMass, VOTE_AREA_EXPONENT), keep modes above the density threshold (scaled to the
- * number of points clustered); symmetric mode mirrors across x = 0. Re-running this with another h
- * or threshold needs no network: the viewer's level-of-detail control calls it directly.
+ * keep modes above the density threshold (scaled to the number of points clustered); symmetric
+ * mode mirrors across x = 0. Re-running this with another h or threshold needs no network: the
+ * viewer's level-of-detail control calls it directly.
  */
 import { RigError, type RigStage } from '../base/rigError';
 import type { RignetCore } from '../core/rignetCore';
@@ -63,35 +62,6 @@ function thresholdLadder(t: number): number[] {
  * the ratio: 54.4%), CC0 35.3 -> 36.4% (64), CC0 humanoids read as bipeds 6 -> 11 of 30. */
 export const DENSITY_REFERENCE_POINTS = 1000;
 
-/** A vote weighs attention x mass^VOTE_AREA_EXPONENT (vertexVoteMass). The joint network was
- * trained with votes per vertex (models/rignet/train.py soft_mean_shift), so on meshes like its
- * training data full area votes (exponent 1) cost IoU: on train.txt's first 300, at the learnt h
- * and about 32 joints per model, 46.7% against 48.4% per vertex; the square root 0.4 points at 37
- * joints. Chosen there, with the threshold that keeps train's joint count (clusteringDefaults.ts):
- * val IoU 58.3 -> 59.3%, the tessellation check in docs/TESSELLATION.md. */
-export const VOTE_AREA_EXPONENT = 0.5;
-
-/** Per vertex of the network mesh, the surface area it stands for (a third of its triangles'),
- * over the mean: a uniform mesh's are all 1. Votes counted per vertex let the dense part of an
- * unevenly simplified mesh pull the joints (docs/TESSELLATION.md); weighted by area, a region
- * votes by how much surface it is, however finely it is cut. A field whose points are not this
- * mesh's vertices (a synthetic point cloud) gets 1 for every point. */
-export function vertexVoteMass(net: Pick<NetMesh, 'positions' | 'faces'>, nPoints: number): Float32Array {
-  const p = net.positions, f = net.faces, mass = new Float32Array(nPoints);
-  if (p.length !== 3 * nPoints) return mass.fill(1);
-  let total = 0;
-  for (let t = 0; t < f.length; t += 3) {
-    const a = 3 * f[t]!, b = 3 * f[t + 1]!, c = 3 * f[t + 2]!;
-    const ux = p[b]! - p[a]!, uy = p[b + 1]! - p[a + 1]!, uz = p[b + 2]! - p[a + 2]!;
-    const vx = p[c]! - p[a]!, vy = p[c + 1]! - p[a + 1]!, vz = p[c + 2]! - p[a + 2]!;
-    const third = Math.hypot(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx) / 6;
-    mass[f[t]!] += third; mass[f[t + 1]!] += third; mass[f[t + 2]!] += third;
-    total += 3 * third;
-  }
-  // A mesh of no area (all faces degenerate) has nothing to weigh by.
-  return total > 0 ? mass.map((m) => (m * nPoints) / total) : mass.fill(1);
-}
-
 /** The joints (#J x 3, normalised frame, densest first) at each density threshold (meant for
  * DENSITY_REFERENCE_POINTS points), from one convergence of the mean-shift; no count checks
  * (clusterJoints makes them). */
@@ -104,11 +74,10 @@ export function clusterAtThresholds(core: RignetCore, field: JointField, net: Ne
   // An open or inverted mesh can make every point "outside": fall back to attention alone.
   if (keep.length === 0) for (let i = 0; i < nV; i++) if (field.attention[i] > 1e-3) keep.push(i);
   if (keep.length === 0) keep = Array.from({ length: nV }, (_, i) => i);
-  const mass = vertexVoteMass(net, nV);
   const points = new Float32Array(keep.length * 3), weights = new Float32Array(keep.length);
   keep.forEach((v, i) => {
     points.set(field.displaced.subarray(3 * v, 3 * v + 3), 3 * i);
-    weights[i] = Math.max(field.attention[v]! * mass[v]! ** VOTE_AREA_EXPONENT, 1e-6);
+    weights[i] = Math.max(field.attention[v], 1e-6);
   });
   const options = { bandwidth: o.bandwidth ?? DEFAULT_BANDWIDTH ?? field.bandwidth, symmetric: o.symmetry ?? true };
   const perPoints = DENSITY_REFERENCE_POINTS / keep.length;
