@@ -64,8 +64,9 @@ class FeatureConfig:
     surface_max_thickness: float = 1.0  # JointNet "surface" input: thickness cap (longest side 1)
     # SkinNet: a leaf bone reaches this share of the way to the surface along its parent's
     # direction, at most leaf_tail_length x its parent bone (rn_leaf_tails); 0: leaves are points.
-    leaf_tail_surface: float = 0.0
-    leaf_tail_length: float = 0.0
+    # The app computes them when the skin network's feature_config has them.
+    leaf_tail_surface: float = 0.8
+    leaf_tail_length: float = 1.0
 
 
 def carry_weights(W, vertex_map, n_out):
