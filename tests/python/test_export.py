@@ -71,9 +71,12 @@ def test_onnx_round_trip_matches_pytorch(net, sample, tmp_path):
                     step=7, epoch=1, val_loss=0.5), ckpt)
     path = export.export(net, ckpt, tmp_path)
     ref, out = run_both(net, model, cfg, real_inputs(net, sample, cfg), path)
+    # Skin: a vertex near a leaf's tail has 1 / distance in the hundreds, so float32 sums in
+    # another order differ by ~2e-4 in a probability.
+    atol = 5e-4 if net == "skin" else 1e-4
     for r, o in zip(ref, out):
         assert r.shape == o.shape
-        np.testing.assert_allclose(o, r, atol=1e-4, rtol=1e-4)
+        np.testing.assert_allclose(o, r, atol=atol, rtol=1e-4)
     meta = {p.key: p.value for p in onnx.load(str(path)).metadata_props}
     assert meta["steps"] == "7" and json.loads(meta["config"])["model"]["net"] == net
     assert meta["git_commit"] and meta["recipe"] == "models/recipes/x.py"
