@@ -15,28 +15,10 @@ import { loadNets } from '../../../web/src/nets/loadNets';
 import type { OrtModule } from '../../../web/src/nets/netSession';
 import { skin, type RigEnvironment } from '../../../web/src/rig/rig';
 import { makePiecesRigid, rigidPieceBones } from '../../../web/src/rig/rigidPieces';
+import { tube } from '../../fixtures/tube';
 
 const root = new URL('../../../', import.meta.url);
 const haveModels = ['skin'].every((n) => existsSync(fileURLToPath(new URL(`models/onnx/${n}.onnx`, root))));
-
-/** Closed tube round the y axis, capped, outward-facing. */
-function tube(r: number, y0: number, y1: number, segments = 24, rings = 8): { positions: number[]; faces: number[] } {
-  const positions: number[] = [], faces: number[] = [];
-  for (let k = 0; k <= rings; k++) {
-    for (let j = 0; j < segments; j++) {
-      const phi = (2 * Math.PI * j) / segments;
-      positions.push(r * Math.cos(phi), y0 + ((y1 - y0) * k) / rings, r * Math.sin(phi));
-    }
-  }
-  const at = (k: number, j: number) => k * segments + (j % segments);
-  for (let k = 0; k < rings; k++) {
-    for (let j = 0; j < segments; j++) faces.push(at(k, j), at(k + 1, j + 1), at(k, j + 1), at(k, j), at(k + 1, j), at(k + 1, j + 1));
-  }
-  const bottom = positions.length / 3, top = bottom + 1;
-  positions.push(0, y0, 0, 0, y1, 0);
-  for (let j = 0; j < segments; j++) faces.push(bottom, at(0, j), at(0, j + 1), top, at(rings, j + 1), at(rings, j));
-  return { positions, faces };
-}
 
 /** Axis-aligned box [lo, hi], outward-facing. */
 function box(lo: [number, number, number], hi: [number, number, number]): { positions: number[]; faces: number[] } {

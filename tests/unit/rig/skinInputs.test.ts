@@ -7,29 +7,12 @@ import { loadCore } from '../../../web/src/core/loadCore';
 import type { RignetCore } from '../../../web/src/core/rignetCore';
 import { DEFAULT_FEATURES } from '../../../web/src/nets/netSession';
 import { skinInputs } from '../../../web/src/rig/predictSkin';
-
-/** Closed tube round the y axis, capped, outward-facing. */
-function tube(r: number, y0: number, y1: number, segments = 16, rings = 12): { positions: Float32Array; faces: Int32Array } {
-  const positions: number[] = [], faces: number[] = [];
-  for (let k = 0; k <= rings; k++) {
-    for (let j = 0; j < segments; j++) {
-      const phi = (2 * Math.PI * j) / segments;
-      positions.push(r * Math.cos(phi), y0 + ((y1 - y0) * k) / rings, r * Math.sin(phi));
-    }
-  }
-  const at = (k: number, j: number) => k * segments + (j % segments);
-  for (let k = 0; k < rings; k++) {
-    for (let j = 0; j < segments; j++) faces.push(at(k, j), at(k + 1, j + 1), at(k, j + 1), at(k, j), at(k + 1, j), at(k + 1, j + 1));
-  }
-  const bottom = positions.length / 3, top = bottom + 1;
-  positions.push(0, y0, 0, 0, y1, 0);
-  for (let j = 0; j < segments; j++) faces.push(bottom, at(0, j), at(0, j + 1), top, at(rings, j + 1), at(rings, j));
-  return { positions: Float32Array.from(positions), faces: Int32Array.from(faces) };
-}
+import { tube } from '../../fixtures/tube';
 
 const joints = Float32Array.of(0, 0, 0, 0, 0.3, 0, 0, 0.6, 0);
 const parents = Int32Array.of(-1, 0, 1);
-const arm = tube(0.1, -0.1, 1.0);
+const armArrays = tube(0.1, -0.1, 1.0, 16, 12);
+const arm = { positions: Float32Array.from(armArrays.positions), faces: Int32Array.from(armArrays.faces) };
 const k = DEFAULT_FEATURES.skin_k;
 const rowSize = 3 + 8 * k;
 
