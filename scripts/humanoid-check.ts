@@ -26,7 +26,7 @@ import { rig, skin } from '../web/src/rig/rig.ts';
 import { VRMLoaderPlugin, type VRM } from '@pixiv/three-vrm';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { exportBipedAvatar } from '../web/src/avatar/fittedAvatar.ts';
-import { FIT_BODY_NAMES, FIT_FINGER_NAMES } from '../web/src/avatar/fitHumanoid.ts';
+import { FIT_BODY_NAMES, FIT_FINGER_NAMES } from '../web/src/avatar/fitJoints.ts';
 import { readGlbJson } from '../web/src/avatar/glbJson.ts';
 import { HUMAN_BONES, VRM_REQUIRED } from '../web/src/avatar/humanoidLabels.ts';
 import { inputFrameRig } from '../web/src/avatar/avatarRig.ts';

@@ -11,7 +11,7 @@ import { describe, expect, it } from 'vitest';
 import { readGlbJson } from '../../../web/src/avatar/glbJson.ts';
 import { VRM_REQUIRED } from '../../../web/src/avatar/humanoidLabels.ts';
 import { validateGlb } from '../../../web/src/export/validateGlb.ts';
-import { FIT_JOINTS } from '../../../web/src/avatar/fitHumanoid.ts';
+import { FIT_JOINTS } from '../../../web/src/avatar/fitJoints.ts';
 import { dataPath, haveData, needsData } from '../../fixtures/sharedData.ts';
 
 const BIN = fileURLToPath(new URL('../../../bin/rignet.mjs', import.meta.url));

@@ -12,7 +12,7 @@
 import { AnimationMixer, Matrix4, type AnimationAction, type AnimationClip, type Object3D } from 'three';
 import { avatarClip, writeAvatarProfile, type AvatarProfile } from '../avatar/avatarExport.ts';
 import { buildAvatarObject } from '../avatar/avatarObject.ts';
-import { fittedBodyBones } from '../avatar/fitHumanoid.ts';
+import { fittedBodyBones } from '../avatar/fitJoints.ts';
 import { prepareAvatar, relabel, type AvatarRig } from '../avatar/avatarRig.ts';
 import { HUMAN_BONES, missingBones, type HumanBoneName } from '../avatar/humanoidLabels.ts';
 import { motionFromFile } from '../avatar/modelClip.ts';

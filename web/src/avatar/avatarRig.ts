@@ -20,7 +20,7 @@ import { restPoseTransform, type RestPoseOptions } from './restPose.ts';
 import { cleanRig, planCleanup } from './rigCleanup.ts';
 import { insertJoint, reattachJoint, reroot } from './rigEdits.ts';
 import { tPoseTransforms } from './tPose.ts';
-import { fittedBodyBones } from './fitHumanoid.ts';
+import { fittedBodyBones } from './fitJoints.ts';
 
 export interface AvatarOptions extends RestPoseOptions {
   /** Straighten the arms of a humanoid to a T-pose (default false). */

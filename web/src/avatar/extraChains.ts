@@ -21,7 +21,9 @@
 import type { Point3 } from '../base/skeletonTopology.ts';
 import type { Skeleton } from '../base/types.ts';
 import { extraChainJointName, type ExtraChainKind, type ExtraChainTag } from './extraChainNames.ts';
-import { FIT_JOINTS, turn, type HumanoidFit } from './fitHumanoid.ts';
+import { turn } from './bodyFacing.ts';
+import { type HumanoidFit } from './fitHumanoid.ts';
+import { FIT_JOINTS } from './fitJoints.ts';
 import { MIXAMO_PREFIX } from './mixamoNames.ts';
 import { add, along, dist, lerp, scale } from './point3.ts';
 

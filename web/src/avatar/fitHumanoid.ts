@@ -11,7 +11,7 @@
  * is turned back to the input frame.
  *
  * Steps (each a function below):
- *  1. frame:      facing, height, the symmetry plane x = cx.
+ *  1. frame:      facing (bodyFacing.ts), height, the symmetry plane x = cx.
  *  2. feet:       the lowest regions left and right of the plane: heel, toe tip, ankle above them.
  *  3. crotch:     the highest point of the gap between the legs (rays up from the ground at x = cx).
  *  4. legs:       the leg's centre line (ray-cast section centres) from the ankle up; the hip
@@ -28,85 +28,16 @@
  *  8. fingers:    five chains per hand from the hand's geometry past the wrist (fitHand.ts); the
  *                 predicted skeleton does not move them.
  */
+import { median } from '../base/median.ts';
 import type { Point3 } from '../base/skeletonTopology.ts';
 import type { Skeleton, TriangleMesh } from '../base/types.ts';
 import type { RignetCore } from '../core/rignetCore.ts';
-import { extraChainKind } from './extraChainNames.ts';
-import { FINGERS, fitHand, type FingerName } from './fitHand.ts';
-import type { HumanBoneName, JointLabels } from './humanoidLabels.ts';
+import { facingFromLabels, findFacing, SOLE, turn, type Facing } from './bodyFacing.ts';
+import { FINGERS, fitHand } from './fitHand.ts';
+import { BODY_JOINTS, bodyIndex, FIT_BODY_NAMES, FIT_JOINTS } from './fitJoints.ts';
+import type { JointLabels } from './humanoidLabels.ts';
 import { MIXAMO_PREFIX } from './mixamoNames.ts';
 import { add, along, dist, distanceToLine, lerp, neg, scale } from './point3.ts';
-
-export type Facing = '+z' | '+x' | '-z' | '-x';
-
-type FitJoint = { name: string; bone: HumanBoneName | null; parent: number };
-
-const BODY_JOINTS: readonly FitJoint[] = [
-  { name: 'Hips', bone: 'hips', parent: -1 },
-  { name: 'Spine', bone: 'spine', parent: 0 },
-  { name: 'Spine1', bone: 'chest', parent: 1 },
-  { name: 'Spine2', bone: 'upperChest', parent: 2 },
-  { name: 'Neck', bone: 'neck', parent: 3 },
-  { name: 'Head', bone: 'head', parent: 4 },
-  { name: 'HeadTop_End', bone: null, parent: 5 },
-  { name: 'LeftShoulder', bone: 'leftShoulder', parent: 3 },
-  { name: 'LeftArm', bone: 'leftUpperArm', parent: 7 },
-  { name: 'LeftForeArm', bone: 'leftLowerArm', parent: 8 },
-  { name: 'LeftHand', bone: 'leftHand', parent: 9 },
-  { name: 'RightShoulder', bone: 'rightShoulder', parent: 3 },
-  { name: 'RightArm', bone: 'rightUpperArm', parent: 11 },
-  { name: 'RightForeArm', bone: 'rightLowerArm', parent: 12 },
-  { name: 'RightHand', bone: 'rightHand', parent: 13 },
-  { name: 'LeftUpLeg', bone: 'leftUpperLeg', parent: 0 },
-  { name: 'LeftLeg', bone: 'leftLowerLeg', parent: 15 },
-  { name: 'LeftFoot', bone: 'leftFoot', parent: 16 },
-  { name: 'LeftToeBase', bone: 'leftToes', parent: 17 },
-  { name: 'LeftToe_End', bone: null, parent: 18 },
-  { name: 'RightUpLeg', bone: 'rightUpperLeg', parent: 0 },
-  { name: 'RightLeg', bone: 'rightLowerLeg', parent: 20 },
-  { name: 'RightFoot', bone: 'rightFoot', parent: 21 },
-  { name: 'RightToeBase', bone: 'rightToes', parent: 22 },
-  { name: 'RightToe_End', bone: null, parent: 23 },
-];
-
-const bodyIndex = (name: string) => BODY_JOINTS.findIndex((j) => j.name === name);
-
-/** VRM's name of a finger (Mixamo's Pinky is its Little) and of each of Mixamo's 1 to 3 (4 is the tip, no bone). */
-const VRM_FINGER: Record<FingerName, string> = { Thumb: 'Thumb', Index: 'Index', Middle: 'Middle', Ring: 'Ring', Pinky: 'Little' };
-const VRM_PARTS = { thumb: ['Metacarpal', 'Proximal', 'Distal'], finger: ['Proximal', 'Intermediate', 'Distal'] } as const;
-
-/** Per hand five chains of four joints ("LeftHandIndex1" .. "LeftHandIndex4"), the first hanging from the hand. */
-function fingerJoints(side: 'Left' | 'Right', first: number): FitJoint[] {
-  const hand = bodyIndex(`${side}Hand`);
-  return FINGERS.flatMap((finger, f) => [1, 2, 3, 4].map((n) => ({
-    name: `${side}Hand${finger}${n}`,
-    bone: n === 4 ? null : (`${side.toLowerCase()}${VRM_FINGER[finger]}${VRM_PARTS[finger === 'Thumb' ? 'thumb' : 'finger'][n - 1]}` as HumanBoneName),
-    parent: n === 1 ? hand : first + 4 * f + n - 2,
-  })));
-}
-
-/** The fitted joints: Mixamo base name, its VRM bone (null for an end), its parent's index. The
- * body first (in this order), then the left hand's fingers, then the right's. */
-export const FIT_JOINTS: readonly FitJoint[] = [
-  ...BODY_JOINTS,
-  ...fingerJoints('Left', BODY_JOINTS.length),
-  ...fingerJoints('Right', BODY_JOINTS.length + 20),
-];
-
-const FIT_BONES = new Map(FIT_JOINTS.map((j) => [MIXAMO_PREFIX + j.name, j.bone]));
-
-/** A skeleton whose every joint is named as a fitted one ("mixamorig:LeftArm", ...: a fitted body,
- * perhaps edited, perhaps with extra chains, extraChains.ts) -> each joint's bone by its name; else null (its bones are to be detected). */
-export function fittedBodyBones(names: readonly string[]): ((name: string) => HumanBoneName | null) | null {
-  if (names.length === 0 || !names.every((n) => FIT_BONES.has(n) || extraChainKind(n)) || !names.includes(MIXAMO_PREFIX + 'Hips')) return null;
-  return (name) => FIT_BONES.get(name) ?? null;
-}
-
-/** The 22 body joints (the ends left out), Mixamo base names. */
-export const FIT_BODY_NAMES: readonly string[] = BODY_JOINTS.filter((j) => j.bone).map((j) => j.name);
-
-/** The 40 finger joints, the tips (Mixamo's 4) included, Mixamo base names. */
-export const FIT_FINGER_NAMES: readonly string[] = FIT_JOINTS.slice(BODY_JOINTS.length).map((j) => j.name);
 
 export interface HumanoidFitOptions {
   /** Where the character faces in the input frame; default: found from the feet and the arms. */
@@ -135,8 +66,6 @@ export interface HumanoidFit {
 // joint where the geometry has no feature for it (a straight limb, the spine). Those a rig's own
 // joints show (HUMAN_PROPORTIONS) are the medians of train.txt's humanoid reference rigs
 // (scripts/humanoid-proportions.ts, docs/HUMAN-PROPORTIONS.md); the others need the mesh.
-/** Sole band: vertices this close to the ground belong to the feet. */
-const SOLE = 0.04;
 /** Ankle height above the ground. */
 const ANKLE = 0.06;
 /** The ankle stands this far from the heel towards the toe tip (fraction of the foot's length). */
@@ -178,9 +107,6 @@ export const HUMAN_PROPORTIONS = {
   ankle: { what: 'ankle above the ground (x H)', value: ANKLE },
   clavicle: { what: 'clavicle out from the plane, of the shoulder joint\'s', value: CLAVICLE },
 } as const;
-
-/** The feet's forward cue below this (fraction of H) says nothing: the glTF convention (+z, or +x when the arms lie along z) is kept. */
-const WEAK_FACING = 0.01;
 
 type Ray = { origin: Point3; dir: Point3 };
 
@@ -309,74 +235,6 @@ export function fitHumanoid(core: RignetCore, mesh: TriangleMesh, options: Human
 // ------------------------------------------------------------------ 1. frame
 
 /**
- * Where the character faces: the wider of the two horizontal axes over the upper body is left to
- * right (a T-pose's arms, or the shoulders); along the other, each foot's sole reaches further
- * forward (toes) than backward (heel) of the leg above it. Both ends are found by rays cast level
- * from in front and from behind (a low-poly shin may have no vertex at the height looked at).
- * sure: false when the feet reach about as far back as forward (then +z or +x, glTF's convention).
- */
-export function findFacing(core: RignetCore, positions: Float32Array, faces: Int32Array): { facing: Facing; sure: boolean } {
-  const n = positions.length / 3;
-  const min: Point3 = [Infinity, Infinity, Infinity];
-  const max: Point3 = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < positions.length; i++) [min[i % 3], max[i % 3]] = [Math.min(min[i % 3]!, positions[i]!), Math.max(max[i % 3]!, positions[i]!)];
-  const H = max[1] - min[1];
-  const extent = (axis: number) => {
-    let lo = Infinity, hi = -Infinity;
-    for (let v = 0; v < n; v++) if (positions[3 * v + 1]! - min[1] > 0.45 * H) [lo, hi] = [Math.min(lo, positions[3 * v + axis]!), Math.max(hi, positions[3 * v + axis]!)];
-    return hi - lo;
-  };
-  const forward = extent(0) >= extent(2) ? 2 : 0;
-  const lateral = 2 - forward;
-  const mid = (min[lateral]! + max[lateral]!) / 2;
-  const far = max[forward]! - min[forward]! + H;
-  const point = (l: number, y: number, f: number): Point3 => {
-    const p: Point3 = [0, y, 0];
-    p[lateral] = l;
-    p[forward] = f;
-    return p;
-  };
-  const dir = (sign: number): Point3 => point(0, 0, sign);
-  // Cue 1 (vertices): the mean of the sole's vertices against the mean of the shins'.
-  const mean = (y0: number, y1: number) => {
-    let sum = 0, count = 0;
-    for (let v = 0; v < n; v++) {
-      const y = positions[3 * v + 1]! - min[1];
-      if (y >= y0 * H && y < y1 * H) [sum, count] = [sum + positions[3 * v + forward]!, count + 1];
-    }
-    return count ? sum / count : NaN;
-  };
-  const byVertices = mean(0, SOLE) - mean(0.1, 0.25);
-  // Cue 2 (rays): per foot, how much further the sole reaches forward than backward of the leg.
-  let byRays = 0;
-  for (const side of [1, -1]) {
-    // The foot's lateral position: the mean of its lowest vertices on this side.
-    let sum = 0, count = 0;
-    for (let v = 0; v < n; v++) {
-      if (positions[3 * v + 1]! - min[1] < SOLE * H && side * (positions[3 * v + lateral]! - mid) > 0) [sum, count] = [sum + positions[3 * v + lateral]!, count + 1];
-    }
-    if (!count) continue;
-    const l = sum / count;
-    // Front and back of the section at a height: rays from beyond the front and the back.
-    const section = (y: number): [number, number] | null => {
-      const y0 = min[1] + y * H;
-      const t = core.rayCast(positions, faces, [...point(l, y0, max[forward]! + H), ...point(l, y0, min[forward]! - H)], [...dir(-1), ...dir(1)]).t;
-      if (!(t[0]! < far + H && t[1]! < far + H)) return null;
-      return [min[forward]! - H + t[1]!, max[forward]! + H - t[0]!];
-    };
-    const sole = section(0.015);
-    const leg = section(0.12) ?? section(0.09);
-    if (!sole || !leg) continue;
-    const column = (leg[0] + leg[1]) / 2;
-    byRays += (sole[1] - column) - (column - sole[0]);
-  }
-  const reach = (Number.isFinite(byVertices) ? byVertices : 0) + byRays;
-  const axis = forward === 2 ? 'z' : 'x';
-  if (Math.abs(reach) < WEAK_FACING * H) return { facing: `+${axis}`, sure: false };
-  return { facing: `${reach < 0 ? '-' : '+'}${axis}`, sure: true };
-}
-
-/**
  * The facing from the feet when they tell; else from the predicted skeleton's labels (its left
  * side), which can be wrong when the predicted feet are (restPose.ts reads them); else the
  * glTF convention along the axis the feet cue picked.
@@ -391,38 +249,6 @@ function chooseFacing(core: RignetCore, mesh: TriangleMesh, predicted: HumanoidF
   }
   notes.push(`the feet do not show which way the character faces: took ${found.facing}`);
   return found.facing;
-}
-
-/**
- * The facing a labelled humanoid skeleton implies: its left (right upper arm -> left upper arm,
- * else the hands, else the upper legs) crossed with up, snapped to the nearest axis; null without
- * such a pair.
- */
-export function facingFromLabels(s: Skeleton, labels: JointLabels): Facing | null {
-  for (const part of ['UpperArm', 'Hand', 'UpperLeg'] as const) {
-    const [l, r] = [labels.indexOf(`left${part}`), labels.indexOf(`right${part}`)];
-    if (l < 0 || r < 0) continue;
-    const left: Point3 = [s.joints[3 * l]! - s.joints[3 * r]!, 0, s.joints[3 * l + 2]! - s.joints[3 * r + 2]!];
-    // left x up = (-left.z, 0, left.x): +x left faces +z.
-    const [fx, fz] = [-left[2], left[0]];
-    if (Math.hypot(fx, fz) === 0) continue;
-    return Math.abs(fz) >= Math.abs(fx) ? (fz > 0 ? '+z' : '-z') : (fx > 0 ? '+x' : '-x');
-  }
-  return null;
-}
-
-/** Rotation about +Y taking `facing` to +Z ('in'), or back ('out'). */
-export function turn(points: ArrayLike<number>, facing: Facing, way: 'in' | 'out'): Float32Array {
-  const angle = { '+z': 0, '+x': -Math.PI / 2, '-z': Math.PI, '-x': Math.PI / 2 }[facing] * (way === 'in' ? 1 : -1);
-  const [c, s] = [Math.round(Math.cos(angle)), Math.round(Math.sin(angle))];
-  const out = new Float32Array(points.length);
-  for (let i = 0; i < points.length; i += 3) {
-    const [x, y, z] = [points[i]!, points[i + 1]!, points[i + 2]!];
-    out[i] = x * c + z * s;
-    out[i + 1] = y;
-    out[i + 2] = -x * s + z * c;
-  }
-  return out;
 }
 
 // ------------------------------------------------------------------ 2. feet
@@ -680,8 +506,4 @@ function pointAlong(line: Point3[], t: number): Point3 {
     left -= lengths[i]!;
   }
   return line[0]!;
-}
-function median(values: number[]): number {
-  const s = [...values].sort((a, b) => a - b);
-  return s.length % 2 ? s[(s.length - 1) / 2]! : (s[s.length / 2 - 1]! + s[s.length / 2]!) / 2;
 }

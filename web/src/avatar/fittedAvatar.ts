@@ -19,7 +19,8 @@ import { avatarOptions, exportAvatar, type AvatarExport, type AvatarExportReques
 import { inputFrameRig, prepareAvatar, type AvatarOptions, type AvatarRig } from './avatarRig.ts';
 import { findExtraChains, withExtraChains, type ExtraChain } from './extraChains.ts';
 import { fingerWeights } from './fingerWeights.ts';
-import { FIT_JOINTS, fitHumanoid, type HumanoidFit } from './fitHumanoid.ts';
+import { fitHumanoid, type HumanoidFit } from './fitHumanoid.ts';
+import { FIT_JOINTS } from './fitJoints.ts';
 import type { HumanBoneName } from './humanoidLabels.ts';
 
 export interface FittedAvatarOptions extends AvatarOptions {

@@ -17,7 +17,7 @@ import { Box3, Matrix4, Vector3 } from 'three';
 import { position, treePath, weightedFlags } from '../base/skeletonTopology.ts';
 import type { RigResult, Skeleton } from '../base/types.ts';
 import { findHumanoidFrame, type HumanoidFrame } from './detectHumanoid.ts';
-import { fittedBodyBones } from './fitHumanoid.ts';
+import { fittedBodyBones } from './fitJoints.ts';
 import { planCleanup } from './rigCleanup.ts';
 
 export type UpAxis = '+x' | '-x' | '+y' | '-y' | '+z' | '-z';
