@@ -25,7 +25,7 @@ import { turn } from './bodyFacing.ts';
 import { type HumanoidFit } from './fitHumanoid.ts';
 import { FIT_JOINTS } from './fitJoints.ts';
 import { MIXAMO_PREFIX } from './mixamoNames.ts';
-import { add, along, dist, lerp, scale } from './point3.ts';
+import { add, along, dist, lerp, scale } from '../base/point3.ts';
 
 /** A predicted joint is unexplained beyond this many times the body's thickness at the nearest bone... */
 const THICKNESS_RATIO = 1.5;

@@ -11,7 +11,7 @@
 import type { Point3 } from '../base/skeletonTopology.ts';
 import type { Skeleton, SkinInfluences } from '../base/types.ts';
 import { FIT_JOINTS } from './fitJoints.ts';
-import { add, along, dist, lerp, scale } from './point3.ts';
+import { add, along, dist, lerp, scale } from '../base/point3.ts';
 
 /** A bone's share of a vertex's hand weight below this is dropped. */
 const MIN_SHARE = 0.02;

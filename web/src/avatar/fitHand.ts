@@ -23,7 +23,7 @@
  * knuckle -> tip; the thumb's metacarpal, proximal and distal about 0.43 : 0.3 : 0.27).
  */
 import type { Point3 } from '../base/skeletonTopology.ts';
-import { add, centroid, cross, dist, dot, lerp, neg, normalize, principalAxis, scale, sub } from './point3.ts';
+import { add, centroid, cross, dist, dot, lerp, neg, normalize, principalAxis, scale, sub } from '../base/point3.ts';
 
 export const FINGERS = ['Thumb', 'Index', 'Middle', 'Ring', 'Pinky'] as const;
 export type FingerName = (typeof FINGERS)[number];

@@ -37,7 +37,7 @@ import { FINGERS, fitHand } from './fitHand.ts';
 import { BODY_JOINTS, bodyIndex, FIT_BODY_NAMES, FIT_JOINTS } from './fitJoints.ts';
 import type { JointLabels } from './humanoidLabels.ts';
 import { MIXAMO_PREFIX } from './mixamoNames.ts';
-import { add, along, dist, distanceToLine, lerp, neg, scale } from './point3.ts';
+import { add, along, dist, distanceToLine, lerp, neg, scale } from '../base/point3.ts';
 
 export interface HumanoidFitOptions {
   /** Where the character faces in the input frame; default: found from the feet and the arms. */

@@ -15,7 +15,7 @@ import type { Point3 } from '../base/skeletonTopology.ts';
 import type { AvatarRig } from './avatarRig.ts';
 import { extraChainKind, type ExtraChainKind } from './extraChainNames.ts';
 import type { HumanBoneName } from './humanoidLabels.ts';
-import { dist, lerp, sub } from './point3.ts';
+import { dist, lerp, sub } from '../base/point3.ts';
 
 /** Per kind: how a chain swings. Ears and wings hold their shape; hair, capes and skirts hang. */
 const SETTINGS: Record<ExtraChainKind, { stiffness: number; gravityPower: number; dragForce: number }> = {

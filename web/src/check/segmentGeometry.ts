@@ -2,22 +2,13 @@
  * Closest points between straight segments and from a point to a segment, for the structural
  * checks' bone-to-bone and bone-to-joint distances. Points are [x, y, z].
  */
+import { dot, lerp, sub } from '../base/point3.ts';
 import type { Point3 } from '../base/skeletonTopology.ts';
 
-export function sub(a: Point3, b: Point3): Point3 {
-  return [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-}
-
-export function dot(a: Point3, b: Point3): number {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
+export { dot, lerp, sub };
 
 export function length(a: Point3): number {
   return Math.sqrt(dot(a, a));
-}
-
-export function lerp(a: Point3, b: Point3, t: number): Point3 {
-  return [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
 }
 
 function clamp01(x: number): number {

@@ -1,5 +1,5 @@
-/** Small vector arithmetic on [x, y, z] tuples, for the body and hand fits. */
-import type { Point3 } from '../base/skeletonTopology.ts';
+/** Small vector arithmetic on [x, y, z] tuples (the humanoid fit, the structural checks). */
+import type { Point3 } from './skeletonTopology.ts';
 
 export function add(a: Point3, b: Point3): Point3 {
   return [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
